@@ -1,9 +1,12 @@
 #include "app/figures.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/report.h"
 #include "geometry/mesh_import.h"
+#include "render/rasterizer.h"
+#include "render/text.h"
 
 namespace app {
 
@@ -108,6 +111,38 @@ render::Camera cameraFor(const Scene& scene, const ViewSpec& view) {
   cam.eye = cam.target + dir * (radius / std::sin(0.5 * cam.fovDegrees * M_PI / 180.0) * 0.95);
   cam.up = fact::Vec3::UnitZ();
   return cam;
+}
+
+render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
+                           const render::Progress& progress) {
+  const geometry::Figure figure = figureFor(scene, a, view);
+  const render::Camera camera = cameraFor(scene, view);
+  render::Image img = raster ? render::Rasterizer(figure).render(camera, settings) : render::RayTracer(figure).render(camera, settings, progress);
+  render::annotate(img, figure, camera, render::Font());
+  return img;
+}
+
+render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions) {
+  const int gap = 8;
+  int width = gap, height = 0;
+  for (const render::Image& im : images) width += im.width() + gap, height = std::max(height, im.height());
+  const int textSize = std::max(12, height / 16), captionHeight = textSize * 2;
+  render::Image out(width, height + captionHeight + gap);
+  for (int y = 0; y < out.height(); ++y)
+    for (int x = 0; x < out.width(); ++x) out.at(x, y) = render::Rgba{1, 1, 1, 1};
+  const render::Font font;
+  int x0 = gap;
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const render::Image& im = images[k];
+    for (int y = 0; y < im.height(); ++y)
+      for (int x = 0; x < im.width(); ++x) out.at(x0 + x, gap + y) = im.at(x, y);
+    if (k < captions.size()) {
+      const int w = font.width(captions[k], textSize);
+      font.draw(out, captions[k], x0 + std::max(0, (im.width() - w) / 2), gap + height + textSize + textSize / 3, textSize, render::Rgba{0, 0, 0, 1});
+    }
+    x0 += im.width() + gap;
+  }
+  return out;
 }
 
 }  // namespace app

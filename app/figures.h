@@ -10,6 +10,8 @@
 #include "fact/analysis.h"
 #include "geometry/figure.h"
 #include "render/camera.h"
+#include "render/image.h"
+#include "render/ray_tracer.h"
 
 namespace app {
 
@@ -32,5 +34,12 @@ struct FrameState {
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);
 /// The view's camera, or one that frames the extent box from the front-left and above.
 render::Camera cameraFor(const Scene& scene, const ViewSpec& view);
+
+/// One view drawn and labelled: ray-traced, or rasterized with OSMesa when `raster`.
+render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
+                           const render::Progress& progress = {});
+
+/// Images side by side on white, each with its caption underneath (a figure panel).
+render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions);
 
 }  // namespace app

@@ -20,6 +20,7 @@
 #include "app/points_file.h"
 #include "app/report.h"
 #include "app/scene.h"
+#include "app/synthesize.h"
 #include "fact/analysis.h"
 #include "render/image_diff.h"
 #include "render/png.h"
@@ -124,11 +125,7 @@ render::RenderSettings settingsFor(const app::ViewSpec& view, const RenderOption
 void renderView(const app::Scene& scene, const fact::Analysis& a, const app::ViewSpec& view, const RenderOptions& o, const std::string& out) {
   const render::RenderSettings rs = settingsFor(view, o);
   const std::string label = std::filesystem::path(scene.path).stem().string() + " " + view.name;
-  const geometry::Figure figure = app::figureFor(scene, a, view);
-  const render::Camera camera = app::cameraFor(scene, view);
-  render::Image img = o.renderer == "raster" ? render::Rasterizer(figure).render(camera, rs)
-                                             : render::RayTracer(figure).render(camera, rs, progressPrinter("render " + label, o.quiet));
-  render::annotate(img, figure, camera, render::Font());
+  const render::Image img = app::renderFigure(scene, a, view, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
   render::writePng(img, out, o.alpha);
   if (!o.quiet) std::cerr << "wrote " << out << "\n";
 }
@@ -269,6 +266,29 @@ int main(int argc, char** argv) {
   diffCmd->add_option("--heatmap", heatmapPath, "write a heat map of the differences to this PNG");
   diffCmd->add_flag("--json", json, "print JSON");
 
+  std::vector<std::string> rotations, translations, screws;
+  bool allMotions = false, noPanel = false;
+  std::string motionsPath, synthUnits = "m", sizeText, modulusText, shearText, pickName, panelPath;
+  int extra = 0;
+  CLI::App* synthCmd = cli.add_subcommand("synthesize", "Sec. 4: wire topologies whose AFS holds the desired motions, ranked; writes the chosen one as a scene");
+  synthCmd->add_option("--rotation", rotations, "desired rotation 'axis=X,Y,Z;point=X,Y,Z' (repeatable)");
+  synthCmd->add_option("--translation", translations, "desired translation along X,Y,Z (repeatable)");
+  synthCmd->add_option("--screw", screws, "desired screw 'axis=X,Y,Z;point=X,Y,Z;pitch=P' (pitch in length per rad; repeatable)");
+  synthCmd->add_flag("--all", allMotions, "all six motions: rotations about and translations along x, y and z");
+  synthCmd->add_option("--motions", motionsPath, "a YAML file of desired motions instead (see docs/synthesis.md)");
+  synthCmd->add_option("--units", synthUnits, "length unit of the command-line motions and of the written scene (default m)");
+  synthCmd->add_option("--design-size", sizeText, "leg length before tuning (default: twice the AFS's distance from the origin, else 50 mm)");
+  synthCmd->add_option("--extra", extra, "constraints beyond m, for redundant actuation (default 0)");
+  synthCmd->add_option("--E", modulusText, "Young's modulus of the wires (default 68 GPa, as in Sec. 4.1)");
+  synthCmd->add_option("--G", shearText, "shear modulus of the wires (default 25 GPa)");
+  synthCmd->add_option("--pick", pickName, "write this viable PFS type instead of the top-ranked one");
+  synthCmd->add_option("-o,--output", outPath, "write the chosen system as a scene file (YAML)");
+  synthCmd->add_option("--panel", panelPath, "Fig. 6-style panel PNG (default: beside the scene, SCENE-panel.png)");
+  synthCmd->add_flag("--no-panel", noPanel, "do not render the panel");
+  synthCmd->add_flag("--json", json, "print JSON");
+  renderFlags(synthCmd);
+  rendererFlag(synthCmd);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -341,6 +361,81 @@ int main(int argc, char** argv) {
         }
       }
       if (!ro.quiet) std::cerr << "figures: " << count << " images and animations in " << outDir << "\n";
+      return 0;
+    }
+    if (*synthCmd) {
+      app::SynthesisRequest req;
+      const bool onCommandLine = !rotations.empty() || !translations.empty() || !screws.empty() || allMotions;
+      if (!motionsPath.empty()) {
+        if (onCommandLine) throw std::invalid_argument("give the desired motions either on the command line or with --motions, not both");
+        req = app::loadMotionsFile(motionsPath);
+      } else {
+        req.units = app::UnitSystem::make(synthUnits, "N");
+        if (allMotions) req.motions = app::allSixMotions(req.units);
+        for (const std::string& t : rotations) req.motions.push_back(app::parseRotationOption(t, req.units));
+        for (const std::string& t : screws) req.motions.push_back(app::parseScrewOption(t, req.units));
+        for (const std::string& t : translations) req.motions.push_back(app::parseTranslationOption(t, req.units));
+      }
+      if (!sizeText.empty()) {
+        req.options.size = app::parseQuantity(sizeText, app::Dimension::Length, req.units);
+        if (!(req.options.size > 0.0)) throw std::invalid_argument("--design-size must be positive");
+        req.sizeGiven = true;
+      }
+      if (!modulusText.empty()) req.options.youngsModulus = app::parseQuantity(modulusText, app::Dimension::Pressure, app::UnitSystem::make("m", "N"));
+      if (!shearText.empty()) req.options.shearModulus = app::parseQuantity(shearText, app::Dimension::Pressure, app::UnitSystem::make("m", "N"));
+      if (synthCmd->count("--extra")) {
+        if (extra < 0 || extra > 6) throw std::invalid_argument("--extra must be between 0 and 6");
+        req.options.extraConstraints = extra;
+      }
+      app::finishRequest(req);
+      std::vector<fact::Twist> desired;
+      for (const app::DesiredMotion& m : req.motions) desired.push_back(m.twist);
+      const fact::Synthesis syn = fact::synthesize(desired, req.options);
+      const fact::SynthesisCandidate* chosen = syn.best();
+      if (!pickName.empty()) {
+        chosen = nullptr;
+        std::string names;
+        for (const auto& c : syn.candidates) {
+          if (c.pfsName == pickName) chosen = &c;
+          names += (names.empty() ? "" : ", ") + c.pfsName;
+        }
+        if (!chosen) throw std::invalid_argument("--pick: no candidate named '" + pickName + "' (candidates: " + names + ")");
+        if (!chosen->viable()) {
+          print(app::synthesisJson(syn, req, nullptr), json, json ? "" : app::synthesisText(app::synthesisJson(syn, req, nullptr)));
+          std::cerr << "factstudio: --pick " << pickName << ": that candidate is " << fact::statusName(chosen->status) << ", so no scene is written\n";
+          return kExitNotReachable;
+        }
+      }
+      const app::Json report = app::synthesisJson(syn, req, chosen);
+      print(report, json, json ? "" : app::synthesisText(report));
+      if (!chosen) {
+        std::cerr << "factstudio: " << syn.impossible << "\n";
+        return kExitNotReachable;
+      }
+      if (outPath.empty()) return 0;
+      const std::string tmp = outPath + ".tmp";
+      {
+        std::ofstream f(tmp);
+        f << app::synthesizedScene(syn, *chosen, req);
+        if (!f) throw std::invalid_argument("cannot write " + outPath);
+      }
+      std::filesystem::rename(tmp, outPath);
+      if (!ro.quiet) std::cerr << "wrote " << outPath << "\n";
+      if (noPanel) return 0;
+      // The written scene, read back as any user's would be, draws the panel.
+      const app::Scene scene = app::loadScene(outPath);
+      const fact::Analysis a = fact::analyze(scene.mechanism);
+      if (panelPath.empty()) panelPath = (std::filesystem::path(outPath).parent_path() / std::filesystem::path(outPath).stem()).string() + "-panel.png";
+      if (ro.size.empty()) ro.size = "320x240";
+      std::vector<render::Image> images;
+      std::vector<std::string> captions;
+      for (const auto& [name, caption] : app::synthesisPanelViews()) {
+        const app::ViewSpec view = app::findView(scene, name);
+        images.push_back(app::renderFigure(scene, a, view, settingsFor(view, ro), ro.renderer == "raster", progressPrinter("panel " + name, ro.quiet)));
+        captions.push_back(caption);
+      }
+      render::writePng(app::panel(images, captions), panelPath);
+      if (!ro.quiet) std::cerr << "wrote " << panelPath << "\n";
       return 0;
     }
     if (*diffCmd) {

@@ -211,6 +211,23 @@ std::vector<NamedMotion> sceneMotions(const Scene& scene, const fact::Analysis& 
       out.push_back(nm);
       continue;
     }
+    if (s.mode == ActuationSpec::Mode::SolveLoads) {
+      if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
+      const fact::LoadSolution ls = fact::solveLoads(a.afs, s.desired);
+      Json loads = Json::array();
+      for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
+        const fact::LoadTwist& lt = a.afs.loads[k];
+        const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
+        const Dimension dim = c.loads[lt.load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
+        loads.push_back(Json{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)},
+                             {"magnitude", u.fromSi(ls.magnitudes[static_cast<Eigen::Index>(k)], dim)}, {"unit", u.label(dim)}});
+      }
+      NamedMotion nm{s.name, "analytical", ls.achieved, Json::object()};
+      nm.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
+                     {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      out.push_back(nm);
+      continue;
+    }
     const fact::Constraint& c = scene.mechanism.constraints[s.constraint];
     const auto cols = columnsOf(a, s.constraint);
     if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, c, s.constraint));
@@ -273,7 +290,7 @@ Json motionJson(const NamedMotion& m, const UnitSystem& u, const fact::Vec3& ref
                 const std::optional<fact::Plane>& plane, double lengthScale) {
   const double L = u.metresPerLength;
   // Solved motions carry round-off of the solver's tolerance in their rotation.
-  const bool solved = m.load.is_object() && m.load.contains("chambers");
+  const bool solved = m.load.is_object() && (m.load.contains("chambers") || m.load.contains("in_afs"));
   const fact::ScrewParameters s = fact::decompose(m.twist, lengthScale, solved ? 1e-6 : 1e-12);
   Json j{{"name", m.name}, {"source", m.source}, {"twist", twistJson(m.twist, u)}};
   if (!m.load.is_null()) j["load"] = m.load;
@@ -462,6 +479,13 @@ std::string analysisText(const Json& r) {
             list += fmt::format("{}{} ch{} {:.3g}", list.empty() ? "" : ", ", ch["constraint"].get<std::string>(), ch["load"].get<std::size_t>(), ch["pressure"].get<double>());
         line(fmt::format("    solved chamber pressures ({}): {}", m["load"]["unit"].get<std::string>(), list.empty() ? "none" : list));
         line(fmt::format("    {} (relative residual {:.3g})", m["load"]["reachable"].get<bool>() ? "reachable" : "OUT OF REACH: the nearest reachable twist is shown",
+                         m["load"]["relative_residual"].get<double>()));
+      } else if (m.contains("load") && m["load"].contains("in_afs")) {
+        std::string list;
+        for (const Json& l : m["load"]["loads"])
+          list += fmt::format("{}{} {} {}", list.empty() ? "" : ", ", l["constraint"].get<std::string>(), fmtNum(l["magnitude"]), l["unit"].get<std::string>());
+        line("    solved loads (Eq. (16)): " + list);
+        line(fmt::format("    {} (relative residual {:.3g})", m["load"]["in_afs"].get<bool>() ? "in the AFS" : "NOT in the AFS: the nearest reachable twist is shown",
                          m["load"]["relative_residual"].get<double>()));
       } else if (m.contains("load") && m["load"].contains("pressures"))
         line(fmt::format("    chamber pressures of {}: {} {} ({})", m["load"]["constraint"].get<std::string>(), fmtVec(m["load"]["pressures"], 2),

@@ -1,5 +1,7 @@
 #include "app/scene.h"
 
+#include "app/yaml_reader.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -19,78 +21,7 @@ SceneError::SceneError(const SceneLocation& where, const std::string& field, con
 
 namespace {
 
-// Walks the YAML tree with the file name and a field path, so every error can say where.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  SceneLocation at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    if (m.is_null()) return {file_, 0, 0};
-    return {file_, m.line + 1, m.column + 1};
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
-    throw SceneError(at(n), field, msg);
-  }
-
-  // Checks that `map` is a mapping holding only `allowed` keys.
-  void expectMap(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, field, "expected a mapping of keys to values");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, join(field, key), "unknown field (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& field) const {
-    const YAML::Node n = map[key];
-    if (!n || n.IsNull()) fail(map, join(field, key), "missing required field");
-    return n;
-  }
-
-  std::string string(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, field, "expected a text value");
-    return n.Scalar();
-  }
-
-  double quantity(const YAML::Node& n, const std::string& field, Dimension dim, const UnitSystem& u) const {
-    if (!n.IsScalar()) fail(n, field, "expected a " + dimensionName(dim) + " (a number, optionally with a unit)");
-    try {
-      return parseQuantity(n.Scalar(), dim, u);
-    } catch (const UnitError& e) {
-      fail(n, field, e.what());
-    }
-  }
-
-  fact::Vec3 vec3(const YAML::Node& n, const std::string& field, Dimension dim, const UnitSystem& u) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, field, "expected a list of three numbers [x, y, z]");
-    fact::Vec3 v;
-    for (std::size_t i = 0; i < 3; ++i) v[static_cast<Eigen::Index>(i)] = quantity(n[i], field + "[" + std::to_string(i) + "]", dim, u);
-    return v;
-  }
-
-  bool boolean(const YAML::Node& n, const std::string& field) const {
-    bool b = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, field, "expected true or false");
-    return b;
-  }
-
-  int integer(const YAML::Node& n, const std::string& field) const {
-    int i = 0;
-    if (!n.IsScalar() || !YAML::convert<int>::decode(n, i)) fail(n, field, "expected a whole number");
-    return i;
-  }
-
-  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
-  static std::string index(const std::string& a, std::size_t i) { return a + "[" + std::to_string(i) + "]"; }
-
- private:
-  std::string file_;
-};
+using detail::Reader;
 
 // A `mesh:` entry with its optional `mesh_scale:` (mesh units per scene length unit).
 MeshRef meshRef(const Reader& rd, const YAML::Node& parent, const std::string& field, const std::string& scenePath, const UnitSystem& U) {
@@ -395,7 +326,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       if (const YAML::Node st = a["solve_twist"]) {
         // The chamber pressures of every TCA that produce this twist: no single constraint.
         for (const char* other : {"constraint", "load", "force", "moment", "match_rotation", "match_motion", "pressures"})
-          if (a[other]) rd.fail(a[other], field + "." + other, "solve_twist uses every TCA with chambers: drop " + std::string(other) + ":");
+          if (a[other]) rd.fail(a[other], field + "." + other, "solve_twist drives every active constraint together: drop " + std::string(other) + ":");
         if (!st.IsSequence() || st.size() != 6) rd.fail(st, field + ".solve_twist", "expected a twist [w1, w2, w3, v1, v2, v3] (rad and length)");
         fact::Vec3 w, v;
         for (std::size_t k = 0; k < 3; ++k) {
@@ -403,10 +334,12 @@ Scene parseScene(const std::string& text, const std::string& path) {
           v[static_cast<Eigen::Index>(k)] = rd.quantity(st[k + 3], Reader::index(field + ".solve_twist", k + 3), Dimension::Length, U);
         }
         spec.desired = fact::Twist(w, v);
-        spec.mode = ActuationSpec::Mode::SolvePressures;
+        // With chambered TCAs the unknowns are chamber pressures; otherwise they are the
+        // load magnitudes of every active constraint (Eq. 16).
         bool anyChambers = false;
         for (const TcaSpec& t : s.tcas) anyChambers = anyChambers || (t.hasChambers && !t.calibration.empty());
-        if (!anyChambers) rd.fail(st, field + ".solve_twist", "no TCA has chambers: and a calibration: to solve pressures for");
+        spec.mode = anyChambers ? ActuationSpec::Mode::SolvePressures : ActuationSpec::Mode::SolveLoads;
+        if (spec.desired.vector().norm() == 0.0) rd.fail(st, field + ".solve_twist", "the twist is zero: there is no motion to solve for");
         s.actuation.push_back(spec);
         continue;
       }

@@ -40,7 +40,7 @@ class SceneError : public std::runtime_error {
 /// An actuation entry: one load of one active constraint, driven by a given magnitude or
 /// by the magnitude that produces a given rotation (the paper's way of picking f).
 struct ActuationSpec {
-  enum class Mode { Magnitude, MatchRotation, MatchMotion, Pressures, SolvePressures };
+  enum class Mode { Magnitude, MatchRotation, MatchMotion, Pressures, SolvePressures, SolveLoads };
   std::string name;
   std::size_t constraint = 0;  ///< index into the mechanism's constraints
   std::size_t load = 0;        ///< j, 0-based
@@ -48,7 +48,7 @@ struct ActuationSpec {
   double value = 0.0;          ///< SI magnitude (N or N m), or rotation in rad
   std::string motion;          ///< MatchMotion: name of a measured motion
   std::array<double, 3> pressures{};  ///< Pressures: chamber pressures (Pa)
-  fact::Twist desired;                ///< SolvePressures: the wanted twist (SI); every chambered TCA takes part
+  fact::Twist desired;                ///< SolvePressures/SolveLoads: the wanted twist (SI); every chambered TCA (or every active load) takes part
   /// For a TCA with chambers, no `load:` means all three chambers alike (a pure axial force).
   bool allChambers = false;
   SceneLocation where;

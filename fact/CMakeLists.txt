@@ -11,7 +11,8 @@ add_library(fact
   actuation.cpp
   point_twist.cpp
   tca.cpp
-  analysis.cpp)
+  analysis.cpp
+  synthesis.cpp)
 add_library(fact::fact ALIAS fact)
 target_include_directories(fact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fact PUBLIC Eigen3::Eigen PRIVATE fact_warnings)

@@ -22,7 +22,8 @@ fact_test_suite(fact_tests LIBS fact::fact SOURCES
   fact/actuation_test.cpp
   fact/point_twist_test.cpp
   fact/paper_tables_test.cpp
-  fact/tca_test.cpp)
+  fact/tca_test.cpp
+  fact/synthesis_test.cpp)
 
 fact_test_suite(geometry_tests LIBS fact::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/tca_mesh_test.cpp)
 fact_test_suite(render_tests LIBS fact::render SOURCES render/image_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp)
@@ -32,7 +33,8 @@ fact_test_suite(app_tests LIBS fact::app SOURCES
   app/scene_test.cpp
   app/cli_test.cpp
   app/golden_test.cpp
-  app/animate_test.cpp)
+  app/animate_test.cpp
+  app/synthesize_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,87 @@
+#pragma once
+// Internal to the app library: reading YAML with a file name and a field path, so every
+// error can name the file, line, column and field (SceneError).
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+
+#include "app/scene.h"
+
+namespace app::detail {
+
+// Walks the YAML tree with the file name and a field path, so every error can say where.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  SceneLocation at(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    if (m.is_null()) return {file_, 0, 0};
+    return {file_, m.line + 1, m.column + 1};
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
+    throw SceneError(at(n), field, msg);
+  }
+
+  // Checks that `map` is a mapping holding only `allowed` keys.
+  void expectMap(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const {
+    if (!map.IsMap()) fail(map, field, "expected a mapping of keys to values");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, join(field, key), "unknown field (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& field) const {
+    const YAML::Node n = map[key];
+    if (!n || n.IsNull()) fail(map, join(field, key), "missing required field");
+    return n;
+  }
+
+  std::string string(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(n, field, "expected a text value");
+    return n.Scalar();
+  }
+
+  double quantity(const YAML::Node& n, const std::string& field, Dimension dim, const UnitSystem& u) const {
+    if (!n.IsScalar()) fail(n, field, "expected a " + dimensionName(dim) + " (a number, optionally with a unit)");
+    try {
+      return parseQuantity(n.Scalar(), dim, u);
+    } catch (const UnitError& e) {
+      fail(n, field, e.what());
+    }
+  }
+
+  fact::Vec3 vec3(const YAML::Node& n, const std::string& field, Dimension dim, const UnitSystem& u) const {
+    if (!n.IsSequence() || n.size() != 3) fail(n, field, "expected a list of three numbers [x, y, z]");
+    fact::Vec3 v;
+    for (std::size_t i = 0; i < 3; ++i) v[static_cast<Eigen::Index>(i)] = quantity(n[i], field + "[" + std::to_string(i) + "]", dim, u);
+    return v;
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& field) const {
+    bool b = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, field, "expected true or false");
+    return b;
+  }
+
+  int integer(const YAML::Node& n, const std::string& field) const {
+    int i = 0;
+    if (!n.IsScalar() || !YAML::convert<int>::decode(n, i)) fail(n, field, "expected a whole number");
+    return i;
+  }
+
+  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+  static std::string index(const std::string& a, std::size_t i) { return a + "[" + std::to_string(i) + "]"; }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace app::detail
