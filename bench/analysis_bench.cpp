@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "fact/analysis.h"
+#include "fact/synthesis.h"
 #include "support/paper_mechanisms.h"
 
 namespace {
@@ -76,11 +77,26 @@ void ThreeLegFullAnalysis(benchmark::State& state) {
   state.counters["designs/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Synthesis (Sec. 4) of whole requests: every candidate placed, built and tuned. Each
+// tuning step is a design evaluation, so compare "requests/s" with "designs/s" above.
+void SynthesizeExample1(benchmark::State& state) {
+  const std::vector<Twist> desired{Twist::rotation(Vec3(0, 0, 0.025), Vec3::UnitX(), 1.0), Twist::translation(Vec3::UnitZ())};
+  for (auto _ : state) benchmark::DoNotOptimize(synthesize(desired).candidates.size());
+  state.counters["requests/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+void SynthesizeThreeWireRoundTrip(benchmark::State& state) {
+  const std::vector<Twist> desired = analyze(testing::threeWires()).afs.span.basis;
+  for (auto _ : state) benchmark::DoNotOptimize(synthesize(desired).candidates.size());
+  state.counters["requests/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 BENCHMARK(ThreeLeg);
 BENCHMARK(ThreeLegLiteralBaseline);
 BENCHMARK(SixLeg);
 BENCHMARK(SixLegLiteralBaseline);
 BENCHMARK(ThreeLegFullAnalysis);
+BENCHMARK(SynthesizeExample1)->Unit(benchmark::kMillisecond);
+BENCHMARK(SynthesizeThreeWireRoundTrip)->Unit(benchmark::kMillisecond);
 // Both cores: independent designs evaluated on two threads.
 BENCHMARK(ThreeLeg)->Threads(2)->UseRealTime();
 

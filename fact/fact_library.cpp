@@ -1,5 +1,7 @@
 #include "fact/fact_library.h"
 
+#include <random>
+
 namespace fact {
 
 namespace {
@@ -68,7 +70,17 @@ std::vector<LibraryEntry> build() {
 }  // namespace
 
 const std::vector<LibraryEntry>& factLibrary() {
-  static const std::vector<LibraryEntry> library = build();
+  static const std::vector<LibraryEntry> library = [] {
+    std::vector<LibraryEntry> entries = build();
+    for (LibraryEntry& e : entries) {
+      const FreedomSpace fs = freedomSpaceOf(e);
+      const FactType t = classify(fs);
+      e.basis = fs.basis;
+      e.summary = t.summary;
+      e.constraintSummary = t.constraintSummary;
+    }
+    return entries;
+  }();
   return library;
 }
 
@@ -77,6 +89,48 @@ FreedomSpace freedomSpaceOf(const LibraryEntry& e) {
   std::vector<Wrench> w;
   for (const ConstraintLine& l : e.lines) w.push_back(l.wrench());
   return reciprocal(spanOf(w, 1.0));
+}
+
+std::vector<ConstraintLine> linesIn(const ConstraintSpace& cs, int tries) {
+  std::vector<ConstraintLine> out;
+  if (cs.basis.empty()) return out;
+  std::mt19937 rng(12345);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < tries; ++trial) {
+    Vec6 a = Vec6::Zero(), b = Vec6::Zero();
+    for (const Wrench& w : cs.basis) {
+      a += w.vector() * normal(rng);
+      b += w.vector() * normal(rng);
+    }
+    const Vec3 fa = a.head<3>(), ta = a.tail<3>(), fb = b.head<3>(), tb = b.tail<3>();
+    const double A = fb.dot(tb), B = fa.dot(tb) + fb.dot(ta), C = fa.dot(ta);
+    const double scale = std::max(1e-300, a.squaredNorm() + b.squaredNorm());
+    std::vector<double> roots;
+    if (std::abs(A) + std::abs(B) + std::abs(C) < 1e-12 * scale) {
+      roots.push_back(0.0);  // every wrench of the space is a line (parallel lines, a pencil)
+    } else if (std::abs(A) < 1e-14 * scale) {
+      if (std::abs(B) > 1e-14 * scale) roots.push_back(-C / B);
+    } else {
+      const double disc = B * B - 4.0 * A * C;
+      if (disc >= 0.0) {
+        roots.push_back((-B + std::sqrt(disc)) / (2.0 * A));
+        roots.push_back((-B - std::sqrt(disc)) / (2.0 * A));
+      }
+    }
+    for (double t : roots) {
+      const Vec6 w = a + t * b;
+      const Vec3 f = w.head<3>(), tau = w.tail<3>();
+      if (!(f.norm() > 1e-6 * w.norm())) continue;  // a pure moment (or nothing): not a line
+      out.push_back({f.cross(tau) / f.squaredNorm(), f.normalized()});  // tau = p x f
+    }
+  }
+  return out;
+}
+
+int independentLines(const ConstraintSpace& cs) {
+  std::vector<Wrench> ws;
+  for (const ConstraintLine& l : linesIn(cs)) ws.push_back(l.wrench());
+  return ws.empty() ? 0 : spanOf(ws, cs.lengthScale).dimension();
 }
 
 }  // namespace fact

@@ -22,7 +22,11 @@ struct LibraryEntry {
   int dof = 0;
   bool buildable = true;              ///< realisable by wires or TCAs (pure-force constraints)
   std::vector<ConstraintLine> lines;  ///< buildable: 6 - dof independent constraint lines
-  std::vector<Twist> basis;           ///< not buildable: basis twists of the space
+  /// Canonical basis twists of the freedom space in the entry's own frame. Synthesis
+  /// (Sec. 4, step 3) positions an entry by a rigid motion and a scale of this frame.
+  std::vector<Twist> basis;
+  std::string summary;            ///< what the freedom space looks like
+  std::string constraintSummary;  ///< what its complementary constraint space looks like
 };
 
 /// Every entry, ordered by DOF. Lengths are in units of the entry's own size (about 1).
@@ -30,5 +34,14 @@ const std::vector<LibraryEntry>& factLibrary();
 
 /// The entry's freedom space: reciprocal to its lines, or spanned by its basis.
 FreedomSpace freedomSpaceOf(const LibraryEntry& e);
+
+/// Pure-force lines inside a constraint space. A combination w(t) = a + t b of its
+/// wrenches is a line where its pitch f . tau vanishes, a quadratic in t; `tries` random
+/// pairs (a, b), from a fixed seed, give up to 2 lines each.
+std::vector<ConstraintLine> linesIn(const ConstraintSpace& space, int tries = 64);
+
+/// How many independent pure-force lines `space` holds. Wires or TCAs can realise the
+/// space exactly when this equals its dimension.
+int independentLines(const ConstraintSpace& space);
 
 }  // namespace fact

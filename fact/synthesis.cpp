@@ -71,56 +71,25 @@ Vec3 nearestPointOnLine(const ConstraintLine& l, const Vec3& x) {
 }
 
 // Extra constraint lines drawn from the span of `lines` (redundant actuation, Step 5):
-// a combination w(t) = a + t b of the space's wrenches is a pure force (a line) where its
-// pitch f . tau vanishes, a quadratic in t. Among deterministic random tries, keep the
-// line farthest from the ones already chosen.
+// of the lines the space holds, keep the one farthest from those already chosen.
 std::vector<ConstraintLine> extraLines(const std::vector<ConstraintLine>& lines, int count) {
   std::vector<Wrench> ws;
   for (const ConstraintLine& l : lines) ws.push_back(l.wrench());
-  const ConstraintSpace cs = spanOf(ws, 1.0);
+  const std::vector<ConstraintLine> pool = linesIn(spanOf(ws, 1.0), 96);
   std::vector<ConstraintLine> chosen = lines, out;
-  std::mt19937 rng(12345);
-  std::normal_distribution<double> normal;
-  const int r = cs.dimension();
   for (int e = 0; e < count; ++e) {
     double bestScore = -1.0;
     ConstraintLine best{};
-    for (int trial = 0; trial < 96; ++trial) {
-      Vec6 a = Vec6::Zero(), b = Vec6::Zero();
-      for (int k = 0; k < r; ++k) {
-        a += cs.basis[static_cast<std::size_t>(k)].vector() * normal(rng);
-        b += cs.basis[static_cast<std::size_t>(k)].vector() * normal(rng);
+    for (const ConstraintLine& l : pool) {
+      if (l.point.norm() > 3.0) continue;  // keep the layout compact
+      double separation = 1.0;
+      const Vec6 wl = l.wrench().vector().normalized();
+      for (const ConstraintLine& c : chosen) {
+        const double cosine = std::abs(wl.dot(c.wrench().vector().normalized()));
+        separation = std::min(separation, std::sqrt(std::max(0.0, 1.0 - cosine * cosine)));
       }
-      const Vec3 fa = a.head<3>(), ta = a.tail<3>(), fb = b.head<3>(), tb = b.tail<3>();
-      const double A = fb.dot(tb), B = fa.dot(tb) + fb.dot(ta), C = fa.dot(ta);
-      std::vector<double> roots;
-      const double scale = std::max(1e-300, a.squaredNorm() + b.squaredNorm());
-      if (std::abs(A) + std::abs(B) + std::abs(C) < 1e-12 * scale) {
-        roots.push_back(0.0);  // every wrench of the space is a line (parallel lines, a pencil)
-      } else if (std::abs(A) < 1e-14 * scale) {
-        if (std::abs(B) > 1e-14 * scale) roots.push_back(-C / B);
-      } else {
-        const double disc = B * B - 4.0 * A * C;
-        if (disc >= 0.0) {
-          roots.push_back((-B + std::sqrt(disc)) / (2.0 * A));
-          roots.push_back((-B - std::sqrt(disc)) / (2.0 * A));
-        }
-      }
-      for (double t : roots) {
-        const Vec6 w = a + t * b;
-        const Vec3 f = w.head<3>(), tau = w.tail<3>();
-        if (f.norm() < 1e-6 * w.norm()) continue;  // a pure moment: not a line
-        ConstraintLine l{f.cross(tau) / f.squaredNorm(), f.normalized()};
-        if (l.point.norm() > 3.0) continue;  // keep the layout compact
-        double separation = 1.0;
-        const Vec6 wl = l.wrench().vector().normalized();
-        for (const ConstraintLine& c : chosen) {
-          const double cosine = std::abs(wl.dot(c.wrench().vector().normalized()));
-          separation = std::min(separation, std::sqrt(std::max(0.0, 1.0 - cosine * cosine)));
-        }
-        const double score = separation - 0.05 * l.point.norm();
-        if (score > bestScore) bestScore = score, best = l;
-      }
+      const double score = separation - 0.05 * l.point.norm();
+      if (score > bestScore) bestScore = score, best = l;
     }
     if (bestScore < 0.0) break;  // no line found: the space holds only the chosen ones
     chosen.push_back(best);

@@ -89,8 +89,29 @@ TEST_CASE("factLibrary: every entry classifies back to itself, one entry per nam
     CHECK(t.dof == e.dof);
     CHECK(names.insert(e.name).second);
     if (e.buildable) CHECK(static_cast<int>(e.lines.size()) == 6 - e.dof);
+    CHECK(e.summary == t.summary);
+    CHECK(e.constraintSummary == t.constraintSummary);
+    CHECK(spanOf(e.basis, 1.0).dimension() == e.dof);
   }
   CHECK(names.size() == factLibrary().size());
+}
+
+TEST_CASE("factLibrary: an entry is buildable exactly when its constraint space holds enough independent lines", "[fact_type][library]") {
+  for (const LibraryEntry& e : factLibrary()) {
+    INFO(e.name);
+    const ConstraintSpace cs = reciprocal(freedomSpaceOf(e));
+    CHECK(cs.dimension() == 6 - e.dof);
+    const int lines = independentLines(cs);
+    CHECK(lines <= cs.dimension());
+    CHECK(e.buildable == (lines == cs.dimension()));
+    for (const ConstraintLine& l : linesIn(cs, 8)) CHECK(cs.contains(l.wrench()));
+  }
+  // The translation-only spaces: their constraint spaces are short of lines by the pure
+  // moments they hold (one for the plane of translations, all three for all translations).
+  for (const LibraryEntry& e : factLibrary()) {
+    if (e.name == "2DOF planar translations") CHECK(independentLines(reciprocal(freedomSpaceOf(e))) == 3);
+    if (e.name == "3DOF translations") CHECK(independentLines(reciprocal(freedomSpaceOf(e))) == 0);
+  }
 }
 
 TEST_CASE("classify: translation-only spaces, which pure-force constraints cannot produce", "[fact_type]") {
