@@ -5,6 +5,7 @@
 // image or mesh file, degenerate mechanism, bad view settings); 3 an internal failure.
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,9 @@
 
 #include "app/animate.h"
 #include "app/figures.h"
+#include "app/gallery.h"
 #include "app/points_file.h"
+#include "app/render_jobs.h"
 #include "app/report.h"
 #include "app/scene.h"
 #include "app/synthesize.h"
@@ -70,101 +73,6 @@ fact::Vec3 parsePoint(const std::string& text, const app::UnitSystem& u) {
   return p;
 }
 
-// "640x480" -> (640, 480).
-std::pair<int, int> parseSize(const std::string& text) {
-  const auto x = text.find('x');
-  try {
-    std::size_t a = 0, b = 0;
-    const int w = std::stoi(text.substr(0, x), &a);
-    const int h = std::stoi(text.substr(x + 1), &b);
-    if (x == std::string::npos || a != x || b != text.size() - x - 1) throw std::invalid_argument(text);
-    return {w, h};
-  } catch (const std::exception&) {
-    throw app::UnitError("--size: expected WIDTHxHEIGHT in pixels, e.g. 640x480, got \"" + text + "\"");
-  }
-}
-
-// Progress on stderr: a rewritten line on a terminal, a line per 25% otherwise.
-render::Progress progressPrinter(const std::string& what, bool quiet) {
-  if (quiet) return {};
-  const bool tty = ::isatty(2);
-  auto last = std::make_shared<int>(-1);
-  return [what, tty, last](double f) {
-    const int pct = static_cast<int>(f * 100.0);
-    const int step = tty ? pct : pct / 25 * 25;
-    if (step == *last) return;
-    *last = step;
-    if (tty)
-      std::cerr << "\r" << what << " " << pct << "%" << (pct == 100 ? "\n" : "") << std::flush;
-    else
-      std::cerr << what << " " << step << "%\n";
-  };
-}
-
-struct RenderOptions {
-  std::string size, renderer = "ray";
-  int spp = 16, threads = 0;
-  unsigned seed = 1;
-  bool alpha = false, quiet = false;
-};
-
-render::RenderSettings settingsFor(const app::ViewSpec& view, const RenderOptions& o) {
-  render::RenderSettings rs;
-  rs.width = view.width > 0 ? view.width : 960;
-  rs.height = view.height > 0 ? view.height : 720;
-  if (!o.size.empty()) std::tie(rs.width, rs.height) = parseSize(o.size);
-  rs.samplesPerPixel = o.spp;
-  rs.threads = o.threads;
-  rs.seed = o.seed;
-  rs.transparentBackground = o.alpha;
-  rs.validate();
-  return rs;
-}
-
-// Renders one view of a loaded scene to `out`.
-void renderView(const app::Scene& scene, const fact::Analysis& a, const app::ViewSpec& view, const RenderOptions& o, const std::string& out) {
-  const render::RenderSettings rs = settingsFor(view, o);
-  const std::string label = std::filesystem::path(scene.path).stem().string() + " " + view.name;
-  const render::Image img = app::renderFigure(scene, a, view, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
-  render::writePng(img, out, o.alpha);
-  if (!o.quiet) std::cerr << "wrote " << out << "\n";
-}
-
-// A pressure sweep of one TCA rendered to `outPath`, with its SVG plot beside it.
-void animateSweep(const app::Scene& scene, const fact::Analysis& a, const std::string& viewName, const std::string& actuation, const std::string& sweepText,
-                  int frames, double exaggeration, const RenderOptions& ro, const std::string& outPath) {
-  const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName);
-  const render::RenderSettings rs = settingsFor(view, ro);
-  const auto [p0, p1] = app::parseSweep(sweepText, scene.units);
-  const app::PressureSweep sweep = app::sweepPressures(scene, a, actuation, p0, p1, frames);
-  const render::Camera camera = app::cameraFor(scene, view);
-  const render::Font font;
-  const auto frame = [&](int k) {
-    app::FrameState state;
-    state.stageMotion = sweep.frames[static_cast<std::size_t>(k)].twist;
-    state.exaggeration = exaggeration > 0 ? exaggeration : view.exaggeration;
-    state.legHeat.assign(scene.mechanism.constraints.size(), 0.0);
-    state.legHeat[sweep.constraint] = sweep.frames[static_cast<std::size_t>(k)].pressure / sweep.maxPressure;
-    state.chamberHeat.assign(scene.mechanism.constraints.size(), std::nullopt);
-    std::array<double, 3> heat{};
-    for (std::size_t c = 0; c < 3; ++c) heat[c] = sweep.frames[static_cast<std::size_t>(k)].chamberPressures[c] / sweep.maxPressure;
-    state.chamberHeat[sweep.constraint] = heat;
-    const geometry::Figure figure = app::figureFor(scene, a, view, &state);
-    render::Image img = ro.renderer == "raster" ? render::Rasterizer(figure).render(camera, rs) : render::RayTracer(figure).render(camera, rs);
-    render::annotate(img, figure, camera, font);
-    return img;
-  };
-  const std::string written = render::writeFrames(frames, frame, outPath, ro.alpha, progressPrinter("animate " + actuation, ro.quiet),
-                                                  [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
-  // The plot beside the animation: OUT-plot.svg, or plot.svg inside a folder of frames.
-  const std::filesystem::path out(written);
-  const std::filesystem::path plot = std::filesystem::is_directory(out) ? out / "plot.svg" : out.parent_path() / (out.stem().string() + "-plot.svg");
-  const std::string tmp = plot.string() + ".tmp";
-  std::ofstream(tmp) << app::sweepPlotSvg(scene, sweep);
-  std::filesystem::rename(tmp, plot);
-  if (!ro.quiet) std::cerr << "wrote " << written << " and " << plot.string() << "\n";
-}
-
 void print(const app::Json& j, bool json, const std::string& text) {
   if (json)
     std::cout << j.dump(2) << "\n";
@@ -206,7 +114,7 @@ int main(int argc, char** argv) {
   points->add_flag("--json", json, "print JSON");
   points->add_flag("-q,--quiet", quiet, "no progress messages on stderr");
 
-  RenderOptions ro;
+  app::RenderOptions ro;
   std::string viewName, outPath, scenesDir = "scenes", outDir = "figures";
   const auto renderFlags = [&](CLI::App* c) {
     c->add_option("--size", ro.size, "image size WIDTHxHEIGHT (default: the view's, else 960x720)");
@@ -308,7 +216,7 @@ int main(int argc, char** argv) {
       const fact::Analysis a = fact::analyze(scene.mechanism);
       const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName);
       if (outPath.empty()) outPath = std::filesystem::path(scenePath).stem().string() + "-" + view.name + ".png";
-      renderView(scene, a, view, ro, outPath);
+      app::renderView(scene, a, view, ro, outPath);
       return 0;
     }
     if (*turntableCmd) {
@@ -316,11 +224,11 @@ int main(int argc, char** argv) {
       const fact::Analysis a = fact::analyze(scene.mechanism);
       const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName);
       if (turntableCmd->count("--spp") == 0) ro.spp = 4;  // turntables trade samples for frames
-      const render::RenderSettings rs = settingsFor(view, ro);
+      const render::RenderSettings rs = app::settingsFor(view, ro);
       if (frames < 1 || frames > 100000) throw std::invalid_argument("--frames must be between 1 and 100000, got " + std::to_string(frames));
       const render::RayTracer tracer(app::figureFor(scene, a, view));  // built once for every frame
       const std::string written = render::renderTurntable(
-          tracer, app::cameraFor(scene, view), rs, frames, outPath, progressPrinter("turntable " + view.name, ro.quiet),
+          tracer, app::cameraFor(scene, view), rs, frames, outPath, app::progressPrinter("turntable " + view.name, ro.quiet),
           [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
       if (!ro.quiet) std::cerr << "wrote " << written << "\n";
       return 0;
@@ -330,7 +238,7 @@ int main(int argc, char** argv) {
       const fact::Analysis a = fact::analyze(scene.mechanism);
       if (animateCmd->count("--spp") == 0) ro.spp = 4;
       if (animateCmd->count("--exaggeration") && !(exaggeration > 0)) throw app::UnitError("--exaggeration must be positive");
-      animateSweep(scene, a, viewName, actuationName, sweepText, frames, animateCmd->count("--exaggeration") ? exaggeration : 0.0, ro, outPath);
+      app::animateSweep(scene, a, viewName, actuationName, sweepText, frames, animateCmd->count("--exaggeration") ? exaggeration : 0.0, ro, outPath);
       return 0;
     }
     if (*figuresCmd) {
@@ -344,23 +252,52 @@ int main(int argc, char** argv) {
       std::vector<app::Scene> scenes;
       for (const auto& f : files) scenes.push_back(app::loadScene(f.string()));
       std::filesystem::create_directories(outDir);
+      std::filesystem::create_directories(std::filesystem::path(outDir) / "scenes");
       int count = 0;
+      std::vector<app::GallerySection> sections;
       for (const app::Scene& scene : scenes) {
         const fact::Analysis a = fact::analyze(scene.mechanism);
+        const std::string stem = std::filesystem::path(scene.path).stem().string();
+        const app::Json report = app::analysisJson(scene, a);
+        app::GallerySection sec;
+        sec.id = stem;
+        sec.title = scene.name;
+        sec.description = scene.description;
+        sec.analysis = report;
+        // The page links only to files inside the output folder, so the folder can be
+        // published or opened from file:// as it is.
+        const std::string sceneCopy = "scenes/" + std::filesystem::path(scene.path).filename().string();
+        std::filesystem::copy_file(scene.path, std::filesystem::path(outDir) / sceneCopy, std::filesystem::copy_options::overwrite_existing);
+        app::writeFileAtomically((std::filesystem::path(outDir) / (stem + "-analysis.json")).string(), report.dump(2) + "\n");
+        app::writeFileAtomically((std::filesystem::path(outDir) / (stem + "-analysis.txt")).string(), app::analysisText(report));
+        sec.links = {{"scene file", sceneCopy}, {"analysis (JSON)", stem + "-analysis.json"}, {"analysis (text)", stem + "-analysis.txt"}};
         for (const app::ViewSpec& view : app::viewsOf(scene)) {
-          const std::string out = (std::filesystem::path(outDir) / (std::filesystem::path(scene.path).stem().string() + "-" + view.name + ".png")).string();
-          renderView(scene, a, view, ro, out);
+          const std::string file = stem + "-" + view.name + ".png";
+          app::renderView(scene, a, view, ro, (std::filesystem::path(outDir) / file).string());
+          sec.items.push_back({file, view.name, app::viewCaption(scene, view, report), app::GalleryItem::Kind::Image});
           ++count;
         }
         for (const app::Scene::AnimationSpec& an : scene.animations) {
-          RenderOptions aro = ro;
+          app::RenderOptions aro = ro;
           if (figuresCmd->count("--spp") == 0) aro.spp = 4;
-          const std::string stem = (std::filesystem::path(outDir) / (std::filesystem::path(scene.path).stem().string() + "-" + an.name)).string();
-          animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, aro, an.format == "frames" ? stem : stem + "." + an.format);
+          const std::string base = stem + "-" + an.name;
+          const std::string target = (std::filesystem::path(outDir) / base).string() + (an.format == "frames" ? "" : "." + an.format);
+          const app::SweepOutputs outs = app::animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, aro, target);
+          const auto rel = [&](const std::string& f) { return std::filesystem::relative(f, outDir).string(); };
+          sec.items.push_back({rel(outs.animation), an.name, "Chamber pressures of '" + an.actuation + "' swept over " + an.sweep +
+                               ": the stage moves by the predicted small-motion twist (exaggerated), the swept chambers are tinted by pressure.",
+                               app::GalleryItem::Kind::Animation});
+          sec.items.push_back({rel(outs.plot), an.name + " (plot)", "Rotation and reference-point displacement against chamber pressure; dots are the scene's measured points.",
+                               app::GalleryItem::Kind::Plot});
           ++count;
         }
+        sections.push_back(sec);
       }
-      if (!ro.quiet) std::cerr << "figures: " << count << " images and animations in " << outDir << "\n";
+      app::PageOptions page;
+      page.intro = fmt::format("Figures and FACT analyses of {} scenes: each figure ray-traced with {} samples per pixel; the tables are the analysis of the scene file "
+                               "linked beside them.", scenes.size(), ro.spp);
+      app::writeFileAtomically((std::filesystem::path(outDir) / "index.html").string(), app::pageHtml(sections, page));
+      if (!ro.quiet) std::cerr << "figures: " << count << " images and animations in " << outDir << ", gallery " << (std::filesystem::path(outDir) / "index.html").string() << "\n";
       return 0;
     }
     if (*synthCmd) {
@@ -413,13 +350,7 @@ int main(int argc, char** argv) {
         return kExitNotReachable;
       }
       if (outPath.empty()) return 0;
-      const std::string tmp = outPath + ".tmp";
-      {
-        std::ofstream f(tmp);
-        f << app::synthesizedScene(syn, *chosen, req);
-        if (!f) throw std::invalid_argument("cannot write " + outPath);
-      }
-      std::filesystem::rename(tmp, outPath);
+      app::writeFileAtomically(outPath, app::synthesizedScene(syn, *chosen, req));
       if (!ro.quiet) std::cerr << "wrote " << outPath << "\n";
       if (noPanel) return 0;
       // The written scene, read back as any user's would be, draws the panel.
@@ -431,7 +362,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> captions;
       for (const auto& [name, caption] : app::synthesisPanelViews()) {
         const app::ViewSpec view = app::findView(scene, name);
-        images.push_back(app::renderFigure(scene, a, view, settingsFor(view, ro), ro.renderer == "raster", progressPrinter("panel " + name, ro.quiet)));
+        images.push_back(app::renderFigure(scene, a, view, app::settingsFor(view, ro), ro.renderer == "raster", app::progressPrinter("panel " + name, ro.quiet)));
         captions.push_back(caption);
       }
       render::writePng(app::panel(images, captions), panelPath);

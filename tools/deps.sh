@@ -17,6 +17,7 @@ FACT_PACKAGES=(
   libpng-dev             # render: PNG files
   libfreetype-dev fonts-dejavu-core    # render: labels and legends
   ffmpeg                 # render: turntable and animation videos
+  chromium               # tests: the HTML gallery and watch page in a real browser
 )
 
 fact_install_missing() {

@@ -1,0 +1,104 @@
+#include "app/render_jobs.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "app/animate.h"
+#include "app/figures.h"
+#include "render/png.h"
+#include "render/rasterizer.h"
+#include "render/text.h"
+#include "render/turntable.h"
+
+namespace app {
+
+std::pair<int, int> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    std::size_t a = 0, b = 0;
+    const int w = std::stoi(text.substr(0, x), &a);
+    const int h = std::stoi(text.substr(x + 1), &b);
+    if (x == std::string::npos || a != x || b != text.size() - x - 1) throw std::invalid_argument(text);
+    return {w, h};
+  } catch (const std::exception&) {
+    throw UnitError("--size: expected WIDTHxHEIGHT in pixels, e.g. 640x480, got \"" + text + "\"");
+  }
+}
+
+// Progress on stderr: a rewritten line on a terminal, a line per 25% otherwise.
+render::Progress progressPrinter(const std::string& what, bool quiet) {
+  if (quiet) return {};
+  const bool tty = ::isatty(2);
+  auto last = std::make_shared<int>(-1);
+  return [what, tty, last](double f) {
+    const int pct = static_cast<int>(f * 100.0);
+    const int step = tty ? pct : pct / 25 * 25;
+    if (step == *last) return;
+    *last = step;
+    if (tty)
+      std::cerr << "\r" << what << " " << pct << "%" << (pct == 100 ? "\n" : "") << std::flush;
+    else
+      std::cerr << what << " " << step << "%\n";
+  };
+}
+
+render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o) {
+  render::RenderSettings rs;
+  rs.width = view.width > 0 ? view.width : 960;
+  rs.height = view.height > 0 ? view.height : 720;
+  if (!o.size.empty()) std::tie(rs.width, rs.height) = parseSize(o.size);
+  rs.samplesPerPixel = o.spp;
+  rs.threads = o.threads;
+  rs.seed = o.seed;
+  rs.transparentBackground = o.alpha;
+  rs.validate();
+  return rs;
+}
+
+void renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out) {
+  const render::RenderSettings rs = settingsFor(view, o);
+  const std::string label = std::filesystem::path(scene.path).stem().string() + " " + view.name;
+  const render::Image img = renderFigure(scene, a, view, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
+  render::writePng(img, out, o.alpha);
+  if (!o.quiet) std::cerr << "wrote " << out << "\n";
+}
+
+SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std::string& viewName, const std::string& actuation, const std::string& sweepText,
+                          int frames, double exaggeration, const RenderOptions& ro, const std::string& outPath) {
+  const ViewSpec view = viewName.empty() ? viewsOf(scene).front() : findView(scene, viewName);
+  const render::RenderSettings rs = settingsFor(view, ro);
+  const auto [p0, p1] = parseSweep(sweepText, scene.units);
+  const PressureSweep sweep = sweepPressures(scene, a, actuation, p0, p1, frames);
+  const render::Camera camera = cameraFor(scene, view);
+  const render::Font font;
+  const auto frame = [&](int k) {
+    FrameState state;
+    state.stageMotion = sweep.frames[static_cast<std::size_t>(k)].twist;
+    state.exaggeration = exaggeration > 0 ? exaggeration : view.exaggeration;
+    state.legHeat.assign(scene.mechanism.constraints.size(), 0.0);
+    state.legHeat[sweep.constraint] = sweep.frames[static_cast<std::size_t>(k)].pressure / sweep.maxPressure;
+    state.chamberHeat.assign(scene.mechanism.constraints.size(), std::nullopt);
+    std::array<double, 3> heat{};
+    for (std::size_t c = 0; c < 3; ++c) heat[c] = sweep.frames[static_cast<std::size_t>(k)].chamberPressures[c] / sweep.maxPressure;
+    state.chamberHeat[sweep.constraint] = heat;
+    const geometry::Figure figure = figureFor(scene, a, view, &state);
+    render::Image img = ro.renderer == "raster" ? render::Rasterizer(figure).render(camera, rs) : render::RayTracer(figure).render(camera, rs);
+    render::annotate(img, figure, camera, font);
+    return img;
+  };
+  const std::string written = render::writeFrames(frames, frame, outPath, ro.alpha, progressPrinter("animate " + actuation, ro.quiet),
+                                                  [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
+  // The plot beside the animation: OUT-plot.svg, or plot.svg inside a folder of frames.
+  const std::filesystem::path out(written);
+  const std::filesystem::path plot = std::filesystem::is_directory(out) ? out / "plot.svg" : out.parent_path() / (out.stem().string() + "-plot.svg");
+  const std::string tmp = plot.string() + ".tmp";
+  std::ofstream(tmp) << sweepPlotSvg(scene, sweep);
+  std::filesystem::rename(tmp, plot);
+  if (!ro.quiet) std::cerr << "wrote " << written << " and " << plot.string() << "\n";
+  return {written, plot.string()};
+}
+
+}  // namespace app
