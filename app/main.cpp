@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +26,7 @@
 #include "app/report.h"
 #include "app/scene.h"
 #include "app/synthesize.h"
+#include "app/watch.h"
 #include "fact/analysis.h"
 #include "render/image_diff.h"
 #include "render/png.h"
@@ -35,6 +38,10 @@
 namespace {
 
 constexpr int kExitNotReachable = 1;
+
+// Ctrl-C (or a kill) ends `watch` cleanly after the step it is in.
+std::atomic<bool> gStopRequested{false};
+extern "C" void requestStop(int) { gStopRequested = true; }
 constexpr int kExitBadInput = 2;
 
 fact::Twist parseTwist(const std::string& text, const app::UnitSystem& u) {
@@ -197,6 +204,17 @@ int main(int argc, char** argv) {
   renderFlags(synthCmd);
   rendererFlag(synthCmd);
 
+  app::WatchOptions watchOptions;
+  bool noRay = false, noAnimations = false;
+  CLI::App* watchCmd = cli.add_subcommand("watch", "re-analyse and redraw a scene on every save; DIR/index.html shows the result live");
+  watchCmd->add_option("scene", scenePath, "scene file (YAML)")->required();
+  watchCmd->add_option("-o,--output", watchOptions.outDir, "output folder (default watch)");
+  watchCmd->add_option("--preview-size", watchOptions.previewSize, "raster preview size WIDTHxHEIGHT (default 640x480)");
+  watchCmd->add_option("--interval", watchOptions.pollMilliseconds, "how often to look for changes, in ms (default 100)")->check(CLI::Range(10, 10000));
+  watchCmd->add_flag("--no-ray", noRay, "previews only: no ray-traced views");
+  watchCmd->add_flag("--no-animations", noAnimations, "skip the scene's animations");
+  renderFlags(watchCmd);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -298,6 +316,19 @@ int main(int argc, char** argv) {
                                "linked beside them.", scenes.size(), ro.spp);
       app::writeFileAtomically((std::filesystem::path(outDir) / "index.html").string(), app::pageHtml(sections, page));
       if (!ro.quiet) std::cerr << "figures: " << count << " images and animations in " << outDir << ", gallery " << (std::filesystem::path(outDir) / "index.html").string() << "\n";
+      return 0;
+    }
+    if (*watchCmd) {
+      watchOptions.scenePath = scenePath;
+      watchOptions.render = ro;
+      watchOptions.rayTrace = !noRay;
+      watchOptions.animations = !noAnimations;
+      app::parseSize(watchOptions.previewSize);  // bad sizes fail now, not on the first save
+      if (!ro.size.empty()) app::parseSize(ro.size);
+      std::signal(SIGINT, requestStop);
+      std::signal(SIGTERM, requestStop);
+      if (!ro.quiet) std::cerr << "watch: " << scenePath << " -> " << (std::filesystem::path(watchOptions.outDir) / "index.html").string() << " (Ctrl-C stops)\n";
+      app::watchScene(watchOptions, gStopRequested);
       return 0;
     }
     if (*synthCmd) {

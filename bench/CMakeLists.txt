@@ -6,3 +6,8 @@ target_link_libraries(analysis_bench PRIVATE fact::fact benchmark::benchmark fac
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE app_core benchmark::benchmark fact_warnings)
 target_compile_definitions(render_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(watch_bench watch_bench.cpp)
+target_include_directories(watch_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(watch_bench PRIVATE app_core benchmark::benchmark fact_warnings)
+target_compile_definitions(watch_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

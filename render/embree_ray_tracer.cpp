@@ -192,10 +192,11 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
   std::atomic<int> next{0}, done{0};
   std::atomic<std::uint64_t> totalRays{0};
   std::mutex progressMutex;
+  std::atomic<bool> cancelled{false};
 
   const auto work = [&] {
     std::uint64_t rays = 0;
-    for (int tile = next++; tile < tiles; tile = next++) {
+    for (int tile = next++; tile < tiles && !cancelled; tile = next++) {
       const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       for (int y = y0; y < std::min(y0 + kTile, s.height); ++y)
         for (int x = x0; x < std::min(x0 + kTile, s.width); ++x) {
@@ -218,9 +219,10 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
           }
         }
       const int d = ++done;
-      if (progress) {
+      if (progress || s.cancelled) {
         std::lock_guard<std::mutex> lock(progressMutex);
-        progress(double(d) / tiles);
+        if (progress) progress(double(d) / tiles);
+        if (s.cancelled && s.cancelled()) cancelled = true;
       }
     }
     totalRays += rays;
@@ -230,6 +232,7 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  if (cancelled) throw RenderCancelled();
   impl_->check("rendering");
   if (stats) {
     stats->cameraSamples = static_cast<std::uint64_t>(s.width) * s.height * s.samplesPerPixel;

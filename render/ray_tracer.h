@@ -23,6 +23,9 @@ struct RenderSettings {
   int threads = 0;  ///< 0: every core
   std::uint32_t seed = 1;
   bool transparentBackground = false;
+  /// Polled between tiles; once it returns true the render stops and throws
+  /// RenderCancelled (watch mode abandons a figure whose scene has just changed).
+  std::function<bool()> cancelled;
 
   /// Throws std::invalid_argument for sizes or sample counts out of range.
   void validate() const;
@@ -40,6 +43,12 @@ using Progress = std::function<void(double)>;
 class RenderError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// A render stopped by RenderSettings::cancelled.
+class RenderCancelled : public RenderError {
+ public:
+  RenderCancelled() : RenderError("rendering cancelled") {}
 };
 
 class RayTracer {

@@ -99,3 +99,21 @@ TEST_CASE("Camera: project inverts rayThrough, perspective and orthographic", "[
     CHECK_THAT(back.y(), WithinAbs(9.25, 1e-9));
   }
 }
+
+TEST_CASE("RayTracer: a render stops between tiles once it is cancelled, and a later one is unaffected", "[render]") {
+  const render::RayTracer tracer(smallFigure());
+  render::RenderSettings s;
+  s.width = 128;
+  s.height = 96;  // 48 tiles of 16 x 16
+  s.samplesPerPixel = 1;
+  s.threads = 2;
+  int polls = 0;
+  s.cancelled = [&] { return ++polls >= 3; };
+  CHECK_THROWS_AS(tracer.render(camera(), s), render::RenderCancelled);
+  CHECK(polls < 48);  // stopped early, not after every tile
+  render::RenderSettings plain = s;
+  plain.cancelled = nullptr;
+  const auto full = tracer.render(camera(), plain).toSrgb8();
+  plain.cancelled = [] { return false; };
+  CHECK(tracer.render(camera(), plain).toSrgb8() == full);
+}

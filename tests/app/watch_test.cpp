@@ -1,0 +1,157 @@
+// `factstudio watch` end to end: a real process on a copy of a scene, edited as a user
+// would: move a leg, break a value, fix it, then Ctrl-C.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <fcntl.h>
+#include <spawn.h>
+#include <thread>
+
+#include "support/cli_runner.h"
+
+extern char** environ;
+
+using Catch::Matchers::Contains;
+using Json = nlohmann::json;
+
+namespace {
+
+// A child process that is interrupted and reaped however the test ends.
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Child() {
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+    }
+  }
+  bool started() const { return pid_ > 0; }
+  bool alive() {
+    int status = 0;
+    return !reaped_ && ::waitpid(pid_, &status, WNOHANG) == 0;
+  }
+  /// Sends SIGINT and waits (up to `seconds`) for the exit; its exit code, or -1.
+  int interrupt(double seconds) {
+    ::kill(pid_, SIGINT);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        reaped_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+};
+
+// Polls `ready` every 20 ms for up to `seconds`.
+bool waitFor(const std::function<bool()>& ready, double seconds = 30.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return ready();
+}
+
+long statusVersion(const std::string& file) {
+  std::smatch m;
+  const std::string s = testing::slurp(file);
+  static const std::regex re("version: ([0-9]+)");
+  return std::regex_search(s, m, re) ? std::stol(m[1].str()) : -1;
+}
+
+// The x of wire1's ground end in the last analysis written, or NaN before there is one.
+double wire1X(const std::string& analysis) {
+  try {
+    return Json::parse(testing::slurp(analysis))["constraints"][0]["from"][0].get<double>();
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
+void replaceInFile(const std::string& path, const std::string& from, const std::string& to) {
+  std::string text = testing::slurp(path);
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  std::ofstream(path) << text;
+}
+
+}  // namespace
+
+TEST_CASE("factstudio watch: a moved leg updates preview and report; a broken value shows on the page and the loop survives; Ctrl-C exits 0",
+          "[cli][watch]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
+  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--size", "64x48", "--spp", "1", "--preview-size", "64x48", "--interval", "50"}, log);
+  REQUIRE(watch.started());
+  const std::string analysis = out + "/analysis.json", page = out + "/index.html", status = out + "/status.js", preview = out + "/preview.png";
+
+  // First pass: the scene as shipped.
+  REQUIRE(waitFor([&] { return wire1X(analysis) == 25.0 && std::filesystem::exists(preview); }));
+  REQUIRE(waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; }));
+  const std::string firstReport = testing::slurp(analysis);
+
+  SECTION("edit, break, fix, stop") {
+    // Move wire 1 out by 2 mm: the report and the page show the new numbers, and the preview is redrawn.
+    const auto previewTime = std::filesystem::last_write_time(preview);
+    const long before = statusVersion(status);
+    replaceInFile(scene, "from: [25, 0, 0], to: [25, 0, 50]", "from: [27, 0, 0], to: [27, 0, 50]");
+    REQUIRE(waitFor([&] { return wire1X(analysis) == 27.0; }));
+    CHECK(testing::slurp(analysis) != firstReport);
+    REQUIRE(waitFor([&] { return testing::slurp(page).find("(27.0000, 0.0000, 0.0000)") != std::string::npos; }));
+    CHECK(std::filesystem::last_write_time(preview) != previewTime);
+    CHECK(statusVersion(status) > before);
+
+    // A broken value: the error, with file, line and field, on the page and on stderr; the
+    // loop stays alive and the last good images and report stay.
+    replaceInFile(scene, "to: [27, 0, 50], diameter: 1,", "to: [27, 0, 50], diameter: abc,");
+    REQUIRE(waitFor([&] { return testing::slurp(page).find("class=\"error\"") != std::string::npos; }));
+    const std::string html = testing::slurp(page);
+    CHECK_THAT(html, Contains("robot.yaml:12:") && Contains("constraints[0].diameter"));
+    CHECK_THAT(html, Contains("from the last good version"));
+    CHECK_THAT(testing::slurp(log), Contains("constraints[0].diameter"));
+    CHECK_THAT(testing::slurp(status), Contains("ok: false"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    CHECK(watch.alive());
+    CHECK(std::filesystem::exists(preview));
+    CHECK(wire1X(analysis) == 27.0);
+
+    // Fixed: it recovers.
+    replaceInFile(scene, "diameter: abc,", "diameter: 1.2,");
+    REQUIRE(waitFor([&] { return testing::slurp(status).find("ok: true") != std::string::npos; }));
+    REQUIRE(waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; }));
+    CHECK(testing::slurp(page).find("class=\"error\"") == std::string::npos);
+    CHECK(watch.alive());
+
+    CHECK(watch.interrupt(20.0) == 0);
+    CHECK_THAT(testing::slurp(log), Contains("watch: stopped"));
+  }
+}
