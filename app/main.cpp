@@ -242,13 +242,8 @@ int main(int argc, char** argv) {
       const fact::Analysis a = fact::analyze(scene.mechanism);
       const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName);
       if (turntableCmd->count("--spp") == 0) ro.spp = 4;  // turntables trade samples for frames
-      const render::RenderSettings rs = app::settingsFor(view, ro);
       if (frames < 1 || frames > 100000) throw std::invalid_argument("--frames must be between 1 and 100000, got " + std::to_string(frames));
-      const render::RayTracer tracer(app::figureFor(scene, a, view));  // built once for every frame
-      const std::string written = render::renderTurntable(
-          tracer, app::cameraFor(scene, view), rs, frames, outPath, app::progressPrinter("turntable " + view.name, ro.quiet),
-          [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
-      if (!ro.quiet) std::cerr << "wrote " << written << "\n";
+      app::renderSceneTurntable(scene, a, view, frames, ro, outPath);
       return 0;
     }
     if (*animateCmd) {
@@ -307,6 +302,17 @@ int main(int argc, char** argv) {
                                app::GalleryItem::Kind::Animation});
           sec.items.push_back({rel(outs.plot), an.name + " (plot)", "Rotation and reference-point displacement against chamber pressure; dots are the scene's measured points.",
                                app::GalleryItem::Kind::Plot});
+          ++count;
+        }
+        for (const app::Scene::TurntableSpec& tt : scene.turntables) {
+          app::RenderOptions tro = ro;
+          if (figuresCmd->count("--spp") == 0) tro.spp = 4;
+          const app::ViewSpec view = tt.view.empty() ? app::viewsOf(scene).front() : app::findView(scene, tt.view);
+          const std::string target = (std::filesystem::path(outDir) / (stem + "-" + tt.name)).string() + (tt.format == "frames" ? "" : "." + tt.format);
+          const std::string written = app::renderSceneTurntable(scene, a, view, tt.frames, tro, target);
+          sec.items.push_back({std::filesystem::relative(written, outDir).string(), tt.name,
+                               fmt::format("The camera orbits view {} once in {} frames. ", view.name, tt.frames) + app::viewCaption(scene, view, report),
+                               app::GalleryItem::Kind::Animation});
           ++count;
         }
         sections.push_back(sec);

@@ -101,4 +101,15 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   return {written, plot.string()};
 }
 
+std::string renderSceneTurntable(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, int frames, const RenderOptions& ro,
+                                 const std::string& outPath, const std::function<bool()>& cancelled) {
+  render::RenderSettings rs = settingsFor(view, ro);
+  rs.cancelled = cancelled;
+  const render::RayTracer tracer(figureFor(scene, a, view));  // built once for every frame
+  const std::string written = render::renderTurntable(tracer, cameraFor(scene, view), rs, frames, outPath, progressPrinter("turntable " + view.name, ro.quiet),
+                                                      [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
+  if (!ro.quiet) std::cerr << "wrote " << written << "\n";
+  return written;
+}
+
 }  // namespace app

@@ -2,6 +2,7 @@
 // What the commands render: one view to a PNG, a pressure sweep to an animation with its
 // plot, with the render options the command line shares and progress on stderr.
 
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -39,5 +40,10 @@ struct SweepOutputs {
 /// A pressure sweep of one TCA rendered to `outPath`, with its SVG plot beside it.
 SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std::string& viewName, const std::string& actuation, const std::string& sweepText,
                           int frames, double exaggeration, const RenderOptions& ro, const std::string& outPath);
+
+/// The camera orbiting `view` in `frames` frames, one acceleration structure for all, to
+/// OUT.gif, OUT.mp4 or a folder of PNG frames. Returns the path written.
+std::string renderSceneTurntable(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, int frames, const RenderOptions& ro,
+                                 const std::string& outPath, const std::function<bool()>& cancelled = {});
 
 }  // namespace app

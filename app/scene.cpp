@@ -84,7 +84,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw SceneError({path, 1, 1}, "", "the scene file is empty");
-  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations"});
+  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables"});
 
   Scene s;
   s.path = path;
@@ -512,6 +512,34 @@ Scene parseScene(const std::string& text, const std::string& path) {
           rd.fail(a["format"], field + ".format", "expected gif, mp4 or frames");
       }
       s.animations.push_back(spec);
+    }
+  }
+  if (const YAML::Node tt = root["turntables"]) {
+    if (!tt.IsSequence()) rd.fail(tt, "turntables", "expected a list of {name, view, frames, format}");
+    for (std::size_t i = 0; i < tt.size(); ++i) {
+      const YAML::Node t = tt[i];
+      const std::string field = Reader::index("turntables", i);
+      rd.expectMap(t, field, {"name", "view", "frames", "format"});
+      Scene::TurntableSpec spec;
+      spec.where = rd.at(t);
+      spec.name = rd.string(rd.require(t, "name", field), field + ".name");
+      if (spec.name.empty() || spec.name.find_first_of("/\\ ") != std::string::npos)
+        rd.fail(t["name"], field + ".name", "a turntable name must be non-empty, without spaces or slashes (it names the output file)");
+      if (t["view"]) {
+        spec.view = rd.string(t["view"], field + ".view");
+        bool known = false;
+        for (const ViewSpec& v : s.views) known = known || v.name == spec.view;
+        if (!known) rd.fail(t["view"], field + ".view", "no view named '" + spec.view + "'");
+      }
+      if (t["frames"]) {
+        spec.frames = rd.integer(t["frames"], field + ".frames");
+        if (spec.frames < 1 || spec.frames > 100000) rd.fail(t["frames"], field + ".frames", "must be between 1 and 100000");
+      }
+      if (t["format"]) {
+        spec.format = rd.string(t["format"], field + ".format");
+        if (spec.format != "gif" && spec.format != "mp4" && spec.format != "frames") rd.fail(t["format"], field + ".format", "expected gif, mp4 or frames");
+      }
+      s.turntables.push_back(spec);
     }
   }
   return s;

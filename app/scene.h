@@ -132,6 +132,13 @@ struct Scene {
     SceneLocation where;
   };
   std::vector<AnimationSpec> animations;
+  /// `turntables:` the camera orbiting a view, rendered by `figures` and `watch`.
+  struct TurntableSpec {
+    std::string name, view, format = "gif";
+    int frames = 36;
+    SceneLocation where;
+  };
+  std::vector<TurntableSpec> turntables;
   MeshRef stageMesh, groundMesh;
   std::vector<MeshRef> constraintMeshes;  ///< one per constraint; empty: drawn from the constraint
   std::vector<CalibrationSpec> calibrations;

@@ -140,6 +140,10 @@ class Loop {
           if (fs::exists(out("anim-" + an.name + "-plot.svg")))
             items.push_back({"anim-" + an.name + "-plot.svg", an.name + " (plot)", "Rotation and displacement against pressure.", GalleryItem::Kind::Plot});
         }
+    for (const Scene::TurntableSpec& tt : scene.turntables)
+      for (const char* ext : {".gif", ".mp4"})
+        if (fs::exists(out("turntable-" + tt.name + ext)))
+          items.push_back({"turntable-" + tt.name + ext, tt.name, fmt::format("The camera orbits the view once in {} frames.", tt.frames), GalleryItem::Kind::Animation});
     section_.items = items;
   }
 
@@ -208,6 +212,17 @@ class Loop {
           listItems(scene, report);
           publish();
         }
+      for (const Scene::TurntableSpec& tt : o_.animations ? scene.turntables : std::vector<Scene::TurntableSpec>{}) {
+        if (superseded()) return;
+        RenderOptions to = o_.render;
+        to.quiet = true;
+        if (to.size.empty()) to.size = "480x360";
+        to.spp = std::min(to.spp, 4);
+        const ViewSpec view = tt.view.empty() ? views.front() : findView(scene, tt.view);
+        renderSceneTurntable(scene, a, view, tt.frames, to, out("turntable-" + tt.name) + (tt.format == "frames" ? "" : "." + tt.format), [this] { return superseded(); });
+        listItems(scene, report);
+        publish();
+      }
       section_.note = fmt::format("Up to date: everything drawn {:.1f} s after the change was seen.", secondsSince(t0));
       publish();
       log(fmt::format("up to date in {:.1f} s", secondsSince(t0)));

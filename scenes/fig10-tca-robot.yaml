@@ -62,3 +62,6 @@ views:
 animations:
   # Sec. 6: pressurising all chambers of TCA (1) from 0 to 9.3 psi, the FEA's range.
   - {name: leg1-pressure-sweep, actuation: leg1, sweep: "0:9.3psi", frames: 24, view: fig11a-twists, exaggeration: 1}
+turntables:
+  # The robot seen from every side, chambers cut open towards the camera as it turns.
+  - {name: robot-turntable, view: fig10-robot, frames: 36}

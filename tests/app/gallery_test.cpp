@@ -65,6 +65,10 @@ TEST_CASE("The gallery: offline, every link resolves, and Chromium loads every i
     CHECK_THAT(html, Contains("3DOF Type 2"));
     CHECK_THAT(html, Contains("X'Y'Z' translation (in)"));  // the Fig. 10 robot's units
     CHECK_THAT(html, Contains("Blue lines W₁, W₂… are the constraint lines"));
+    // What the scenes ask for beyond views: the Fig. 10 pressure sweep, its plot, and a turntable.
+    CHECK_THAT(html, Contains("src=\"fig10-tca-robot-leg1-pressure-sweep.gif\""));
+    CHECK_THAT(html, Contains("src=\"fig10-tca-robot-leg1-pressure-sweep-plot.svg\""));
+    CHECK_THAT(html, Contains("src=\"fig10-tca-robot-robot-turntable.gif\""));
   }
 
   SECTION("nothing external: every src and href is a file in the folder or an anchor on the page") {

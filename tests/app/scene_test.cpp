@@ -1,6 +1,8 @@
 // Scene files: parsing, units, and errors that name file, line and field.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "app/scene.h"
 
 using Catch::Matchers::Contains;
@@ -103,4 +105,31 @@ TEST_CASE("parsePlane: y=0 and friends", "[scene]") {
   CHECK(p.normal.z() == 1.0);
   CHECK_THAT(p.offset, WithinRel(0.0508, 1e-12));
   CHECK_THROWS_AS(app::parsePlane("w=1", in), app::UnitError);
+}
+
+TEST_CASE("parseScene: turntables and solve_twist entries", "[scene]") {
+  const std::string base = std::string(kGood) + "views:\n  - {name: front, show: [mechanism]}\n";
+  SECTION("a turntable of a known view, with defaults") {
+    const app::Scene s = app::parseScene(base + "turntables:\n  - {name: spin, view: front}\n", "robot.yaml");
+    REQUIRE(s.turntables.size() == 1);
+    CHECK(s.turntables[0].frames == 36);
+    CHECK(s.turntables[0].format == "gif");
+  }
+  SECTION("an unknown view, a bad frame count and a bad format name their line and field") {
+    const int line = static_cast<int>(std::count(base.begin(), base.end(), '\n')) + 2;
+    auto e = errorOf(base + "turntables:\n  - {name: spin, view: back}\n");
+    CHECK(e.where().line == line);
+    CHECK(e.field() == "turntables[0].view");
+    CHECK_THAT(e.message(), Contains("no view named 'back'"));
+    e = errorOf(base + "turntables:\n  - {name: spin, frames: 0}\n");
+    CHECK(e.field() == "turntables[0].frames");
+    e = errorOf(base + "turntables:\n  - {name: spin, format: avi}\n");
+    CHECK(e.field() == "turntables[0].format");
+  }
+  SECTION("solve_twist in a wire scene solves the wires' loads (Eq. 16); a zero twist is refused") {
+    const app::Scene s = app::parseScene(std::string(kGood) + "  - {name: lift, solve_twist: [0, 0, 0, 0, 0, 1]}\n", "robot.yaml");
+    CHECK(s.actuation.back().mode == app::ActuationSpec::Mode::SolveLoads);
+    const auto e = errorOf(std::string(kGood) + "  - {name: lift, solve_twist: [0, 0, 0, 0, 0, 0]}\n");
+    CHECK(e.field() == "actuation[2].solve_twist");
+  }
 }
