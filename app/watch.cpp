@@ -87,8 +87,10 @@ class Loop {
         pass();
         ++passes;
         // The pass may have learnt of new mesh files: watch them from their present state,
-        // unless the scene changed again while drawing.
-        if (stampsOf({o_.scenePath}).front() == seen->front()) seen = stampsOf(files_);
+        // unless the scene changed again while drawing. One snapshot for both the test and
+        // the update, so a save landing between two looks cannot be lost.
+        const std::vector<Stamp> after = stampsOf(files_);
+        if (after.front() == seen->front()) seen = after;
         continue;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(o_.pollMilliseconds));

@@ -13,6 +13,7 @@
 #include <spawn.h>
 #include <thread>
 
+#include "app/watch.h"
 #include "support/cli_runner.h"
 
 extern char** environ;
@@ -154,4 +155,38 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report; a broken va
     CHECK(watch.interrupt(20.0) == 0);
     CHECK_THAT(testing::slurp(log), Contains("watch: stopped"));
   }
+}
+
+TEST_CASE("watchScene: no save is lost, however soon after a pass it lands", "[watch]") {
+  // Saves made the moment a pass finishes (or while it draws) each bring a new preview.
+  testing::TempDir tmp;
+  const std::string scene = tmp.file("robot.yaml");
+  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  app::WatchOptions o;
+  o.scenePath = scene;
+  o.outDir = tmp.file("out");
+  o.previewSize = "32x24";
+  o.render.size = "32x24";
+  o.render.spp = 1;
+  o.render.quiet = true;
+  o.pollMilliseconds = 10;
+  std::atomic<bool> stop{false};
+  std::thread loop([&] { app::watchScene(o, stop); });
+  const std::string preview = o.outDir + "/preview.png", page = o.outDir + "/index.html";
+  const bool started = waitFor([&] { return std::filesystem::exists(page) && testing::slurp(page).find("Up to date") != std::string::npos; });
+  int redrawn = 0;
+  for (int k = 0; started && k < 15; ++k) {
+    if (k % 2 == 0) waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; });
+    const auto before = std::filesystem::last_write_time(preview);
+    std::ofstream(scene, std::ios::app) << "# save " << k << "\n";
+    if (waitFor([&] {
+          std::error_code ec;
+          return std::filesystem::last_write_time(preview, ec) != before;
+        }, 20.0))
+      ++redrawn;
+  }
+  stop = true;
+  loop.join();
+  CHECK(started);
+  CHECK(redrawn == 15);
 }
