@@ -62,6 +62,36 @@ fact::StagePoints points(const Reader& rd, const YAML::Node& n, const std::strin
   return p;
 }
 
+// The fields animations and turntables share: an output name, a view, a frame count, a format.
+struct OutputFields {
+  const Reader& rd;
+  const std::vector<ViewSpec>& views;
+
+  std::string name(const YAML::Node& n, const std::string& field, const char* what) const {
+    const std::string v = rd.string(rd.require(n, "name", field), field + ".name");
+    if (v.empty() || v.find_first_of("/\\ ") != std::string::npos)
+      rd.fail(n["name"], field + ".name", std::string("a ") + what + " name must be non-empty, without spaces or slashes (it names the output file)");
+    return v;
+  }
+  void view(const YAML::Node& n, const std::string& field, std::string& out) const {
+    if (!n["view"]) return;
+    out = rd.string(n["view"], field + ".view");
+    bool known = false;
+    for (const ViewSpec& v : views) known = known || v.name == out;
+    if (!known) rd.fail(n["view"], field + ".view", "no view named '" + out + "'");
+  }
+  void frames(const YAML::Node& n, const std::string& field, int& out) const {
+    if (!n["frames"]) return;
+    out = rd.integer(n["frames"], field + ".frames");
+    if (out < 1 || out > 100000) rd.fail(n["frames"], field + ".frames", "must be between 1 and 100000");
+  }
+  void format(const YAML::Node& n, const std::string& field, std::string& out) const {
+    if (!n["format"]) return;
+    out = rd.string(n["format"], field + ".format");
+    if (out != "gif" && out != "mp4" && out != "frames") rd.fail(n["format"], field + ".format", "expected gif, mp4 or frames");
+  }
+};
+
 }  // namespace
 
 fact::Plane parsePlane(const std::string& text, const UnitSystem& units) {
@@ -77,13 +107,7 @@ fact::Plane parsePlane(const std::string& text, const UnitSystem& units) {
 
 Scene parseScene(const std::string& text, const std::string& path) {
   Reader rd(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
-  }
-  if (!root || root.IsNull()) throw SceneError({path, 1, 1}, "", "the scene file is empty");
+  const YAML::Node root = detail::parseYaml(text, path, "scene file");
   rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables"});
 
   Scene s;
@@ -479,6 +503,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       s.views.push_back(view);
     }
   }
+  const OutputFields out{rd, s.views};
   if (const YAML::Node an = root["animations"]) {
     if (!an.IsSequence()) rd.fail(an, "animations", "expected a list of {name, actuation, sweep, frames, view}");
     for (std::size_t i = 0; i < an.size(); ++i) {
@@ -487,30 +512,16 @@ Scene parseScene(const std::string& text, const std::string& path) {
       rd.expectMap(a, field, {"name", "actuation", "sweep", "frames", "view", "exaggeration", "format"});
       Scene::AnimationSpec spec;
       spec.where = rd.at(a);
-      spec.name = rd.string(rd.require(a, "name", field), field + ".name");
-      if (spec.name.empty() || spec.name.find_first_of("/\\ ") != std::string::npos)
-        rd.fail(a["name"], field + ".name", "an animation name must be non-empty, without spaces or slashes (it names the output file)");
+      spec.name = out.name(a, field, "animation");
       spec.actuation = rd.string(rd.require(a, "actuation", field), field + ".actuation");
       spec.sweep = rd.string(rd.require(a, "sweep", field), field + ".sweep");
-      if (a["frames"]) {
-        spec.frames = rd.integer(a["frames"], field + ".frames");
-        if (spec.frames < 1 || spec.frames > 100000) rd.fail(a["frames"], field + ".frames", "must be between 1 and 100000");
-      }
-      if (a["view"]) {
-        spec.view = rd.string(a["view"], field + ".view");
-        bool known = false;
-        for (const ViewSpec& v : s.views) known = known || v.name == spec.view;
-        if (!known) rd.fail(a["view"], field + ".view", "no view named '" + spec.view + "'");
-      }
+      out.frames(a, field, spec.frames);
+      out.view(a, field, spec.view);
       if (a["exaggeration"]) {
         spec.exaggeration = rd.quantity(a["exaggeration"], field + ".exaggeration", Dimension::Number, U);
         if (!(spec.exaggeration > 0)) rd.fail(a["exaggeration"], field + ".exaggeration", "must be positive");
       }
-      if (a["format"]) {
-        spec.format = rd.string(a["format"], field + ".format");
-        if (spec.format != "gif" && spec.format != "mp4" && spec.format != "frames")
-          rd.fail(a["format"], field + ".format", "expected gif, mp4 or frames");
-      }
+      out.format(a, field, spec.format);
       s.animations.push_back(spec);
     }
   }
@@ -522,35 +533,16 @@ Scene parseScene(const std::string& text, const std::string& path) {
       rd.expectMap(t, field, {"name", "view", "frames", "format"});
       Scene::TurntableSpec spec;
       spec.where = rd.at(t);
-      spec.name = rd.string(rd.require(t, "name", field), field + ".name");
-      if (spec.name.empty() || spec.name.find_first_of("/\\ ") != std::string::npos)
-        rd.fail(t["name"], field + ".name", "a turntable name must be non-empty, without spaces or slashes (it names the output file)");
-      if (t["view"]) {
-        spec.view = rd.string(t["view"], field + ".view");
-        bool known = false;
-        for (const ViewSpec& v : s.views) known = known || v.name == spec.view;
-        if (!known) rd.fail(t["view"], field + ".view", "no view named '" + spec.view + "'");
-      }
-      if (t["frames"]) {
-        spec.frames = rd.integer(t["frames"], field + ".frames");
-        if (spec.frames < 1 || spec.frames > 100000) rd.fail(t["frames"], field + ".frames", "must be between 1 and 100000");
-      }
-      if (t["format"]) {
-        spec.format = rd.string(t["format"], field + ".format");
-        if (spec.format != "gif" && spec.format != "mp4" && spec.format != "frames") rd.fail(t["format"], field + ".format", "expected gif, mp4 or frames");
-      }
+      spec.name = out.name(t, field, "turntable");
+      out.view(t, field, spec.view);
+      out.frames(t, field, spec.frames);
+      out.format(t, field, spec.format);
       s.turntables.push_back(spec);
     }
   }
   return s;
 }
 
-Scene loadScene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError({path, 0, 0}, "", "cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScene(ss.str(), path);
-}
+Scene loadScene(const std::string& path) { return parseScene(detail::readTextFile(path, "scene file"), path); }
 
 }  // namespace app

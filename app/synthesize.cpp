@@ -129,18 +129,8 @@ std::vector<DesiredMotion> allSixMotions(const UnitSystem& u) {
 }
 
 SynthesisRequest loadMotionsFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError({path, 0, 0}, "", "cannot open the motions file");
-  std::stringstream text;
-  text << in.rdbuf();
   detail::Reader rd(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
-  }
-  if (!root || root.IsNull()) throw SceneError({path, 1, 1}, "", "the motions file is empty");
+  const YAML::Node root = detail::parseYaml(detail::readTextFile(path, "motions file"), path, "motions file");
   rd.expectMap(root, "", {"units", "size", "material", "extra_constraints", "motions"});
   SynthesisRequest r;
   if (const YAML::Node u = root["units"]) {

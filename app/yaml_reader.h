@@ -4,7 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "app/scene.h"
@@ -83,5 +85,27 @@ class Reader {
  private:
   std::string file_;
 };
+
+/// The text of `path`; SceneError "cannot open the <what>" when it cannot be read.
+inline std::string readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError({path, 0, 0}, "", "cannot open the " + what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The YAML document in `text`; syntax errors and an empty document become SceneErrors at
+/// their line.
+inline YAML::Node parseYaml(const std::string& text, const std::string& path, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw SceneError({path, 1, 1}, "", "the " + what + " is empty");
+  return root;
+}
 
 }  // namespace app::detail
