@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "fact/fact_library.h"
 #include "fact/rigid_transform.h"
 #include "fact/screw.h"
 #include "fact/tca.h"
@@ -320,13 +322,46 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
       fig.add(c.name, cylinder(c.groundEnd, c.stageEnd, radius, 24), look);
     }
   }
-  if (o.constraintSpace)
+  if (o.constraintSpace) {
+    // The legs' own constraint lines, labelled, and beside them a spread of other lines of
+    // the same constraint space (as the paper draws a constraint space: all its lines).
+    std::vector<std::pair<Vec3, Vec3>> shown;  // clipped segments
     for (std::size_t i = 0; i < m.constraints.size(); ++i) {
       const auto& c = m.constraints[i];
       addLine(fig, c.name + " constraint line", c.stageEnd, c.axis(), extent, 0.8 * s.line, style::kConstraint);
       Vec3 lo, hi;
-      if (clipLine(c.stageEnd, c.axis(), extent, lo, hi)) fig.labels.push_back({subscripted("W", i + 1), hi, style::kConstraint});
+      if (clipLine(c.stageEnd, c.axis(), extent, lo, hi)) {
+        fig.labels.push_back({subscripted("W", i + 1), hi, style::kConstraint});
+        shown.push_back({lo, hi});
+      }
     }
+    const double size = extent.size().norm();
+    const auto distance = [&](const std::pair<Vec3, Vec3>& p, const std::pair<Vec3, Vec3>& q) {
+      const Vec3 dp = (p.second - p.first).normalized(), dq = (q.second - q.first).normalized();
+      return (0.5 * (p.first + p.second) - 0.5 * (q.first + q.second)).norm() + size * dp.cross(dq).norm();
+    };
+    std::vector<std::pair<Vec3, Vec3>> pool;
+    for (const fact::ConstraintLine& l : fact::linesIn(a.constraintSpace, 96)) {
+      Vec3 lo, hi;
+      if (clipLine(l.point, l.direction, extent, lo, hi) && (hi - lo).norm() > 0.3 * size) pool.push_back({lo, hi});
+    }
+    Appearance faint = style::kConstraint;
+    faint.opacity = 0.45f;
+    for (int added = 0; added < 8 && !pool.empty(); ++added) {  // farthest-point choice: an even spread
+      std::size_t best = 0;
+      double bestGap = -1.0;
+      for (std::size_t k = 0; k < pool.size(); ++k) {
+        double gap = std::numeric_limits<double>::infinity();
+        for (const auto& sh : shown) gap = std::min(gap, distance(pool[k], sh));
+        if (gap > bestGap) bestGap = gap, best = k;
+      }
+      if (bestGap < 0.08 * size) break;  // the space holds no line far from those drawn
+      const auto seg = pool[best];
+      addLine(fig, "constraint space line", seg.first, seg.second - seg.first, extent, 0.45 * s.line, faint);
+      shown.push_back(seg);
+      pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(best));
+    }
+  }
   if (o.freedomSpace) {
     addSpace(fig, "PFS", a.pfs, a.pfsType, extent, s, false);
     fig.labels.push_back({"PFS: " + a.pfsType.name, extent.upper - 0.08 * extent.size(), style::kRotation});

@@ -59,6 +59,37 @@ TEST_CASE("drawFigure: Fig. 3's spaces are drawn the paper's way", "[figure][pap
     }
 }
 
+TEST_CASE("drawFigure: a constraint space is drawn with a spread of its own lines beside the legs", "[figure][paper]") {
+  // Fig. 6(c): two parallel wires span a plane of parallel constraint lines.
+  for (const fact::Mechanism& m : {testing::twoWires(), testing::threeWires(), testing::stewartPlatform()}) {
+    const fact::Analysis a = fact::analyze(m);
+    geometry::DrawOptions o;
+    o.mechanism = false;
+    o.constraintSpace = true;
+    const geometry::Figure f = geometry::drawFigure(m, a, o, geometry::extentOf(m, 0.3));
+    int extra = 0;
+    for (const auto& p : f.parts) {
+      if (p.name != "constraint space line") continue;
+      ++extra;
+      CHECK(p.look.opacity < 1.0f);
+      // The cylinder's axis: its two end-cap centres are the mean of the farthest-apart ends.
+      Vec3 c = Vec3::Zero();
+      for (const auto& v : p.mesh.positions) c += v.cast<double>();
+      c /= static_cast<double>(p.mesh.positions.size());
+      Vec3 far = c;
+      for (const auto& v : p.mesh.positions)
+        if ((v.cast<double>() - c).norm() > (far - c).norm()) far = v.cast<double>();
+      // Every drawn line is a pure force of the mechanism's constraint space (W^T Delta T = 0
+      // against the PFS), up to the drawing's radius.
+      const Vec3 axis = (far - c).normalized();
+      const fact::Wrench w = fact::Wrench::forceAlongLine(c, axis);
+      INFO(m.constraints.size() << " legs");
+      CHECK(a.constraintSpace.contains(w, 0.05));
+    }
+    CHECK(extra >= 3);
+  }
+}
+
 TEST_CASE("drawFigure: every freedom space from 1 to 5 wires gets a drawing", "[figure]") {
   // Lines through special points along special directions reach the degenerate FACT types.
   const std::vector<Vec3> dirs{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 0), Vec3(0.3, 0.7, 0.2)};
