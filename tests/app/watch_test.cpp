@@ -120,6 +120,16 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report; a broken va
   REQUIRE(waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; }));
   const std::string firstReport = testing::slurp(analysis);
 
+  SECTION("the live page loads in headless Chromium with every image") {
+    const std::string dom = tmp.file("dom.html");
+    const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + tmp.file("profile") +
+                            " --virtual-time-budget=3000 --dump-dom file://" + page + " >" + dom + " 2>/dev/null </dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const std::string html = testing::slurp(dom);
+    CHECK_THAT(html, Contains("data-broken-images=\"0\""));
+    CHECK_THAT(html, Contains("preview.png?v="));  // cache-busted, so a reload shows the new image
+    CHECK(watch.interrupt(20.0) == 0);
+  }
   SECTION("edit, break, fix, stop") {
     // Move wire 1 out by 2 mm: the report and the page show the new numbers, and the preview is redrawn.
     const auto previewTime = std::filesystem::last_write_time(preview);
