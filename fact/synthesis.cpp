@@ -297,6 +297,14 @@ std::vector<Seed> seedsFor(const std::vector<Vec3>& dirs, std::size_t wires) {
   return seeds;
 }
 
+// The largest angle between a desired twist and the AFS, from Step 6's residual (each
+// unit desired twist's part outside the AFS, six entries per twist).
+double worstAngle(const Vector& residual) {
+  double angle = 0.0;
+  for (Eigen::Index k = 0; 6 * k < residual.size(); ++k) angle = std::max(angle, std::asin(std::min(1.0, residual.segment<6>(6 * k).norm())));
+  return angle;
+}
+
 Mat3 randomRotation(std::mt19937& rng) {
   std::normal_distribution<double> n;
   Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
@@ -337,7 +345,7 @@ SynthesisCandidate evaluate(const LibraryEntry& entry, const Synthesis& syn, con
   double bestComplement = 0.0;
   struct Scored {
     std::size_t seed;
-    double cost, complement;
+    double cost;
   };
   std::vector<Scored> scored;
   for (std::size_t k = 0; k < seeds.size(); ++k) {
@@ -345,7 +353,7 @@ SynthesisCandidate evaluate(const LibraryEntry& entry, const Synthesis& syn, con
     const double sigma = smallestSingularValue(d.pfsOf(mech), d.afsBasis);
     bestComplement = std::max(bestComplement, sigma);
     if (sigma < kOverlap) continue;
-    scored.push_back({k, d.residual(seeds[k], zero).squaredNorm(), sigma});
+    scored.push_back({k, d.residual(seeds[k], zero).squaredNorm()});
   }
   c.notes.push_back("Step 4: its constraint space has " + std::to_string(m) + (m == 1 ? " independent wrench: " : " independent wrenches: ") + libType.constraintSummary);
   if (scored.empty()) {
@@ -381,8 +389,7 @@ SynthesisCandidate evaluate(const LibraryEntry& entry, const Synthesis& syn, con
     const Seed& seed = seeds[sc.seed];
     const Vector p = sc.cost <= goal * goal ? zero : levenbergMarquardt([&](const Vector& x) { return d.residual(seed, x); }, zero, goal, 150);
     const Vector r = d.residual(seed, p);
-    double angle = 0.0;
-    for (Eigen::Index k = 0; k < d.desiredUnit.cols(); ++k) angle = std::max(angle, std::asin(std::min(1.0, r.segment<6>(6 * k).norm())));
+    const double angle = worstAngle(r);
     const double tuning = p.norm();
     if (angle < bestAngle - 1e-12 || (angle <= opt.angleTolerance && bestAngle <= opt.angleTolerance && tuning < bestTuning - 1e-9)) {
       bestAngle = angle, bestSeed = sc.seed, bestP = p, bestTuning = tuning;
@@ -399,8 +406,7 @@ SynthesisCandidate evaluate(const LibraryEntry& entry, const Synthesis& syn, con
     const Seed& seed = seeds[bestSeed];
     const Vector p = levenbergMarquardt([&](const Vector& x) { return d.residual(seed, x); }, start, goal, 200);
     const Vector r = d.residual(seed, p);
-    double angle = 0.0;
-    for (Eigen::Index k = 0; k < d.desiredUnit.cols(); ++k) angle = std::max(angle, std::asin(std::min(1.0, r.segment<6>(6 * k).norm())));
+    const double angle = worstAngle(r);
     if (angle < bestAngle && classify(passiveFreedomSpace(d.build(seed, p))).name == entry.name) bestAngle = angle, bestP = p, bestTuning = p.norm();
   }
   c.mechanism = d.build(seeds[bestSeed], bestP);
