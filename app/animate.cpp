@@ -58,7 +58,9 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
   sweep.maxPressure = p1;
   for (int k = 0; k < frames; ++k) {
     AnimationFrame f;
-    f.pressure = frames == 1 ? p1 : p0 + (p1 - p0) * k / (frames - 1);
+    // The last frame is exactly the top of the sweep: p0 + (p1 - p0) * k / (frames - 1) can
+    // round one ulp past it, outside a calibration that ends there.
+    f.pressure = frames == 1 || k == frames - 1 ? p1 : p0 + (p1 - p0) * k / (frames - 1);
     for (std::size_t c = 0; c < 3; ++c) {
       f.chamberPressures[c] = pattern[c] * f.pressure;
       try {

@@ -54,6 +54,7 @@ render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o)
   rs.threads = o.threads;
   rs.seed = o.seed;
   rs.transparentBackground = o.alpha;
+  rs.cancelled = o.cancelled;
   rs.validate();
   return rs;
 }
@@ -102,9 +103,8 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
 }
 
 std::string renderSceneTurntable(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, int frames, const RenderOptions& ro,
-                                 const std::string& outPath, const std::function<bool()>& cancelled) {
-  render::RenderSettings rs = settingsFor(view, ro);
-  rs.cancelled = cancelled;
+                                 const std::string& outPath) {
+  const render::RenderSettings rs = settingsFor(view, ro);
   const render::RayTracer tracer(figureFor(scene, a, view));  // built once for every frame
   const std::string written = render::renderTurntable(tracer, cameraFor(scene, view), rs, frames, outPath, progressPrinter("turntable " + view.name, ro.quiet),
                                                       [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });

@@ -18,6 +18,8 @@ struct RenderOptions {
   int spp = 16, threads = 0;
   unsigned seed = 1;
   bool alpha = false, quiet = false;
+  /// Polled by ray-traced renders between tiles; true abandons the render (RenderCancelled).
+  std::function<bool()> cancelled;
 };
 
 /// "640x480" -> (640, 480); UnitError naming --size otherwise.
@@ -44,6 +46,6 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
 /// The camera orbiting `view` in `frames` frames, one acceleration structure for all, to
 /// OUT.gif, OUT.mp4 or a folder of PNG frames. Returns the path written.
 std::string renderSceneTurntable(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, int frames, const RenderOptions& ro,
-                                 const std::string& outPath, const std::function<bool()>& cancelled = {});
+                                 const std::string& outPath);
 
 }  // namespace app

@@ -192,11 +192,10 @@ class Loop {
       if (o_.rayTrace) {
         RenderOptions ro = o_.render;
         if (ro.size.empty()) ro.size = "640x480";
+        ro.cancelled = [this] { return superseded(); };
         for (std::size_t k = 0; k < views.size(); ++k) {
           if (superseded()) return;
-          render::RenderSettings rs = settingsFor(views[k], ro);
-          rs.cancelled = [this] { return superseded(); };
-          render::writePng(renderFigure(scene, a, views[k], rs, false), out("view-" + views[k].name + ".png"), ro.alpha);
+          render::writePng(renderFigure(scene, a, views[k], settingsFor(views[k], ro), false), out("view-" + views[k].name + ".png"), ro.alpha);
           listItems(scene, report);
           section_.note = fmt::format("Ray-traced {} of {} views.", k + 1, views.size());
           publish();
@@ -207,6 +206,7 @@ class Loop {
           if (superseded()) return;
           RenderOptions ao = o_.render;
           ao.quiet = true;
+          ao.cancelled = [this] { return superseded(); };
           if (ao.size.empty()) ao.size = "480x360";
           ao.spp = std::min(ao.spp, 4);
           const std::string target = out("anim-" + an.name) + (an.format == "frames" ? "" : "." + an.format);
@@ -218,10 +218,11 @@ class Loop {
         if (superseded()) return;
         RenderOptions to = o_.render;
         to.quiet = true;
+        to.cancelled = [this] { return superseded(); };
         if (to.size.empty()) to.size = "480x360";
         to.spp = std::min(to.spp, 4);
         const ViewSpec view = tt.view.empty() ? views.front() : findView(scene, tt.view);
-        renderSceneTurntable(scene, a, view, tt.frames, to, out("turntable-" + tt.name) + (tt.format == "frames" ? "" : "." + tt.format), [this] { return superseded(); });
+        renderSceneTurntable(scene, a, view, tt.frames, to, out("turntable-" + tt.name) + (tt.format == "frames" ? "" : "." + tt.format));
         listItems(scene, report);
         publish();
       }
