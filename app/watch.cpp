@@ -201,30 +201,26 @@ class Loop {
           publish();
         }
       }
-      if (o_.animations)
+      if (o_.animations) {
+        // Sweeps and turntables: many frames each, so smaller and with fewer samples.
+        RenderOptions mo = o_.render;
+        mo.quiet = true;
+        mo.cancelled = [this] { return superseded(); };
+        if (mo.size.empty()) mo.size = "480x360";
+        mo.spp = std::min(mo.spp, 4);
+        const auto target = [&](const std::string& base, const std::string& format) { return out(base) + (format == "frames" ? "" : "." + format); };
         for (const Scene::AnimationSpec& an : scene.animations) {
           if (superseded()) return;
-          RenderOptions ao = o_.render;
-          ao.quiet = true;
-          ao.cancelled = [this] { return superseded(); };
-          if (ao.size.empty()) ao.size = "480x360";
-          ao.spp = std::min(ao.spp, 4);
-          const std::string target = out("anim-" + an.name) + (an.format == "frames" ? "" : "." + an.format);
-          animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, ao, target);
+          animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, mo, target("anim-" + an.name, an.format));
           listItems(scene, report);
           publish();
         }
-      for (const Scene::TurntableSpec& tt : o_.animations ? scene.turntables : std::vector<Scene::TurntableSpec>{}) {
-        if (superseded()) return;
-        RenderOptions to = o_.render;
-        to.quiet = true;
-        to.cancelled = [this] { return superseded(); };
-        if (to.size.empty()) to.size = "480x360";
-        to.spp = std::min(to.spp, 4);
-        const ViewSpec view = tt.view.empty() ? views.front() : findView(scene, tt.view);
-        renderSceneTurntable(scene, a, view, tt.frames, to, out("turntable-" + tt.name) + (tt.format == "frames" ? "" : "." + tt.format));
-        listItems(scene, report);
-        publish();
+        for (const Scene::TurntableSpec& tt : scene.turntables) {
+          if (superseded()) return;
+          renderSceneTurntable(scene, a, tt.view.empty() ? views.front() : findView(scene, tt.view), tt.frames, mo, target("turntable-" + tt.name, tt.format));
+          listItems(scene, report);
+          publish();
+        }
       }
       section_.note = fmt::format("Up to date: everything drawn {:.1f} s after the change was seen.", secondsSince(t0));
       publish();
