@@ -12,7 +12,9 @@ add_library(fact
   point_twist.cpp
   tca.cpp
   analysis.cpp
-  synthesis.cpp)
+  synthesis.cpp
+  rod.cpp
+  large_deflection.cpp)
 add_library(fact::fact ALIAS fact)
 target_include_directories(fact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fact PUBLIC Eigen3::Eigen PRIVATE fact_warnings)

@@ -29,6 +29,19 @@ RigidTransform exp(const Twist& t) {
   return RigidTransform(R, V * v);
 }
 
+Twist log(const RigidTransform& X) {
+  const Vec3 w = rotationLog(X.rotation());
+  const double theta = w.norm();
+  const Vec3 d = X.translation();
+  if (theta < 1e-12) return Twist(Vec3::Zero(), d);
+  // Invert p = V v (see exp()): V^-1 = I - W/2 + (1/th^2)(1 - (th/2) cot(th/2)) W^2.
+  const Mat3 W = skew(w);
+  const double half = 0.5 * theta;
+  const double k = (1.0 - half * std::cos(half) / std::sin(half)) / (theta * theta);
+  const Mat3 Vinv = Mat3::Identity() - 0.5 * W + k * W * W;
+  return Twist(w, Vinv * d);
+}
+
 Vec3 rotationLog(const Mat3& R) {
   const double cosTheta = std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0);
   const double theta = std::acos(cosTheta);

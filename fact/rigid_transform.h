@@ -51,6 +51,10 @@ class RigidTransform {
 /// small twists of the paper it agrees with the first-order motion x -> x + v + w x x.
 RigidTransform exp(const Twist& t);
 
+/// Logarithm: the twist whose exp() is `X` (the exact finite screw of the motion, with the
+/// rotation angle in [0, pi]).
+Twist log(const RigidTransform& X);
+
 /// Rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix, robust near 0
 /// and near pi.
 Vec3 rotationLog(const Mat3& R);

@@ -99,7 +99,8 @@ TEST_CASE("solveBoundedLoads: chamber forces stay non-negative; a pull is out of
   const BoundedLoadSolution ok = solveBoundedLoads(a.afs, want, lo, hi);
   CHECK(ok.reachable);
   CHECK(ok.magnitudes.minCoeff() >= 0.0);
-  CHECK_THAT(ok.achieved, testing::TwistNear(want, 1e-9 * want.vector().cwiseAbs().maxCoeff()));
+  // The regularisation that picks equal chamber forces moves the fit by ~1e-8 relative.
+  CHECK_THAT(ok.achieved, testing::TwistNear(want, 1e-7 * want.vector().cwiseAbs().maxCoeff()));
   // Pulling the stage down needs negative chamber forces: out of reach.
   const BoundedLoadSolution pull = solveBoundedLoads(a.afs, Twist::translation(Vec3(0, 0, -1e-4)), lo, hi);
   CHECK_FALSE(pull.reachable);

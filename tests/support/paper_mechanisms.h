@@ -39,6 +39,23 @@ inline fact::Mechanism fig10Robot() {
   return m;
 }
 
+/// Figs. 2 and 9: the six-TCA hexapod of scenes/fig9-tca-hexapod.yaml (legs as Fig. 10's).
+inline fact::Mechanism hexapod() {
+  const double pts[6][6] = {{2.4148, -0.6470, 0, 1.1314, -1.1314, 4.75}, {2.4148, 0.6470, 0, 1.1314, 1.1314, 4.75},
+                            {-0.6470, 2.4148, 0, 0.4141, 1.5455, 4.75},  {-1.7678, 1.7678, 0, -1.5455, 0.4141, 4.75},
+                            {-1.7678, -1.7678, 0, -1.5455, -0.4141, 4.75}, {-0.6470, -2.4148, 0, 0.4141, -1.5455, 4.75}};
+  fact::Mechanism m;
+  m.name = "hexapod";
+  m.referencePoint = fact::Vec3(0, 0, 4.75 * kInch);
+  for (int i = 0; i < 6; ++i) {
+    const fact::Vec3 from(pts[i][0], pts[i][1], pts[i][2]), to(pts[i][3], pts[i][4], pts[i][5]);
+    fact::Constraint c = wire("leg" + std::to_string(i + 1), from * kInch, to * kInch, 0.5298 * kInch, 316e3, 117.55e3);
+    c.kind = fact::ConstraintKind::Tca;
+    m.constraints.push_back(c);
+  }
+  return m;
+}
+
 /// Figs. 3-5: three vertical wires of length l on a circle of radius R (0, 120, 240 deg).
 inline fact::Mechanism threeWires(double R = 0.025, double l = 0.05, double d = 1e-3) {
   fact::Mechanism m;

@@ -1,0 +1,192 @@
+// The large-deflection robot model: its small-load limit against the linear model, the
+// paper's FEA (Tables 2 and 3), symmetry, convergence under refinement, limit points.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fact/analysis.h"
+#include "fact/large_deflection.h"
+#include "fact/point_twist.h"
+#include "fact/tca.h"
+#include "support/paper_mechanisms.h"
+
+using namespace fact;
+using testing::kInch;
+
+namespace {
+
+double relativeDifference(const Twist& a, const Twist& b, double s) { return (scaled(a, s) - scaled(b, s)).norm() / scaled(b, s).norm(); }
+
+// The solved stage motion as a twist: the exact finite screw from rest.
+Twist solvedTwist(const LargeDeflectionSolver& s) { return log(s.equilibrium().stage); }
+
+struct SmallLoadCase {
+  const char* name;
+  Mechanism m;
+};
+
+// The loading of an axial force on constraint 0, per unit force.
+RobotLoading unitAxial(const Mechanism& m, const RobotRods& rods) {
+  RobotLoading l = RobotLoading::none(rods.rods.size());
+  addLoad(l, m, rods, 0, 0, 1.0);
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("Small loads: the large-deflection twist tends to the linear one, to first order") {
+  for (const SmallLoadCase& c : {SmallLoadCase{"Fig. 3", testing::threeWires()}, SmallLoadCase{"Fig. 10", testing::fig10Robot()},
+                                 SmallLoadCase{"hexapod", testing::hexapod()}}) {
+    const Analysis a = analyze(c.m);
+    const double s = a.lengthScale;
+    for (const bool ideal : {true, false}) {
+      CAPTURE(c.name, ideal);
+      RobotRods rods = robotRods(c.m);
+      rods.idealActuator[0] = ideal;
+      // Eq. (10) for an ideal actuator; Eq. (9) with the leg kept (its own stiffness resists).
+      const Twist perUnit = ideal ? a.afs.loads[0].twist : *a.stiffness.solve(c.m.constraints[0].loadWrench(0));
+      // The load of the 9.3 psi case: the one that turns the stage by 0.3693 rad (Table 2).
+      const double big = 0.3693 / perUnit.angular().norm();
+      double previous = 0.0;
+      for (const double fraction : {1e-4, 1e-5}) {
+        LargeDeflectionSolver solver(rods);
+        REQUIRE(solver.solve(scaledLoading(unitAxial(c.m, rods), fraction * big)).converged);
+        const double d = relativeDifference(solvedTwist(solver), perUnit * (fraction * big), s);
+        CAPTURE(fraction, d);
+        if (fraction == 1e-4) CHECK(d < 1e-3);
+        else CHECK(previous / d == Approx(10.0).epsilon(0.2));  // first order: ten times less load, ten times closer
+        previous = d;
+      }
+    }
+  }
+}
+
+TEST_CASE("Fig. 10 against the paper's FEA (Tables 2 and 3), with the rotation matched as the paper did") {
+  const Mechanism m = testing::fig10Robot();
+  const Analysis a = analyze(m);
+  const StagePoints posts = {Vec3(1.1549, -0.4784, 5.13) * kInch, Vec3(-0.9917, -0.7610, 5.13) * kInch, Vec3(-0.1632, 1.2393, 5.13) * kInch};
+  const Vec3 reference = m.referencePoint;
+  struct Row {
+    const char* pressure;
+    double dtheta, feaX, feaZ, tolerance;
+  };
+  // Table 2's FEA columns; 2 % at 5 psi and 10 % at 9.3 psi, in X' and Z'.
+  for (const Row& row : {Row{"5 psi", 0.0299, -0.07553, 0.0228, 0.02}, Row{"9.3 psi", 0.3693, -0.9817, 0.1530, 0.10}}) {
+    const double linearF = *loadForRotation(a.afs.loads[0], row.dtheta);
+    const Twist linear = a.afs.loads[0].twist * linearF;
+    const Vec3 linearAt = (linear.linear() + linear.angular().cross(reference)) / kInch;
+    for (const bool ideal : {false, true}) {
+      RobotRods rods = robotRods(m);
+      rods.idealActuator[0] = ideal;
+      LargeDeflectionSolver solver(rods);
+      const RotationMatch match = matchRotation(solver, unitAxial(m, rods), row.dtheta, ideal ? linearF : 100 * linearF);
+      REQUIRE(match.converged);
+      // Measured like the FEA: the posts moved by the solved pose, through the paper's script.
+      StagePoints moved;
+      for (int k = 0; k < 3; ++k) moved[static_cast<std::size_t>(k)] = solver.equilibrium().stage.applyToPoint(posts[static_cast<std::size_t>(k)]);
+      const Twist t = displacementTwist(posts, moved);
+      CHECK(t.angular().norm() == Approx(row.dtheta).epsilon(1e-9));
+      const Vec3 at = (t.linear() + t.angular().cross(reference)) / kInch;
+      const double errX = (at.x() - row.feaX) / std::abs(row.feaX), errZ = (at.z() - row.feaZ) / std::abs(row.feaZ);
+      const double linX = (linearAt.x() - row.feaX) / std::abs(row.feaX), linZ = (linearAt.z() - row.feaZ) / std::abs(row.feaZ);
+      WARN(row.pressure << (ideal ? " leg 1 an ideal actuator" : " leg 1 a rod") << ": X' " << at.x() << " in (" << 100 * errX << " %), Z' " << at.z()
+                        << " in (" << 100 * errZ << " %); linear X' " << 100 * linX << " %, Z' " << 100 * linZ << " %");
+      if (!ideal) {
+        // The leg modelled as what it is, a rod that its chambers lengthen.
+        CHECK(std::abs(errX) <= row.tolerance);
+        CHECK(std::abs(errZ) <= row.tolerance);
+      }
+    }
+  }
+}
+
+TEST_CASE("Refining the rods changes the Fig. 10 9.3 psi result by less than 1e-4 in") {
+  const Mechanism m = testing::fig10Robot();
+  Vec3 tip[2];
+  int k = 0;
+  for (const int segments : {24, 96}) {
+    RobotRods rods = robotRods(m, segments);
+    LargeDeflectionSolver solver(rods);
+    const double f = 1.87 * testing::kPoundForce;  // about the internal force matching 0.3693 rad
+    REQUIRE(solver.solve(scaledLoading(unitAxial(m, rods), f)).converged);
+    tip[k++] = solver.equilibrium().stage.applyToPoint(m.referencePoint);
+  }
+  CAPTURE((tip[0] - tip[1]).norm() / kInch);
+  CHECK((tip[0] - tip[1]).norm() < 1e-4 * kInch);
+}
+
+TEST_CASE("Equal chamber pressures do not twist a TCA; turning the chambers by 120 deg turns the motion with them") {
+  // A single TCA whose stage is its free end, leaning so that nothing lines up with the axes.
+  Mechanism m;
+  Constraint tca = testing::wire("tca", Vec3(0.01, -0.02, 0.0), Vec3(0.03, 0.0, 0.12), 0.5298 * kInch, 316e3, 117.55e3);
+  tca.kind = ConstraintKind::Tca;
+  m.constraints.push_back(tca);
+  ChamberGeometry g;
+  g.radialOffset = 0.13 * kInch;
+  g.phase = 0.3;
+  const double chamberForce = 0.5;  // N, each
+
+  const auto solve = [&](const ChamberGeometry& geometry, const std::array<double, 3>& forces) {
+    Mechanism mm = m;
+    mm.constraints[0].loads = chamberLoads(mm.constraints[0], geometry);
+    const RobotRods rods = robotRods(mm, 32);
+    RobotLoading l = RobotLoading::none(1);
+    for (std::size_t k = 0; k < 3; ++k) addLoad(l, mm, rods, 0, k, forces[k]);
+    LargeDeflectionSolver solver(rods);
+    REQUIRE(solver.solve(l).converged);
+    return solver.equilibrium();
+  };
+
+  const RobotEquilibrium equal = solve(g, {chamberForce, chamberForce, chamberForce});
+  const Vec3 axis = tca.axis();
+  // Equal pressures: a pure stretch along the axis, no rotation, no torsion anywhere.
+  CHECK(rotationLog(equal.stage.rotation()).norm() < 1e-12);
+  CHECK(equal.stage.translation().dot(axis) == Approx(tca.length() * 3 * chamberForce / tca.section.EA).epsilon(1e-10));
+  CHECK((equal.stage.translation() - equal.stage.translation().dot(axis) * axis).norm() < 1e-14);
+
+  // One chamber: the TCA bends (large motion), and the phase turns the motion about the axis.
+  const RobotEquilibrium one = solve(g, {chamberForce, 0, 0});
+  ChamberGeometry turned = g;
+  turned.phase += 2 * M_PI / 3;
+  const RobotEquilibrium oneTurned = solve(turned, {chamberForce, 0, 0});
+  CHECK(rotationLog(one.stage.rotation()).norm() > 0.2);
+  // Q: 120 deg about the TCA's axis through its base.
+  const Mat3 Q = Eigen::AngleAxisd(2 * M_PI / 3, axis).toRotationMatrix();
+  const RigidTransform turn(Q, tca.groundEnd - Q * tca.groundEnd);
+  const RigidTransform expected = turn * one.stage * turn.inverse();
+  CHECK(oneTurned.stage.isApprox(expected, 1e-10));
+}
+
+TEST_CASE("A load past a limit point stops with what it reached, not a wrong pose") {
+  // A shallow arch of three wires: pushed down at its crown, it snaps through at about 36 N.
+  Mechanism m;
+  const double a = 0.05, h = 0.01, e = 0.002;
+  m.constraints = {testing::wire("w1", {a, 0, 0}, {e, 0, h}), testing::wire("w2", {-a, 0, 0}, {-e, 0, h}), testing::wire("w3", {0, a, 0}, {0, e, h})};
+  const RobotRods rods = robotRods(m);
+  for (const double F : {50.0, 100.0}) {
+    LargeDeflectionSolver solver(rods);
+    RobotLoading l = RobotLoading::none(3);
+    l.deadForce = Vec3(0, 0, -F);
+    l.deadPoint = Vec3(0, 0, h);
+    const RobotSolveReport r = solver.solve(l);
+    CHECK_FALSE(r.converged);
+    CHECK(r.message.find("did not converge at") != std::string::npos);
+    // The same limit load whatever was asked for, and the equilibrium kept is the one reached.
+    CHECK(r.loadReached * F == Approx(36.3).margin(0.2));
+    LargeDeflectionSolver check(rods);
+    REQUIRE(check.solve(scaledLoading(l, r.loadReached)).converged);
+    CHECK(check.equilibrium().stage.isApprox(solver.equilibrium().stage, 1e-9));
+  }
+}
+
+TEST_CASE("Solves are deterministic") {
+  const Mechanism m = testing::hexapod();
+  const RobotRods rods = robotRods(m);
+  RobotLoading l = RobotLoading::none(6);
+  for (std::size_t i = 0; i < 6; ++i) addLoad(l, m, rods, i, 0, 0.01 * (1.0 + static_cast<double>(i)));
+  LargeDeflectionSolver a(rods), b(rods);
+  REQUIRE(a.solve(l).converged);
+  REQUIRE(b.solve(l).converged);
+  CHECK(a.equilibrium().stage.rotation() == b.equilibrium().stage.rotation());
+  CHECK(a.equilibrium().stage.translation() == b.equilibrium().stage.translation());
+}
