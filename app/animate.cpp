@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/report.h"
+#include "app/motions.h"
 
 namespace app {
 
@@ -56,6 +56,8 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
     if (lt.constraint == sweep.constraint) cols.push_back(&lt);
   if (cols.size() != 3) throw SceneError(scene.constraintLocations[sweep.constraint], "constraints", "the TCA's chamber loads have no defined motion");
   sweep.maxPressure = p1;
+  std::optional<LargeDeflectionModel> large;
+  if (scene.model.model == MotionModel::Large) large.emplace(scene, a, scene.model);
   for (int k = 0; k < frames; ++k) {
     AnimationFrame f;
     // The last frame is exactly the top of the sweep: p0 + (p1 - p0) * k / (frames - 1) can
@@ -69,8 +71,23 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
         throw UnitError("--sweep: " + std::string(e.what()));
       }
     }
+    if (large) {
+      std::vector<LargeDeflectionModel::Term> terms;
+      try {
+        terms = large->chamberTerms(sweep.constraint, f.chamberPressures);
+      } catch (const fact::CalibrationError& e) {
+        throw UnitError("--sweep: " + std::string(e.what()));
+      }
+      f.large = large->solve(terms, true);  // warm: from the frame before
+      if (!f.large->converged) {
+        sweep.stopped = fmt::format("the large-deflection sweep stopped at {:.4g} {}: {}", scene.units.fromSi(f.pressure, Dimension::Pressure),
+                                    scene.units.label(Dimension::Pressure), f.large->message);
+        break;
+      }
+    }
     sweep.frames.push_back(f);
   }
+  if (sweep.frames.empty()) throw UnitError("--sweep: " + sweep.stopped);
   return sweep;
 }
 
@@ -78,14 +95,18 @@ std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep) {
   const UnitSystem& u = scene.units;
   const fact::Vec3 ref = scene.mechanism.referencePoint;
   struct Series {
-    std::vector<std::pair<double, double>> predicted, measured;
+    std::vector<std::pair<double, double>> predicted, large, measured;
     std::string label;
   };
-  Series rot{{}, {}, "stage rotation dtheta (rad)"}, disp{{}, {}, "displacement of " + fmt::format("({:.3g}, {:.3g}, {:.3g})", ref.x() / u.metresPerLength, ref.y() / u.metresPerLength, ref.z() / u.metresPerLength) + " (" + u.length + ")"};
+  Series rot{{}, {}, {}, "stage rotation dtheta (rad)"}, disp{{}, {}, {}, "displacement of " + fmt::format("({:.3g}, {:.3g}, {:.3g})", ref.x() / u.metresPerLength, ref.y() / u.metresPerLength, ref.z() / u.metresPerLength) + " (" + u.length + ")"};
   for (const AnimationFrame& f : sweep.frames) {
     const double p = u.fromSi(f.pressure, Dimension::Pressure);
     rot.predicted.emplace_back(p, f.twist.angular().norm());
     disp.predicted.emplace_back(p, f.twist.displacementAt(ref).norm() / u.metresPerLength);
+    if (!f.large) continue;
+    // Read as the measurements are: the paper's three-point script on the same points.
+    rot.large.emplace_back(p, f.large->threePoint.angular().norm());
+    disp.large.emplace_back(p, f.large->threePoint.displacementAt(ref).norm() / u.metresPerLength);
   }
   for (const MeasuredMotion& m : scene.measured) {
     if (!m.pressure) continue;
@@ -101,7 +122,7 @@ std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep) {
   for (const Series* s : {&rot, &disp}) {
     const int top = panel++ * H;
     double xmax = 0, ymax = 0;
-    for (const auto* pts : {&s->predicted, &s->measured})
+    for (const auto* pts : {&s->predicted, &s->large, &s->measured})
       for (const auto& [x, y] : *pts) xmax = std::max(xmax, x), ymax = std::max(ymax, y);
     xmax = xmax > 0 ? xmax : 1;
     ymax = ymax > 0 ? ymax * 1.1 : 1;
@@ -118,9 +139,15 @@ std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep) {
     std::string path;
     for (const auto& [x, y] : s->predicted) path += fmt::format("{}{:.1f},{:.1f}", path.empty() ? "M" : " L", X(x), Y(y));
     svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"#c0100c\" stroke-width=\"2\"/>\n";
+    std::string largePath;
+    for (const auto& [x, y] : s->large) largePath += fmt::format("{}{:.1f},{:.1f}", largePath.empty() ? "M" : " L", X(x), Y(y));
+    if (!largePath.empty()) {
+      svg += "<path d=\"" + largePath + "\" fill=\"none\" stroke=\"#1f4fbf\" stroke-width=\"2\" stroke-dasharray=\"7 4\"/>\n";
+      svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#1f4fbf\">large deflection</text>\n", W - pad - 260, top + pad + 2);
+    }
     for (const auto& [x, y] : s->measured)
       svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"#2e8b3e\"/>\n", X(x), Y(y));
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c0100c\">predicted (small motion)</text>\n", W - pad - 260, top + pad - 14);
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c0100c\">linear FACT (small motion)</text>\n", W - pad - 260, top + pad - 14);
     if (!s->measured.empty()) svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#2e8b3e\">measured</text>\n", W - pad - 80, top + pad - 14);
   }
   return svg + "</svg>\n";

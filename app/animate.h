@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/motions.h"
 #include "app/scene.h"
 
 namespace app {
@@ -13,7 +14,8 @@ namespace app {
 struct AnimationFrame {
   double pressure = 0.0;                      ///< the sweep's pressure (Pa)
   std::array<double, 3> chamberPressures{};   ///< Pa
-  fact::Twist twist;                          ///< predicted stage twist (SI)
+  fact::Twist twist;                          ///< predicted stage twist (SI), linear model
+  std::optional<LargeMotion> large;           ///< the large-deflection solution, with --model large
 };
 
 struct PressureSweep {
@@ -21,18 +23,23 @@ struct PressureSweep {
   std::size_t constraint = 0;
   double maxPressure = 0.0;     ///< top of the sweep (Pa), for shading
   std::vector<AnimationFrame> frames;
+  /// Large deflection: why the sweep stopped before its end (empty: it did not). The
+  /// frames hold what was solved below that pressure.
+  std::string stopped;
 };
 
 /// `target` names an actuation entry with pressures (its pattern is scaled so the highest
 /// chamber follows the sweep) or a TCA (all chambers alike). Pressures from `p0` to `p1`
-/// (Pa) over `frames` frames. Throws SceneError / UnitError with a clear reason.
+/// (Pa) over `frames` frames. With the scene's model large, each frame is also solved by
+/// the large-deflection model, warm-started from the one before. Throws SceneError /
+/// UnitError with a clear reason.
 PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const std::string& target, double p0, double p1, int frames);
 
 /// "0:10psi", "2 psi:9.3 psi", "0:70 kPa": a pressure range; bare numbers take the unit
 /// given on the other side, else the scene's pressure unit.
 std::pair<double, double> parseSweep(const std::string& text, const UnitSystem& units);
 
-/// An SVG with the predicted dtheta and the reference point's displacement against
+/// An SVG with the predicted dtheta (both models' curves when the sweep has both) and the reference point's displacement against
 /// pressure, and the scene's measured motions that carry a pressure, overlaid.
 std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep);
 

@@ -1,9 +1,11 @@
 #include "app/figures.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
-#include "app/report.h"
+#include "app/motions.h"
 #include "geometry/mesh_import.h"
 #include "render/rasterizer.h"
 #include "render/text.h"
@@ -74,18 +76,30 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
   o.markers = view.markers;
   for (const auto& [text, at] : view.labels) o.labels.push_back({text, at, geometry::Appearance{0.02f, 0.02f, 0.02f}});
   if (!view.motions.empty()) {
-    const std::vector<NamedMotion> all = sceneMotions(scene, a);
-    for (const std::string& name : view.motions)
-      for (const NamedMotion& m : all)
-        if (m.name == name) o.motions.push_back({m.name, m.twist, m.source != "analytical"});
+    const SceneMotions all = computeMotions(scene, a);
+    for (const std::string& name : view.motions) {
+      const Motion* m = all.find(name);
+      if (!m) continue;
+      if (!m->large) {
+        o.motions.push_back({m->name, m->twist, m->source != "analytical", true, {}});
+        continue;
+      }
+      // Large deflection: the solved pose itself (its finite screw), with the legs as solved.
+      geometry::ShownMotion shown{m->large->converged ? m->name : fmt::format("{} (solved to {:.0f} % of its load)", m->name, 100 * m->large->loadReached),
+                                  m->large->screw, false, true, {}};
+      for (const fact::LegEquilibrium& leg : m->large->equilibrium.legs) shown.legShapes.push_back(leg.nodes);
+      o.motions.push_back(shown);
+    }
+    if (all.options.model == MotionModel::Large) o.exaggeration = 1.0;  // solved poses are drawn as they are
   }
   if (frame) {
     o.stageMotion = frame->stageMotion;
     o.legHeat = frame->legHeat;
     o.chamberHeat = frame->chamberHeat;
     o.exaggeration = frame->exaggeration;
+    o.legShapes = frame->legShapes;
     for (auto& m : o.motions) m.ghost = false;
-    o.motions.insert(o.motions.begin(), geometry::ShownMotion{"predicted", frame->stageMotion, false, false});
+    o.motions.insert(o.motions.begin(), geometry::ShownMotion{"predicted", frame->stageMotion, false, false, {}});
   }
   return geometry::drawFigure(scene.mechanism, a, o, extentFor(scene, view));
 }

@@ -29,6 +29,7 @@ struct FrameState {
   std::vector<double> legHeat;
   std::vector<std::optional<std::array<double, 3>>> chamberHeat;  ///< per constraint: chamber pressure / maximum
   double exaggeration = 1.0;
+  std::vector<std::vector<fact::RodNode>> legShapes;  ///< large deflection: legs as solved
 };
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);

@@ -76,6 +76,7 @@ header { padding-top: 28px; }
 h1 { font-size: 1.7em; margin: 0 0 6px; }
 h2 { font-size: 1.35em; margin: 36px 0 4px; border-bottom: 2px solid #d8d8dc; padding-bottom: 4px; }
 h3 { font-size: 1.05em; margin: 22px 0 6px; }
+tr.large td { color: #1f4fbf; }
 nav a { margin-right: 14px; }
 a { color: #1f5fbf; }
 .desc { margin: 4px 0; color: #444; }
@@ -165,8 +166,13 @@ std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& an
   if (!view.motions.empty()) {
     std::string names;
     for (std::size_t k = 0; k < view.motions.size(); ++k) names += (k ? ", " : "") + fmt::format("T{} {}", k + 1, view.motions[k]);
-    parts.push_back("Motions (" + names + "): predicted twist axes in the key's colours, measured ones in shades of green" +
-                    (view.exaggeration != 1.0 ? fmt::format("; moved stages translucent, exaggerated {:g}×", view.exaggeration) : std::string("; moved stages translucent")));
+    const bool large = analysis.is_object() && analysis.contains("model") && str(analysis["model"], "name") == "large";
+    if (large)
+      parts.push_back("Motions (" + names + "): large deflection, solved with every leg a rod: the twist axes are the solved finite screws, the moved "
+                      "stages and legs (translucent) stand at the solved poses and shapes, not exaggerated; measured axes in shades of green");
+    else
+      parts.push_back("Motions (" + names + "): predicted twist axes in the key's colours, measured ones in shades of green" +
+                      (view.exaggeration != 1.0 ? fmt::format("; moved stages translucent, exaggerated {:g}×", view.exaggeration) : std::string("; moved stages translucent")));
   }
   std::string out;
   for (const std::string& p : parts) out += p + ". ";
@@ -223,6 +229,32 @@ std::string analysisTablesHtml(const Json& r) {
         << (m["dtheta"].is_number() ? fixed(m["dtheta"].get<double>()) : "&ndash;") << "</td><td class=\"num\">" << vecText(m["v"]) << "</td><td class=\"num\">"
         << vecText(m["c"]) << "</td><td class=\"num\">" << p << "</td><td class=\"num\">" << vecText(m["at_reference"]["rotation"])
         << "</td><td class=\"num\">" << vecText(m["at_reference"]["translation"]) << "</td></tr>\n";
+      if (m.contains("large")) {
+        // The same motion solved with the legs as rods, read by the paper's three-point script.
+        const Json& g = m["large"];
+        const Json& t = g["three_point"];
+        std::string pl = "&ndash;";
+        if (t["p"].is_number()) pl = fixed(t["p"].get<double>());
+        std::string load = loadText(Json{{"load", g["load"]}});
+        if (g["load"].contains("chamber_forces")) load = htmlEscape(fmt::format("chamber forces {} {}", vecText(g["load"]["chamber_forces"]), str(g["load"], "force_unit")));
+        if (!g["converged"].get<bool>()) load += " &mdash; <b>" + htmlEscape(str(g, "message")) + "</b>";
+        h << "<tr class=\"large\"><td>&nbsp;&nbsp;&#8627; large deflection</td><td>rods, solved</td><td>" << load << "</td><td class=\"num\">"
+          << (t["dtheta"].is_number() ? fixed(t["dtheta"].get<double>()) : "&ndash;") << "</td><td class=\"num\">" << vecText(t["v"]) << "</td><td class=\"num\">"
+          << vecText(t["c"]) << "</td><td class=\"num\">" << pl << "</td><td class=\"num\">" << vecText(t["at_reference"]["rotation"])
+          << "</td><td class=\"num\">" << vecText(t["at_reference"]["translation"]) << "</td></tr>\n";
+      }
+      if (m.contains("vs_measured")) {
+        const Json& c = m["vs_measured"];
+        const auto errors = [](const Json& rel) {
+          std::string out;
+          const char* axis[] = {"X'", "Y'", "Z'"};
+          for (std::size_t k = 0; k < 3; ++k)
+            if (!rel[k].is_null()) out += fmt::format("{}{} {:+.1f}&nbsp;%", out.empty() ? "" : ", ", axis[k], 100.0 * rel[k].get<double>());
+          return out.empty() ? std::string("&ndash;") : out;
+        };
+        h << "<tr class=\"note\"><td colspan=\"9\">&nbsp;&nbsp;translation against " << htmlEscape(str(c, "motion")) << ": linear " << errors(c["linear"]["translation_relative"])
+          << (c.contains("large") ? "; large deflection " + errors(c["large"]["translation_relative"]) : std::string()) << "</td></tr>\n";
+      }
     }
     h << "</table>\n<p class=\"note\">X'Y'Z' rotations and translations are those of the stage reference point "
       << (r["motions"].empty() ? "" : vecText(r["motions"][0]["at_reference"]["point"])) << " " << L << "; forces in " << F << ".</p>\n";

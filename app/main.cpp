@@ -80,6 +80,13 @@ fact::Vec3 parsePoint(const std::string& text, const app::UnitSystem& u) {
   return p;
 }
 
+// A scene read from its file, with the command line's choice of model over its own.
+app::Scene loadSceneWithModel(const std::string& path, const app::ModelOverride& o) {
+  app::Scene scene = app::loadScene(path);
+  o.applyTo(scene.model);
+  return scene;
+}
+
 void print(const app::Json& j, bool json, const std::string& text) {
   if (json)
     std::cout << j.dump(2) << "\n";
@@ -97,12 +104,20 @@ int main(int argc, char** argv) {
   bool json = false, quiet = false;
   std::string scenePath, twistText, beforePath, afterPath, planeText, referenceText, lengthUnit = "in";
 
+  app::ModelOverride modelOverride;
+  const auto addModelOptions = [&](CLI::App* c) {
+    c->add_option("--model", modelOverride.model, "linear (FACT, small motions; default) or large (every leg a geometrically exact rod, beside the linear model)");
+    c->add_option("--active-legs", modelOverride.activeLegs, "large model: auto (TCAs as rods, wires as ideal actuators; default), rod or actuator");
+    c->add_option("--segments", modelOverride.segments, "large model: RK4 steps per rod (default: the scene's, else 24)");
+  };
   CLI::App* analyze = cli.add_subcommand("analyze", "FACT analysis of a scene: stiffness, PFS, constraint space, AFS, motions");
+  addModelOptions(analyze);
   analyze->add_option("scene", scenePath, "scene file (YAML)")->required();
   analyze->add_flag("--json", json, "print one JSON object instead of the text report");
   analyze->add_flag("-q,--quiet", quiet, "no progress messages on stderr");
 
   CLI::App* loads = cli.add_subcommand("loads", "Eq. (16): load magnitudes that drive a desired twist");
+  addModelOptions(loads);
   loads->add_option("scene", scenePath, "scene file (YAML)")->required();
   loads->add_option("--twist", twistText, "desired twist \"w1 w2 w3 v1 v2 v3\" in rad and the scene's length unit")->required();
   bool wantPressures = false;
@@ -136,6 +151,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"ray", "raster"}));
   };
   CLI::App* renderCmd = cli.add_subcommand("render", "ray-trace one view of a scene to a PNG");
+  addModelOptions(renderCmd);
   renderCmd->add_option("scene", scenePath, "scene file (YAML)")->required();
   renderCmd->add_option("--view", viewName, "view name (default: the scene's first view)");
   renderCmd->add_option("-o,--output", outPath, "output PNG (default SCENE-VIEW.png)");
@@ -144,6 +160,7 @@ int main(int argc, char** argv) {
 
   int frames = 72;
   CLI::App* turntableCmd = cli.add_subcommand("turntable", "orbit the camera around a view: an .mp4/.gif (with ffmpeg) or a folder of PNG frames");
+  addModelOptions(turntableCmd);
   turntableCmd->add_option("scene", scenePath, "scene file (YAML)")->required();
   turntableCmd->add_option("--view", viewName, "view name (default: the scene's first view)");
   turntableCmd->add_option("--frames", frames, "number of frames for one full turn (default 72)");
@@ -152,7 +169,8 @@ int main(int argc, char** argv) {
 
   std::string actuationName, sweepText;
   double exaggeration = 0.0;
-  CLI::App* animateCmd = cli.add_subcommand("animate", "sweep a TCA's chamber pressures and animate the predicted small motion");
+  CLI::App* animateCmd = cli.add_subcommand("animate", "sweep a TCA's chamber pressures and animate the predicted motion (linear, or large deflection with --model large)");
+  addModelOptions(animateCmd);
   animateCmd->add_option("scene", scenePath, "scene file (YAML)")->required();
   animateCmd->add_option("--actuation", actuationName, "an actuation entry with pressures, or a TCA (all chambers alike)")->required();
   animateCmd->add_option("--sweep", sweepText, "pressure range FROM:TO, e.g. 0:10psi")->required();
@@ -164,6 +182,7 @@ int main(int argc, char** argv) {
   rendererFlag(animateCmd);
 
   CLI::App* figuresCmd = cli.add_subcommand("figures", "render every view of every scene in a folder");
+  addModelOptions(figuresCmd);
   figuresCmd->add_option("-o,--output", outDir, "output folder (default figures)");
   figuresCmd->add_option("--scenes", scenesDir, "folder of scene files (default scenes)");
   renderFlags(figuresCmd);
@@ -207,6 +226,7 @@ int main(int argc, char** argv) {
   app::WatchOptions watchOptions;
   bool noRay = false, noAnimations = false;
   CLI::App* watchCmd = cli.add_subcommand("watch", "re-analyse and redraw a scene on every save; DIR/index.html shows the result live");
+  addModelOptions(watchCmd);
   watchCmd->add_option("scene", scenePath, "scene file (YAML)")->required();
   watchCmd->add_option("-o,--output", watchOptions.outDir, "output folder (default watch)");
   watchCmd->add_option("--preview-size", watchOptions.previewSize, "raster preview size WIDTHxHEIGHT (default 640x480)");
@@ -230,7 +250,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*renderCmd) {
-      const app::Scene scene = app::loadScene(scenePath);
+      const app::Scene scene = loadSceneWithModel(scenePath, modelOverride);
       const fact::Analysis a = fact::analyze(scene.mechanism);
       const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName);
       if (outPath.empty()) outPath = std::filesystem::path(scenePath).stem().string() + "-" + view.name + ".png";
@@ -238,7 +258,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*turntableCmd) {
-      const app::Scene scene = app::loadScene(scenePath);
+      const app::Scene scene = loadSceneWithModel(scenePath, modelOverride);
       const fact::Analysis a = fact::analyze(scene.mechanism);
       const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName);
       if (turntableCmd->count("--spp") == 0) ro.spp = 4;  // turntables trade samples for frames
@@ -247,12 +267,15 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*animateCmd) {
-      const app::Scene scene = app::loadScene(scenePath);
+      const app::Scene scene = loadSceneWithModel(scenePath, modelOverride);
       const fact::Analysis a = fact::analyze(scene.mechanism);
       if (animateCmd->count("--spp") == 0) ro.spp = 4;
       if (animateCmd->count("--exaggeration") && !(exaggeration > 0)) throw app::UnitError("--exaggeration must be positive");
-      app::animateSweep(scene, a, viewName, actuationName, sweepText, frames, animateCmd->count("--exaggeration") ? exaggeration : 0.0, ro, outPath);
-      return 0;
+      const app::SweepOutputs outs =
+          app::animateSweep(scene, a, viewName, actuationName, sweepText, frames, animateCmd->count("--exaggeration") ? exaggeration : 0.0, ro, outPath);
+      if (outs.stopped.empty()) return 0;
+      std::cerr << "factstudio: " << scenePath << ": " << outs.stopped << " (the frames below it are written)\n";
+      return kExitNotReachable;
     }
     if (*figuresCmd) {
       std::vector<std::filesystem::path> files;
@@ -263,15 +286,21 @@ int main(int argc, char** argv) {
       if (files.empty()) throw app::UnitError(scenesDir + ": no .yaml scene files");
       // Check every scene before rendering any, so a bad file costs no time.
       std::vector<app::Scene> scenes;
-      for (const auto& f : files) scenes.push_back(app::loadScene(f.string()));
+      for (const auto& f : files) scenes.push_back(loadSceneWithModel(f.string(), modelOverride));
       std::filesystem::create_directories(outDir);
       std::filesystem::create_directories(std::filesystem::path(outDir) / "scenes");
       int count = 0;
+      bool incomplete = false;  // a large-deflection solve stopped short somewhere
       std::vector<app::GallerySection> sections;
       for (const app::Scene& scene : scenes) {
         const fact::Analysis a = fact::analyze(scene.mechanism);
         const std::string stem = std::filesystem::path(scene.path).stem().string();
-        const app::Json report = app::analysisJson(scene, a);
+        const app::SceneMotions motions = app::computeMotions(scene, a);
+        const app::Json report = app::analysisJson(scene, a, motions);
+        for (const std::string& f : motions.failures()) {
+          std::cerr << "factstudio: " << scene.path << ": large deflection: " << f << "\n";
+          incomplete = true;
+        }
         app::GallerySection sec;
         sec.id = stem;
         sec.title = scene.name;
@@ -296,11 +325,19 @@ int main(int argc, char** argv) {
           const std::string base = stem + "-" + an.name;
           const std::string target = (std::filesystem::path(outDir) / base).string() + (an.format == "frames" ? "" : "." + an.format);
           const app::SweepOutputs outs = app::animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, aro, target);
+          if (!outs.stopped.empty()) {
+            std::cerr << "factstudio: " << scene.path << ": animation " << an.name << ": " << outs.stopped << "\n";
+            incomplete = true;
+          }
           const auto rel = [&](const std::string& f) { return std::filesystem::relative(f, outDir).string(); };
           sec.items.push_back({rel(outs.animation), an.name, "Chamber pressures of '" + an.actuation + "' swept over " + an.sweep +
-                               ": the stage moves by the predicted small-motion twist (exaggerated), the swept chambers are tinted by pressure.",
+                               (scene.model.model == app::MotionModel::Large
+                                   ? ": the stage and legs stand at each pressure's solved large-deflection pose and shapes (not exaggerated), the swept chambers are tinted by pressure."
+                                   : ": the stage moves by the predicted small-motion twist (exaggerated), the swept chambers are tinted by pressure."),
                                app::GalleryItem::Kind::Animation});
-          sec.items.push_back({rel(outs.plot), an.name + " (plot)", "Rotation and reference-point displacement against chamber pressure; dots are the scene's measured points.",
+          sec.items.push_back({rel(outs.plot), an.name + " (plot)", std::string("Rotation and reference-point displacement against chamber pressure") +
+                                   (scene.model.model == app::MotionModel::Large ? ", by the linear model (red) and the large-deflection model (blue, dashed)" : "") +
+                                   "; dots are the scene's measured points.",
                                app::GalleryItem::Kind::Plot});
           ++count;
         }
@@ -322,10 +359,13 @@ int main(int argc, char** argv) {
                                "linked beside them.", scenes.size(), ro.spp);
       app::writeFileAtomically((std::filesystem::path(outDir) / "index.html").string(), app::pageHtml(sections, page));
       if (!ro.quiet) std::cerr << "figures: " << count << " images and animations in " << outDir << ", gallery " << (std::filesystem::path(outDir) / "index.html").string() << "\n";
-      return 0;
+      return incomplete ? kExitNotReachable : 0;
     }
     if (*watchCmd) {
       watchOptions.scenePath = scenePath;
+      watchOptions.model = modelOverride;
+      app::ModelOptions check;
+      modelOverride.applyTo(check);  // a bad --model fails now, not on the first save
       watchOptions.render = ro;
       watchOptions.rayTrace = !noRay;
       watchOptions.animations = !noAnimations;
@@ -422,12 +462,15 @@ int main(int argc, char** argv) {
       return within ? 0 : 1;
     }
     if (*analyze || *loads) {
-      const app::Scene scene = app::loadScene(scenePath);
+      const app::Scene scene = loadSceneWithModel(scenePath, modelOverride);
       const fact::Analysis a = fact::analyze(scene.mechanism);
       if (*analyze) {
-        const app::Json r = app::analysisJson(scene, a);
+        const app::SceneMotions motions = app::computeMotions(scene, a);
+        const app::Json r = app::analysisJson(scene, a, motions);
         print(r, json, json ? "" : app::analysisText(r));
-        return 0;
+        // A large-deflection solve that stopped short is reported in full, and is a failure.
+        for (const std::string& f : motions.failures()) std::cerr << "factstudio: " << scenePath << ": large deflection: " << f << "\n";
+        return motions.failures().empty() ? 0 : kExitNotReachable;
       }
       const fact::Twist desired = parseTwist(twistText, scene.units);
       if (a.afs.loads.empty()) {

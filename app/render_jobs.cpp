@@ -77,8 +77,15 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   const render::Font font;
   const auto frame = [&](int k) {
     FrameState state;
-    state.stageMotion = sweep.frames[static_cast<std::size_t>(k)].twist;
+    const AnimationFrame& af = sweep.frames[static_cast<std::size_t>(k)];
+    state.stageMotion = af.twist;
     state.exaggeration = exaggeration > 0 ? exaggeration : view.exaggeration;
+    if (af.large) {
+      // The solved pose and leg shapes as they are: nothing to exaggerate.
+      state.stageMotion = af.large->screw;
+      state.exaggeration = 1.0;
+      for (const fact::LegEquilibrium& leg : af.large->equilibrium.legs) state.legShapes.push_back(leg.nodes);
+    }
     state.legHeat.assign(scene.mechanism.constraints.size(), 0.0);
     state.legHeat[sweep.constraint] = sweep.frames[static_cast<std::size_t>(k)].pressure / sweep.maxPressure;
     state.chamberHeat.assign(scene.mechanism.constraints.size(), std::nullopt);
@@ -90,7 +97,7 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
     render::annotate(img, figure, camera, font);
     return img;
   };
-  const std::string written = render::writeFrames(frames, frame, outPath, ro.alpha, progressPrinter("animate " + actuation, ro.quiet),
+  const std::string written = render::writeFrames(static_cast<int>(sweep.frames.size()), frame, outPath, ro.alpha, progressPrinter("animate " + actuation, ro.quiet),
                                                   [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
   // The plot beside the animation: OUT-plot.svg, or plot.svg inside a folder of frames.
   const std::filesystem::path out(written);
@@ -99,7 +106,7 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   std::ofstream(tmp) << sweepPlotSvg(scene, sweep);
   std::filesystem::rename(tmp, plot);
   if (!ro.quiet) std::cerr << "wrote " << written << " and " << plot.string() << "\n";
-  return {written, plot.string()};
+  return {written, plot.string(), sweep.stopped};
 }
 
 std::string renderSceneTurntable(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, int frames, const RenderOptions& ro,

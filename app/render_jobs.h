@@ -38,6 +38,7 @@ void renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& vie
 struct SweepOutputs {
   std::string animation;  ///< the .gif/.mp4, or the folder of frames
   std::string plot;       ///< the SVG plot beside it
+  std::string stopped;    ///< large deflection: why the sweep ended early (empty: it did not)
 };
 /// A pressure sweep of one TCA rendered to `outPath`, with its SVG plot beside it.
 SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std::string& viewName, const std::string& actuation, const std::string& sweepText,

@@ -5,23 +5,11 @@
 #include <array>
 #include <cmath>
 
+#include "app/unit_json.h"
 #include "fact/screw.h"
 
 namespace app {
 namespace {
-
-Json vec(const fact::Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
-// Twists in the scene's units: [rad, rad, rad, length, length, length].
-Json twistJson(const fact::Twist& t, const UnitSystem& u, double perUnitLoad = 1.0) {
-  const fact::Vec3 w = t.angular() * perUnitLoad, v = t.linear() * perUnitLoad / u.metresPerLength;
-  return Json::array({w.x(), w.y(), w.z(), v.x(), v.y(), v.z()});
-}
-// Wrenches in the scene's units: [force x3, force*length x3].
-Json wrenchJson(const fact::Wrench& w, const UnitSystem& u) {
-  const fact::Vec3 f = w.force() / u.newtonsPerForce, m = w.moment() / (u.newtonsPerForce * u.metresPerLength);
-  return Json::array({f.x(), f.y(), f.z(), m.x(), m.y(), m.z()});
-}
 
 std::string fmtVec(const Json& v, int digits = 4) {
   if (v.is_null()) return "-";
@@ -81,17 +69,6 @@ Json typeJson(const fact::FactType& t, const UnitSystem& u) {
               {"geometry", g}};
 }
 
-std::string loadName(const fact::Constraint& c, std::size_t j) {
-  const fact::LoadSpec& l = c.loads[j];
-  if (!l.label.empty()) return l.label;
-  switch (l.kind) {
-    case fact::LoadSpec::Kind::Axial: return "axial force";
-    case fact::LoadSpec::Kind::Force: return "force";
-    case fact::LoadSpec::Kind::Moment: return "pure moment";
-  }
-  return "load";
-}
-
 }  // namespace
 
 Json unitsJson(const UnitSystem& u) {
@@ -105,228 +82,86 @@ Json unitsJson(const UnitSystem& u) {
 }
 
 namespace {
-// The AFS columns of constraint i, in load order.
-std::vector<const fact::LoadTwist*> columnsOf(const fact::Analysis& a, std::size_t i) {
-  std::vector<const fact::LoadTwist*> out;
-  for (const auto& lt : a.afs.loads)
-    if (lt.constraint == i) out.push_back(&lt);
+
+// Relative error of each component of `model` against `measured`, or null for components
+// the measurement shows as zero (below 1e-3 of its largest).
+Json relativeErrors(const fact::Vec3& model, const fact::Vec3& measured) {
+  Json out = Json::array();
+  const double big = measured.cwiseAbs().maxCoeff();
+  for (int k = 0; k < 3; ++k)
+    out.push_back(std::abs(measured[k]) > 1e-3 * big && big > 0 ? Json((model[k] - measured[k]) / std::abs(measured[k])) : Json());
   return out;
 }
 
-std::string whyNoMotion(const fact::Analysis& a, const fact::Constraint& c, std::size_t i) {
-  for (const auto& is : a.afs.issues)
-    if (is.constraint == i) return is.message;
-  return "the load of constraint '" + c.name + "' has no defined motion";
-}
-}  // namespace
-
-std::optional<fact::Twist> axialTwistPerForce(const Scene& scene, const fact::Analysis& a, std::size_t i) {
-  const auto cols = columnsOf(a, i);
-  if (cols.empty()) return std::nullopt;
-  if (!scene.tcas[i].hasChambers) return cols.front()->twist;
-  // Three unit chamber forces on lines symmetric about the axis sum to three times a unit
-  // axial force, so the axial twist is their mean.
-  fact::Twist sum;
-  for (const auto* c : cols) sum += c->twist;
-  return sum * (1.0 / static_cast<double>(cols.size()));
+Json comparisonJson(const fact::Twist& model, const fact::Twist& measured, const fact::Vec3& reference, double L) {
+  const fact::Vec3 tm = model.displacementAt(reference) / L, tr = measured.displacementAt(reference) / L;
+  return Json{{"rotation_error", vec(model.angular() - measured.angular())},
+              {"translation_error", vec(tm - tr)},
+              {"rotation_relative", relativeErrors(model.angular(), measured.angular())},
+              {"translation_relative", relativeErrors(tm, tr)}};
 }
 
-fact::PressureCalibration resolveCalibration(const Scene& scene, const fact::Analysis& a, const std::string& name) {
-  const CalibrationSpec* spec = nullptr;
-  for (const auto& c : scene.calibrations)
-    if (c.name == name) spec = &c;
-  if (!spec) throw SceneError({scene.path, 0, 0}, "calibrations", "no calibration named '" + name + "'");
-  std::vector<double> p, f;
-  for (const auto& pt : spec->points) {
-    p.push_back(pt.pressure);
-    if (!pt.matchRotation) {
-      f.push_back(pt.force);
-      continue;
-    }
-    // The force that gives this rotation on the first constraint driven by the calibration.
-    std::optional<fact::Twist> perForce;
-    for (std::size_t i = 0; i < scene.tcas.size() && !perForce; ++i)
-      if (scene.tcas[i].calibration == name) perForce = axialTwistPerForce(scene, a, i);
-    if (!perForce || perForce->angular().norm() == 0.0)
-      throw SceneError(spec->where, "calibrations." + name, "match_rotation needs a TCA using this calibration whose axial force rotates the stage");
-    f.push_back(pt.rotation / perForce->angular().norm());
-  }
-  try {
-    return fact::PressureCalibration(p, f, spec->outside);
-  } catch (const fact::CalibrationError& e) {
-    throw SceneError(spec->where, "calibrations." + name, e.what());
-  }
-}
-
-namespace {
-struct ChamberSolve {
-  fact::BoundedLoadSolution solution;
-  Json loads;
-};
-
-ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure) {
+Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& scene, double lengthScale, int segments) {
   const UnitSystem& u = scene.units;
-  const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
-  Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
-  std::vector<std::optional<fact::PressureCalibration>> cals(scene.mechanism.constraints.size());
-  bool anyChambers = false;
-  for (std::size_t i = 0; i < scene.tcas.size(); ++i)
-    if (scene.tcas[i].hasChambers && !scene.tcas[i].calibration.empty()) {
-      cals[i] = resolveCalibration(scene, a, scene.tcas[i].calibration);
-      anyChambers = true;
-    }
-  if (!anyChambers) throw SceneError({scene.path, 0, 0}, "constraints", "no TCA has chambers: and a calibration:, so there are no pressures to solve for");
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const auto& cal = cals[a.afs.loads[static_cast<std::size_t>(k)].constraint];
-    if (!cal) continue;
-    const double pmax = maxPressure ? std::min(*maxPressure, cal->maxPressure()) : cal->maxPressure();
-    lo[k] = 0.0;
-    hi[k] = cal->force(std::max(pmax, cal->minPressure())) / 3.0;  // a chamber carries a third of the TCA's force
-  }
-  ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), Json::array()};
-  const fact::BoundedLoadSolution& s = out.solution;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const fact::LoadTwist& lt = a.afs.loads[static_cast<std::size_t>(k)];
-    const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
-    const auto& cal = cals[lt.constraint];
-    const bool bound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
-    Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(s.magnitudes[k], Dimension::Force)},
-           {"force_unit", u.force}, {"at_bound", bound}};
-    if (cal) e["pressure"] = u.fromSi(cal->pressure(3.0 * std::clamp(s.magnitudes[k], lo[k], hi[k])), Dimension::Pressure);
-    out.loads.push_back(e);
-  }
-  return out;
-}
-}  // namespace
-
-std::vector<NamedMotion> sceneMotions(const Scene& scene, const fact::Analysis& a) {
-  const UnitSystem& u = scene.units;
-  std::vector<NamedMotion> out;
-  for (const ActuationSpec& s : scene.actuation) {
-    if (s.mode == ActuationSpec::Mode::SolvePressures) {
-      const ChamberSolve cs = solveChambers(scene, a, s.desired, std::nullopt);
-      NamedMotion nm{s.name, "analytical", cs.solution.achieved, Json::object()};
-      nm.load = Json{{"kind", "solved chamber pressures"}, {"chambers", cs.loads}, {"unit", u.label(Dimension::Pressure)},
-                     {"reachable", cs.solution.reachable}, {"relative_residual", cs.solution.relativeResidual}, {"desired", twistJson(s.desired, u)}};
-      out.push_back(nm);
-      continue;
-    }
-    if (s.mode == ActuationSpec::Mode::SolveLoads) {
-      if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
-      const fact::LoadSolution ls = fact::solveLoads(a.afs, s.desired);
-      Json loads = Json::array();
-      for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
-        const fact::LoadTwist& lt = a.afs.loads[k];
-        const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
-        const Dimension dim = c.loads[lt.load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
-        loads.push_back(Json{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)},
-                             {"magnitude", u.fromSi(ls.magnitudes[static_cast<Eigen::Index>(k)], dim)}, {"unit", u.label(dim)}});
-      }
-      NamedMotion nm{s.name, "analytical", ls.achieved, Json::object()};
-      nm.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
-                     {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
-      out.push_back(nm);
-      continue;
-    }
-    const fact::Constraint& c = scene.mechanism.constraints[s.constraint];
-    const auto cols = columnsOf(a, s.constraint);
-    if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, c, s.constraint));
-    if (s.mode == ActuationSpec::Mode::Pressures) {
-      const fact::PressureCalibration cal = resolveCalibration(scene, a, scene.tcas[s.constraint].calibration);
-      fact::Twist T;
-      Json ps = Json::array();
-      for (std::size_t k = 0; k < 3; ++k) {
-        double f = 0.0;
-        try {
-          f = cal.force(s.pressures[k]) / 3.0;  // each chamber carries a third of the calibrated force
-        } catch (const fact::CalibrationError& e) {
-          throw SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
-        }
-        T += cols[k]->twist * f;
-        ps.push_back(u.fromSi(s.pressures[k], Dimension::Pressure));
-      }
-      NamedMotion nm{s.name, "analytical", T, Json::object()};
-      nm.load = Json{{"constraint", c.name}, {"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)},
-                     {"chosen", "calibration '" + scene.tcas[s.constraint].calibration + "'"}};
-      out.push_back(nm);
-      continue;
-    }
-    const std::optional<fact::Twist> perUnit = s.allChambers ? axialTwistPerForce(scene, a, s.constraint) : std::optional<fact::Twist>();
-    const fact::LoadTwist* lt = nullptr;
-    for (const auto* col : cols)
-      if (col->load == s.load) lt = col;
-    const fact::Twist unitTwist = s.allChambers ? *perUnit : lt->twist;
-    double f = s.value;
-    std::string how = "given";
-    if (s.mode != ActuationSpec::Mode::Magnitude) {
-      double target = s.value;
-      if (s.mode == ActuationSpec::Mode::MatchMotion) {
-        for (const MeasuredMotion& m : scene.measured)
-          if (m.name == s.motion) target = fact::displacementTwist(m.before, m.after).angular().norm();
-        how = "matches the rotation of '" + s.motion + "'";
-      } else {
-        how = fmt::format("matches a rotation of {:.6g} rad", target);
-      }
-      const double perForce = unitTwist.angular().norm();
-      if (perForce == 0.0) throw SceneError(s.where, "actuation", "'" + s.name + "': the load produces no rotation, so it cannot match one");
-      f = target / perForce;  // Eq. (10) is linear in f
-    }
-    const bool moment = !s.allChambers && c.loads[s.load].kind == fact::LoadSpec::Kind::Moment;
-    const Dimension dim = moment ? Dimension::Moment : Dimension::Force;
-    NamedMotion nm{s.name, "analytical", unitTwist * f, Json::object()};
-    nm.load = Json{{"constraint", c.name}, {"load", s.allChambers ? Json("all chambers") : Json(s.load + 1)},
-                   {"kind", s.allChambers ? std::string("axial force (all chambers alike)") : loadName(c, s.load)},
-                   {"magnitude", u.fromSi(f, dim)}, {"unit", u.label(dim)}, {"chosen", how}};
-    out.push_back(nm);
-  }
-  for (const MeasuredMotion& m : scene.measured) {
-    out.push_back({m.name, "measured (small-motion twist)", fact::displacementTwist(m.before, m.after), Json()});
-    out.push_back({m.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(m.before, m.after), Json()});
-  }
-  return out;
-}
-
-Json motionJson(const NamedMotion& m, const UnitSystem& u, const fact::Vec3& reference,
-                const std::optional<fact::Plane>& plane, double lengthScale) {
   const double L = u.metresPerLength;
-  // Solved motions carry round-off of the solver's tolerance in their rotation.
-  const bool solved = m.load.is_object() && (m.load.contains("chambers") || m.load.contains("in_afs"));
-  const fact::ScrewParameters s = fact::decompose(m.twist, lengthScale, solved ? 1e-6 : 1e-12);
-  Json j{{"name", m.name}, {"source", m.source}, {"twist", twistJson(m.twist, u)}};
-  if (!m.load.is_null()) j["load"] = m.load;
-  switch (s.kind) {
-    case fact::ScrewParameters::Kind::Zero:
-      j["kind"] = "zero";
-      j["dtheta"] = 0.0;
-      j["v"] = j["c"] = j["c_nearest"] = j["p"] = Json();
-      break;
-    case fact::ScrewParameters::Kind::Translation:
-      j["kind"] = "translation";
-      j["dtheta"] = 0.0;
-      j["distance"] = s.magnitude / L;
-      j["v"] = vec(s.direction);
-      j["c"] = j["c_nearest"] = Json();
-      j["p"] = "infinite";
-      break;
-    case fact::ScrewParameters::Kind::Screw: {
-      j["kind"] = std::abs(s.pitch) <= 1e-9 * lengthScale ? "rotation" : "screw";
-      j["dtheta"] = s.magnitude;
-      j["v"] = vec(s.direction);
-      j["p"] = s.pitch / L;
-      j["c_nearest"] = vec(s.point / L);
-      const std::optional<fact::Vec3> onPlane = plane ? s.pointOnPlane(*plane) : std::nullopt;
-      j["c"] = onPlane ? vec(*onPlane / L) : vec(s.point / L);
-      j["c_convention"] = onPlane ? "where the axis crosses the report plane" : "the axis point nearest the origin";
-      break;
-    }
+  const fact::Vec3 ref = scene.mechanism.referencePoint;
+  Json legs = Json::array();
+  for (std::size_t i = 0; i < lm.equilibrium.legs.size(); ++i) {
+    const fact::LegEquilibrium& leg = lm.equilibrium.legs[i];
+    Json line = Json::array();
+    for (const fact::RodNode& n : leg.nodes) line.push_back(vec(n.position / L));
+    legs.push_back(Json{{"name", scene.mechanism.constraints[i].name},
+                        {"model", lm.idealActuator[i] ? "ideal actuator" : "rod"},
+                        {"ground_reaction", leg.groundReaction ? wrenchJson(*leg.groundReaction, u) : Json()},
+                        {"centre_line", line}});
   }
-  j["at_reference"] = Json{{"point", vec(reference / L)},
-                           {"rotation", vec(m.twist.angular())},
-                           {"translation", vec(m.twist.displacementAt(reference) / L)}};
+  Json points = Json::array();
+  for (const fact::Vec3& p : lm.points) points.push_back(vec(p / L));
+  Json three = screwJson(lm.threePoint, u, ref, scene.axisPlane, lengthScale, 1e-9);
+  three["points"] = points;
+  const fact::Vec3 moved = lm.equilibrium.stage.applyToPoint(ref);
+  Json j{{"converged", lm.converged},
+         {"load_reached", lm.loadReached},
+         {"load", lm.load},
+         {"legs", legs},
+         {"pose", Json{{"rotation_vector", vec(fact::rotationLog(lm.equilibrium.stage.rotation()))}, {"translation", vec(lm.equilibrium.stage.translation() / L)}}},
+         {"finite_screw", screwJson(lm.screw, u, ref, scene.axisPlane, lengthScale, 1e-9)},
+         {"three_point", three},
+         {"dtheta", lm.threePoint.angular().norm()},
+         {"reference_displacement", vec((moved - ref) / L)},
+         {"minus_linear", Json{{"rotation", vec(lm.threePoint.angular() - linear.angular())},
+                               {"translation", vec((lm.threePoint.displacementAt(ref) - linear.displacementAt(ref)) / L)}}},
+         {"solver", Json{{"iterations", lm.iterations}, {"load_steps", lm.loadSteps}, {"residual", lm.residual}, {"segments_per_rod", segments}}}};
+  if (!lm.converged) j["message"] = lm.message;
   return j;
 }
 
-Json analysisJson(const Scene& scene, const fact::Analysis& a) {
+}  // namespace
+
+Json motionJson(const Motion& m, const SceneMotions& all, const Scene& scene, double lengthScale) {
+  const UnitSystem& u = scene.units;
+  const fact::Vec3 ref = scene.mechanism.referencePoint;
+  // Solved motions carry round-off of the solver's tolerance in their rotation.
+  const bool solved = m.load.is_object() && (m.load.contains("chambers") || m.load.contains("in_afs"));
+  Json j = screwJson(m.twist, u, ref, scene.axisPlane, lengthScale, solved ? 1e-6 : 1e-12);
+  j["name"] = m.name;
+  j["source"] = m.source;
+  if (!m.load.is_null()) j["load"] = m.load;
+  if (m.large) j["large"] = largeJson(*m.large, m.twist, scene, lengthScale, all.options.segments);
+  if (const Motion* meas = m.measured.empty() ? nullptr : all.find(m.measured)) {
+    Json c{{"motion", meas->name},
+           {"rotation", vec(meas->twist.angular())},
+           {"translation", vec(meas->twist.displacementAt(ref) / u.metresPerLength)},
+           {"linear", comparisonJson(m.twist, meas->twist, ref, u.metresPerLength)}};
+    if (m.large) c["large"] = comparisonJson(m.large->threePoint, meas->twist, ref, u.metresPerLength);
+    j["vs_measured"] = c;
+  }
+  return j;
+}
+
+Json analysisJson(const Scene& scene, const fact::Analysis& a) { return analysisJson(scene, a, computeMotions(scene, a)); }
+
+Json analysisJson(const Scene& scene, const fact::Analysis& a, const SceneMotions& sm) {
   const UnitSystem& u = scene.units;
   const fact::Mechanism& mech = scene.mechanism;
   Json r;
@@ -400,9 +235,16 @@ Json analysisJson(const Scene& scene, const fact::Analysis& a) {
   r["afs"] = afs;
 
   Json motions = Json::array();
-  for (const NamedMotion& nm : sceneMotions(scene, a))
-    motions.push_back(motionJson(nm, u, mech.referencePoint, scene.axisPlane, a.lengthScale));
+  for (const Motion& motion : sm.motions) motions.push_back(motionJson(motion, sm, scene, a.lengthScale));
   r["motions"] = motions;
+  if (sm.options.model == MotionModel::Large) {
+    const LargeDeflectionModel model(scene, a, sm.options);
+    r["model"] = Json{{"name", "large"}, {"description", model.description()},
+                      {"active_legs", sm.options.activeLegs == ActiveLegModel::Rod ? "rod" : sm.options.activeLegs == ActiveLegModel::Actuator ? "actuator" : "auto"},
+                      {"segments_per_rod", sm.options.segments}};
+  } else {
+    r["model"] = Json{{"name", "linear"}, {"description", "linear FACT: small motions, Eq. (10)-(16)"}};
+  }
 
   // K_TW in scene units: blocks [f<-w, f<-v; tau<-w, tau<-v].
   const double F = u.newtonsPerForce, L = u.metresPerLength;
@@ -420,6 +262,60 @@ Json analysisJson(const Scene& scene, const fact::Analysis& a) {
   return r;
 }
 
+namespace {
+
+template <class Line>
+void largeText(const Json& g, const std::string& L, const Line& line) {
+  if (!g["converged"].get<bool>()) {
+    line("    LARGE DEFLECTION: " + g["message"].get<std::string>());
+    line(fmt::format("      shown: the equilibrium reached at {:.1f} % of the load", 100.0 * g["load_reached"].get<double>()));
+  }
+  const Json& t = g["three_point"];
+  std::string legs;
+  for (const Json& leg : g["legs"]) legs += (legs.empty() ? "" : ", ") + leg["name"].get<std::string>() + " " + leg["model"].get<std::string>();
+  line("    large deflection (" + legs + "):");
+  const Json& load = g["load"];
+  if (load.contains("magnitude"))
+    line(fmt::format("      load {} = {} {} ({}; {})", load["kind"].get<std::string>(), fmtNum(load["magnitude"]), load["unit"].get<std::string>(),
+                     load["chosen"].get<std::string>(), load["as"].get<std::string>()));
+  else if (load.contains("chamber_forces"))
+    line(fmt::format("      chamber forces {} {} ({})", fmtVec(load["chamber_forces"]), load["force_unit"].get<std::string>(), load["as"].get<std::string>()));
+  else if (load.contains("kind"))
+    line("      loads: " + load["kind"].get<std::string>());
+  if (t["kind"] == "rotation" || t["kind"] == "screw") {
+    line(fmt::format("      three-point script: c = {} {}, v = {}, p = {} {}/rad, dtheta = {} rad", fmtVec(t["c"]), L, fmtVec(t["v"]), fmtNum(t["p"]), L,
+                     fmtNum(t["dtheta"])));
+    const Json& e = g["finite_screw"];
+    if (e["kind"] == "rotation" || e["kind"] == "screw")
+      line(fmt::format("      exact finite screw: c = {} {}, p = {} {}/rad", fmtVec(e["c"]), L, fmtNum(e["p"]), L));
+  } else if (t["kind"] == "translation") {
+    line(fmt::format("      pure translation of {} {} along v = {}", fmtNum(t["distance"]), L, fmtVec(t["v"])));
+  } else {
+    line("      no motion");
+  }
+  line(fmt::format("      X'Y'Z' rotation {} rad   translation {} {}", fmtVec(t["at_reference"]["rotation"]), fmtVec(t["at_reference"]["translation"]), L));
+  line(fmt::format("      minus linear: rotation {} rad   translation {} {}", fmtVec(g["minus_linear"]["rotation"]), fmtVec(g["minus_linear"]["translation"]), L));
+  const Json& sv = g["solver"];
+  line(fmt::format("      solver: {} Newton iterations, {} load steps, residual {:.2g}", sv["iterations"].get<int>(), sv["load_steps"].get<int>(),
+                   sv["residual"].get<double>()));
+}
+
+std::string percentages(const Json& rel) {
+  std::string out;
+  const char* axis[] = {"X'", "Y'", "Z'"};
+  for (std::size_t k = 0; k < 3; ++k)
+    if (!rel[k].is_null()) out += fmt::format("{}{} {:+.1f} %", out.empty() ? "" : ", ", axis[k], 100.0 * rel[k].get<double>());
+  return out.empty() ? "-" : out;
+}
+
+template <class Line>
+void comparisonText(const Json& c, bool large, const Line& line) {
+  line("    against '" + c["motion"].get<std::string>() + "': translation errors " + std::string("linear ") + percentages(c["linear"]["translation_relative"]) +
+       (large ? "; large deflection " + percentages(c["large"]["translation_relative"]) : std::string()));
+}
+
+}  // namespace
+
 std::string analysisText(const Json& r) {
   const Json& U = r["units"];
   const std::string L = U["length"], F = U["force"];
@@ -427,6 +323,7 @@ std::string analysisText(const Json& r) {
   const auto line = [&](const std::string& s) { out += s + "\n"; };
   line("FACT analysis: " + r["name"].get<std::string>());
   line("Scene: " + r["scene"].get<std::string>());
+  if (r.contains("model") && r["model"]["name"] == "large") line("Model: linear FACT and, beside it, " + r["model"]["description"].get<std::string>());
   line(fmt::format("Units: length {}, force {}, angle rad (moduli {}); twists [w; v] = {}", L, F, U["modulus"].get<std::string>(), U["twist"].get<std::string>()));
   line("");
   line(fmt::format("Constraints ({})", r["constraints"].size()));
@@ -504,6 +401,8 @@ std::string analysisText(const Json& r) {
         line(fmt::format("    v = {}   p = {} {}/rad   dtheta = {} rad", fmtVec(m["v"]), fmtNum(m["p"]), L, fmtNum(m["dtheta"])));
       }
       line(fmt::format("    X'Y'Z' rotation {} rad   translation {} {}", fmtVec(m["at_reference"]["rotation"]), fmtVec(m["at_reference"]["translation"]), L));
+      if (m.contains("large")) largeText(m["large"], L, line);
+      if (m.contains("vs_measured")) comparisonText(m["vs_measured"], m.contains("large"), line);
     }
   }
   line("");
@@ -606,11 +505,13 @@ Json pointsTwistJson(const fact::StagePoints& before, const fact::StagePoints& a
   for (const auto* set : {&before, &after})
     for (const fact::Vec3& p : *set) scale = std::max(scale, p.norm());
   if (!(scale > 0)) scale = 1.0;
-  const NamedMotion small{"displacement twist", "measured (small-motion twist)", fact::displacementTwist(before, after), Json()};
-  const NamedMotion exact{"exact finite screw", "measured (exact finite screw)", fact::finiteScrewTwist(before, after), Json()};
-  return Json{{"units", unitsJson(u)},
-              {"twist", motionJson(small, u, reference, plane, scale)},
-              {"exact_finite_screw", motionJson(exact, u, reference, plane, scale)}};
+  Json small = screwJson(fact::displacementTwist(before, after), u, reference, plane, scale);
+  small["name"] = "displacement twist";
+  small["source"] = "measured (small-motion twist)";
+  Json exact = screwJson(fact::finiteScrewTwist(before, after), u, reference, plane, scale);
+  exact["name"] = "exact finite screw";
+  exact["source"] = "measured (exact finite screw)";
+  return Json{{"units", unitsJson(u)}, {"twist", small}, {"exact_finite_screw", exact}};
 }
 
 std::string pointsTwistText(const Json& r) {

@@ -6,31 +6,20 @@
 #include <optional>
 #include <string>
 
+#include "app/motions.h"
 #include "app/scene.h"
 #include "fact/analysis.h"
 
 namespace app {
 
-using Json = nlohmann::json;
+/// One motion as JSON in the scene's units: Eq. (17) decomposition, X'Y'Z' rotation and
+/// translation at the reference point (Table 2's rows), its loads, and beside them the
+/// large-deflection solution and the difference from a measured motion, where there are.
+Json motionJson(const Motion& m, const SceneMotions& all, const Scene& scene, double lengthScale);
 
-/// A motion to report: a twist (SI) with where it came from.
-struct NamedMotion {
-  std::string name;
-  std::string source;  ///< "analytical", "measured (small-motion twist)", "measured (exact finite screw)"
-  fact::Twist twist;
-  Json load;           ///< for analytical motions: which load, and its magnitude
-};
-
-/// Twist magnitudes for the scene's actuation entries (Eq. (10), (14)) and the twists of
-/// its measured motions. Throws SceneError for an entry the analysis cannot honour.
-std::vector<NamedMotion> sceneMotions(const Scene& scene, const fact::Analysis& a);
-
-/// Eq. (17) decomposition of one motion, in `units`, with the small-motion rotation and
-/// translation at `reference` (Table 2's X'Y'Z' rows).
-Json motionJson(const NamedMotion& m, const UnitSystem& units, const fact::Vec3& reference,
-                const std::optional<fact::Plane>& plane, double lengthScale);
-
+/// The whole analysis, with the motions computed by the scene's model.
 Json analysisJson(const Scene& scene, const fact::Analysis& a);
+Json analysisJson(const Scene& scene, const fact::Analysis& a, const SceneMotions& motions);
 std::string analysisText(const Json& report);
 
 Json loadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, const fact::LoadSolution& s);

@@ -94,6 +94,25 @@ struct OutputFields {
 
 }  // namespace
 
+bool parseActiveLegs(const std::string& text, ActiveLegModel& out) {
+  if (text == "auto") out = ActiveLegModel::Auto;
+  else if (text == "rod") out = ActiveLegModel::Rod;
+  else if (text == "actuator") out = ActiveLegModel::Actuator;
+  else return false;
+  return true;
+}
+
+void ModelOverride::applyTo(ModelOptions& o) const {
+  if (model == "linear") o.model = MotionModel::Linear;
+  else if (model == "large") o.model = MotionModel::Large;
+  else if (!model.empty()) throw UnitError("--model: expected linear or large, got '" + model + "'");
+  if (!activeLegs.empty() && !parseActiveLegs(activeLegs, o.activeLegs)) throw UnitError("--active-legs: expected auto, rod or actuator, got '" + activeLegs + "'");
+  if (segments != 0) {
+    if (segments < 2 || segments > 4096) throw UnitError("--segments: expected 2 to 4096 RK4 steps per rod, got " + std::to_string(segments));
+    o.segments = segments;
+  }
+}
+
 fact::Plane parsePlane(const std::string& text, const UnitSystem& units) {
   const auto eq = text.find('=');
   std::string axis = text.substr(0, eq);
@@ -108,7 +127,7 @@ fact::Plane parsePlane(const std::string& text, const UnitSystem& units) {
 Scene parseScene(const std::string& text, const std::string& path) {
   Reader rd(path);
   const YAML::Node root = detail::parseYaml(text, path, "scene file");
-  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables"});
+  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection"});
 
   Scene s;
   s.path = path;
@@ -159,6 +178,24 @@ Scene parseScene(const std::string& text, const std::string& path) {
     }
   }
 
+  if (const YAML::Node m = root["model"]) {
+    const std::string model = rd.string(m, "model");
+    if (model == "linear") s.model.model = MotionModel::Linear;
+    else if (model == "large") s.model.model = MotionModel::Large;
+    else rd.fail(m, "model", "expected linear or large, got '" + model + "'");
+  }
+  if (const YAML::Node ld = root["large_deflection"]) {
+    rd.expectMap(ld, "large_deflection", {"active_legs", "segments"});
+    if (ld["active_legs"]) {
+      const std::string legs = rd.string(ld["active_legs"], "large_deflection.active_legs");
+      if (!parseActiveLegs(legs, s.model.activeLegs)) rd.fail(ld["active_legs"], "large_deflection.active_legs", "expected auto, rod or actuator, got '" + legs + "'");
+    }
+    if (ld["segments"]) {
+      s.model.segments = rd.integer(ld["segments"], "large_deflection.segments");
+      if (s.model.segments < 2 || s.model.segments > 4096) rd.fail(ld["segments"], "large_deflection.segments", "expected 2 to 4096 RK4 steps per rod");
+    }
+  }
+
   std::set<std::string> calibrationNames;
   if (const YAML::Node cals = root["calibrations"]) {
     if (!cals.IsMap()) rd.fail(cals, "calibrations", "expected a mapping of calibration names to {points, outside}");
@@ -173,7 +210,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       if (!pts.IsSequence() || pts.size() < 2) rd.fail(pts, field + ".points", "expected at least two {pressure, force} points");
       for (std::size_t i = 0; i < pts.size(); ++i) {
         const std::string pf = Reader::index(field + ".points", i);
-        rd.expectMap(pts[i], pf, {"pressure", "force", "match_rotation"});
+        rd.expectMap(pts[i], pf, {"pressure", "force", "match_rotation", "blocked_force"});
         CalibrationSpec::Point pt;
         pt.pressure = rd.quantity(rd.require(pts[i], "pressure", pf), pf + ".pressure", Dimension::Pressure, U);
         if (pt.pressure < 0) rd.fail(pts[i]["pressure"], pf + ".pressure", "pressures cannot be negative");
@@ -183,6 +220,13 @@ Scene parseScene(const std::string& text, const std::string& path) {
           pt.rotation = rd.quantity(pts[i]["match_rotation"], pf + ".match_rotation", Dimension::Angle, U);
         } else {
           pt.force = rd.quantity(rd.require(pts[i], "force", pf), pf + ".force", Dimension::Force, U);
+        }
+        if (pts[i]["blocked_force"]) {
+          if (pt.matchRotation) rd.fail(pts[i]["blocked_force"], pf + ".blocked_force", "a match_rotation point finds its blocked force itself: give one or the other");
+          pt.blockedForce = rd.quantity(pts[i]["blocked_force"], pf + ".blocked_force", Dimension::Force, U);
+          if (pt.blockedForce < 0) rd.fail(pts[i]["blocked_force"], pf + ".blocked_force", "chambers only push: the force cannot be negative");
+        } else if (!pt.matchRotation && pt.force == 0.0) {
+          pt.blockedForce = 0.0;  // no pressure, no force, whichever model
         }
         if (i > 0 && !(pt.pressure > cal.points.back().pressure)) rd.fail(pts[i]["pressure"], pf + ".pressure", "calibration pressures must increase strictly");
         cal.points.push_back(pt);

@@ -63,6 +63,9 @@ struct CalibrationSpec {
     double force = 0.0;           ///< N (when not matched)
     bool matchRotation = false;
     double rotation = 0.0;        ///< rad
+    /// N: the chambers' force with the TCA held at its rest length, which drives a TCA
+    /// modelled as a rod (large deflection). Empty: not given.
+    std::optional<double> blockedForce;
   };
   std::vector<Point> points;
   fact::PressureCalibration::Outside outside = fact::PressureCalibration::Outside::Error;
@@ -112,6 +115,30 @@ struct ViewSpec {
   SceneLocation where;
 };
 
+/// Which model computes the motions (`model:`, `large_deflection:`; `--model` overrides).
+enum class MotionModel { Linear, Large };
+/// How an actuated leg enters the large-deflection model: `rod` keeps it as an elastic rod
+/// that its actuation lengthens or bends (a TCA's chambers); `actuator` makes it Eq. (10)'s
+/// ideal actuator, whose load alone acts on the stage (a wire driven from its base); `auto`
+/// picks rod for TCAs and actuator for wires.
+enum class ActiveLegModel { Auto, Rod, Actuator };
+bool parseActiveLegs(const std::string& text, ActiveLegModel& out);
+
+struct ModelOptions {
+  MotionModel model = MotionModel::Linear;
+  ActiveLegModel activeLegs = ActiveLegModel::Auto;
+  int segments = 24;  ///< RK4 steps per rod
+};
+
+/// A command line's choice of model, over the scene's own.
+struct ModelOverride {
+  std::string model;       ///< "", "linear" or "large"
+  std::string activeLegs;  ///< "", "auto", "rod" or "actuator"
+  int segments = 0;        ///< 0: the scene's
+  /// Throws UnitError for a value that is not one of those.
+  void applyTo(ModelOptions& options) const;
+};
+
 struct Scene {
   std::string path;
   std::string name;
@@ -143,16 +170,8 @@ struct Scene {
   std::vector<MeshRef> constraintMeshes;  ///< one per constraint; empty: drawn from the constraint
   std::vector<CalibrationSpec> calibrations;
   std::vector<TcaSpec> tcas;  ///< one per constraint
+  ModelOptions model;         ///< the scene's own choice of model
 };
-
-/// The calibration named `name`, resolved against the analysis (matched points need the
-/// twist of an axial force on the first constraint that uses the calibration). Throws
-/// SceneError with the calibration's line for a table that is not monotonic.
-fact::PressureCalibration resolveCalibration(const Scene& scene, const fact::Analysis& a, const std::string& name);
-
-/// The stage twist per unit axial force of constraint `i` (all chambers alike for a TCA
-/// with chambers), or nothing when its load has no defined motion.
-std::optional<fact::Twist> axialTwistPerForce(const Scene& scene, const fact::Analysis& a, std::size_t i);
 
 /// Reads and validates a scene. Throws SceneError (file, line, field) for any problem,
 /// including mechanisms the analysis cannot accept (zero-length legs, bad stiffness).

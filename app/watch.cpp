@@ -156,6 +156,7 @@ class Loop {
     Json report;
     try {
       scene = loadScene(o_.scenePath);
+      o_.model.applyTo(scene.model);
       a = fact::analyze(scene.mechanism);
       report = analysisJson(scene, a);
     } catch (const std::exception& e) {

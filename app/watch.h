@@ -24,6 +24,7 @@ struct WatchOptions {
   bool rayTrace = true;                 ///< false: previews only
   bool animations = true;               ///< render the scene's `animations:`
   int pollMilliseconds = 100;
+  ModelOverride model;                  ///< the command line's model, over the scene's
 };
 
 /// Runs until `stop` becomes true; returns the number of passes made. Throws only for an

@@ -68,6 +68,22 @@ std::vector<Vec3> clipPlane(const Vec3& point, const Vec3& normal, const ExtentB
 
 namespace {
 
+// A tube along a solved rod, `offset` (world axes at rest) carried by the rod's frames.
+TriangleMesh rodTube(const std::vector<fact::RodNode>& nodes, const fact::Vec3& offset, double radius, int segments) {
+  const fact::Vec3 local = nodes.front().frame.transpose() * offset;
+  std::vector<fact::Vec3> centres;
+  std::vector<fact::Mat3> sections;
+  for (const fact::RodNode& n : nodes) {
+    centres.push_back(n.position + n.frame * local);
+    sections.push_back(n.frame);
+  }
+  return tube(centres, sections, radius, segments);
+}
+
+}  // namespace
+
+namespace {
+
 struct Sizes {
   double line, arrow, head, arrowLength;
 };
@@ -287,6 +303,12 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
         const double d = 4.0 * std::sqrt(c.section.EI1 / c.section.EA);
         const Vec3 tipMove = moved.applyToPoint(c.stageEnd) - c.stageEnd;
         const Vec3 tipTurn = fact::rotationLog(moved.rotation());
+        // ...or, solved as rods, along their own centre lines, offsets carried by their frames.
+        const std::vector<fact::RodNode>* shape = i < o.legShapes.size() && !o.legShapes[i].empty() ? &o.legShapes[i] : nullptr;
+        const auto legTube = [&](const Vec3& offset, double radius, int segments) {
+          if (!shape) return bentTube(c.groundEnd + offset, c.stageEnd + offset, radius, tipMove, tipTurn, 24, segments);
+          return rodTube(*shape, offset, radius, segments);
+        };
         const bool chambers = i < o.chamberHeat.size() && o.chamberHeat[i] && i < o.chamberLayouts.size() && o.chamberLayouts[i];
         if (chambers) {
           // The chambers, each tinted by its own pressure, seen through a translucent wall.
@@ -297,13 +319,12 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
             const Vec3 off = lay.radialOffset * (std::cos(ang) * frame.col(0) + std::sin(ang) * frame.col(1));
             const float h = static_cast<float>(std::clamp((*o.chamberHeat[i])[static_cast<std::size_t>(k)], 0.0, 1.0));
             const Appearance cl{0.95f + (0.85f - 0.95f) * h, 0.92f + (0.12f - 0.92f) * h, 0.85f + (0.08f - 0.85f) * h, 1.0f};
-            fig.add(c.name + " chamber " + std::to_string(k + 1),
-                    bentTube(c.groundEnd + off, c.stageEnd + off, 0.5 * lay.diameter, tipMove, tipTurn, 24, 12), cl);
+            fig.add(c.name + " chamber " + std::to_string(k + 1), legTube(off, 0.5 * lay.diameter, 12), cl);
           }
           look = style::kTca;
           look.opacity = 0.35f;
         }
-        fig.add(c.name, bentTube(c.groundEnd, c.stageEnd, std::max(0.5 * d, 1.5 * s.line), tipMove, tipTurn, 24, 20), look);
+        fig.add(c.name, legTube(Vec3::Zero(), std::max(0.5 * d, 1.5 * s.line), 20), look);
         continue;
       }
       if (i < o.legMeshes.size() && !o.legMeshes[i].empty()) {
@@ -390,6 +411,14 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
       Appearance ghost = style::kStage;
       ghost.opacity = 0.45f;
       fig.add(mo.name + " moved stage", std::move(ghostStage), ghost);
+      for (std::size_t i = 0; i < mo.legShapes.size() && i < m.constraints.size(); ++i) {
+        if (mo.legShapes[i].empty()) continue;
+        const auto& c = m.constraints[i];
+        const double radius = std::max(0.5 * 4.0 * std::sqrt(c.section.EI1 / c.section.EA), 1.5 * s.line);
+        Appearance leg = c.kind == fact::ConstraintKind::Tca ? style::kTca : style::kWire;
+        leg.opacity = 0.45f;
+        fig.add(mo.name + " " + c.name + " solved shape", rodTube(mo.legShapes[i], Vec3::Zero(), radius, 16), leg);
+      }
     }
   }
   for (std::size_t k = 0; k < o.markers.size(); ++k) fig.add("marker " + std::to_string(k + 1), sphere(o.markers[k], 2.5 * s.line, 16), style::kTranslation);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fact/analysis.h"
+#include "fact/rod.h"
 #include "geometry/extent.h"
 #include "geometry/mesh.h"
 #include "geometry/tca_mesh.h"
@@ -71,6 +72,9 @@ struct ShownMotion {
   fact::Twist twist;
   bool measured = false;
   bool ghost = true;  ///< also draw a translucent copy of the stage where the motion takes it
+  /// A solved large-deflection motion: each leg's centre line and frames (by constraint
+  /// index), drawn translucent beside the ghost stage. Empty: a small motion, no legs.
+  std::vector<std::vector<fact::RodNode>> legShapes;
 };
 
 struct DrawOptions {
@@ -91,6 +95,9 @@ struct DrawOptions {
   /// to follow it, and each leg tinted by `legHeat` (0..1, e.g. chamber pressure / maximum).
   std::optional<fact::Twist> stageMotion;
   std::vector<double> legHeat;
+  /// With `stageMotion`: each leg's solved centre line and frames (large deflection, by
+  /// constraint index), drawn as they are instead of bent by beam shape functions.
+  std::vector<std::vector<fact::RodNode>> legShapes;
   /// Per TCA (by constraint index), each chamber's pressure / maximum: drawn as chamber
   /// tubes inside a translucent TCA, tinted by their own pressure.
   std::vector<std::optional<std::array<double, 3>>> chamberHeat;

@@ -74,40 +74,22 @@ TriangleMesh arrow(const fact::Vec3& tail, const fact::Vec3& head, double radius
   return m;
 }
 
-TriangleMesh bentTube(const fact::Vec3& a, const fact::Vec3& b, double radius, const fact::Vec3& tipDisplacement, const fact::Vec3& tipRotation,
-                      int stations, int segments) {
+TriangleMesh tube(const std::vector<fact::Vec3>& centres, const std::vector<fact::Mat3>& sections, double radius, int segments) {
   TriangleMesh m;
-  const fact::Vec3 axis = b - a;
-  const double l = axis.norm();
-  if (l <= 0.0 || stations < 2 || segments < 3) return m;
-  const fact::Vec3 t = axis / l;
-  const fact::Mat3 frame = fact::frameAroundAxis(t);
-  // Transverse tip displacement and tip slope in each bending direction, and the stretch.
-  const fact::Vec3 slope = tipRotation.cross(t);
-  const double stretch = tipDisplacement.dot(t);
-  const auto centre = [&](double x) {  // x in [0, 1] along the beam
-    const double h1 = 3 * x * x - 2 * x * x * x, h2 = l * (x * x * x - x * x);  // Hermite: w(1) = d, w'(1) l = slope l
-    fact::Vec3 p = a + t * (x * (l + stretch));
-    for (int i = 0; i < 2; ++i) p += frame.col(i) * (h1 * tipDisplacement.dot(frame.col(i)) + h2 * slope.dot(frame.col(i)));
-    return p;
-  };
+  const std::size_t stations = std::min(centres.size(), sections.size());
+  if (stations < 2 || segments < 3) return m;
   const auto n = static_cast<std::uint32_t>(segments);
-  for (int s = 0; s < stations; ++s) {
-    const double x = double(s) / (stations - 1);
-    const fact::Vec3 p = centre(x);
-    const fact::Vec3 tangent = (centre(std::min(1.0, x + 1e-3)) - centre(std::max(0.0, x - 1e-3))).normalized();
-    fact::Vec3 u = frame.col(0) - tangent * tangent.dot(frame.col(0));
-    u.normalize();
-    const fact::Vec3 v = tangent.cross(u);
+  for (std::size_t s = 0; s < stations; ++s) {
+    const fact::Vec3 u = sections[s].col(0), v = sections[s].col(1);
     for (std::uint32_t k = 0; k < n; ++k) {
       const double ang = 2.0 * M_PI * k / n;
-      m.positions.push_back(f(p + radius * (std::cos(ang) * u + std::sin(ang) * v)));
+      m.positions.push_back(f(centres[s] + radius * (std::cos(ang) * u + std::sin(ang) * v)));
     }
   }
   const auto S = static_cast<std::uint32_t>(stations);
   const std::uint32_t capA = static_cast<std::uint32_t>(m.positions.size());
-  m.positions.push_back(f(centre(0.0)));
-  m.positions.push_back(f(centre(1.0)));
+  m.positions.push_back(f(centres.front()));
+  m.positions.push_back(f(centres[stations - 1]));
   for (std::uint32_t s = 0; s + 1 < S; ++s)
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t k1 = (k + 1) % n, i0 = s * n, i1 = (s + 1) * n;
@@ -119,6 +101,37 @@ TriangleMesh bentTube(const fact::Vec3& a, const fact::Vec3& b, double radius, c
     m.triangles.push_back({capA + 1, (S - 1) * n + k, (S - 1) * n + (k + 1) % n});
   }
   return m;
+}
+
+TriangleMesh bentTube(const fact::Vec3& a, const fact::Vec3& b, double radius, const fact::Vec3& tipDisplacement, const fact::Vec3& tipRotation,
+                      int stations, int segments) {
+  const fact::Vec3 axis = b - a;
+  const double l = axis.norm();
+  if (l <= 0.0 || stations < 2 || segments < 3) return {};
+  const fact::Vec3 t = axis / l;
+  const fact::Mat3 frame = fact::frameAroundAxis(t);
+  // Transverse tip displacement and tip slope in each bending direction, and the stretch.
+  const fact::Vec3 slope = tipRotation.cross(t);
+  const double stretch = tipDisplacement.dot(t);
+  const auto centre = [&](double x) {  // x in [0, 1] along the beam
+    const double h1 = 3 * x * x - 2 * x * x * x, h2 = l * (x * x * x - x * x);  // Hermite: w(1) = d, w'(1) l = slope l
+    fact::Vec3 p = a + t * (x * (l + stretch));
+    for (int i = 0; i < 2; ++i) p += frame.col(i) * (h1 * tipDisplacement.dot(frame.col(i)) + h2 * slope.dot(frame.col(i)));
+    return p;
+  };
+  std::vector<fact::Vec3> centres;
+  std::vector<fact::Mat3> sections;
+  for (int s = 0; s < stations; ++s) {
+    const double x = double(s) / (stations - 1);
+    const fact::Vec3 tangent = (centre(std::min(1.0, x + 1e-3)) - centre(std::max(0.0, x - 1e-3))).normalized();
+    fact::Vec3 u = frame.col(0) - tangent * tangent.dot(frame.col(0));
+    u.normalize();
+    fact::Mat3 sec;
+    sec << u, tangent.cross(u), tangent;
+    centres.push_back(centre(x));
+    sections.push_back(sec);
+  }
+  return tube(centres, sections, radius, segments);
 }
 
 TriangleMesh sphere(const fact::Vec3& c, double radius, int segments) {

@@ -30,6 +30,9 @@ TriangleMesh arrow(const fact::Vec3& tail, const fact::Vec3& head, double radius
 /// A tube of `radius` clamped at `a` (along b - a there) whose far end has moved by
 /// `tipDisplacement` and turned by the small rotation `tipRotation`: the centreline follows
 /// the cubic Hermite beam shape functions that match both at the tip (small motions).
+/// A closed tube through `centres`, its section at each spanned by the first two columns
+/// of `sections` (a rod's material frames, say).
+TriangleMesh tube(const std::vector<fact::Vec3>& centres, const std::vector<fact::Mat3>& sections, double radius, int segments = 16);
 TriangleMesh bentTube(const fact::Vec3& a, const fact::Vec3& b, double radius, const fact::Vec3& tipDisplacement, const fact::Vec3& tipRotation,
                       int stations = 20, int segments = 16);
 /// A closed UV sphere.

@@ -10,13 +10,15 @@ units: {length: in, force: lbf}
 materials:
   silicone: {E: 316 kPa, G: 117.55 kPa}      # Mold Star 16 FAST, measured in Sec. 5.3
 calibrations:
-  # The paper's FEA pairing (Sec. 6): 5 psi in all chambers gives the force that matches
-  # the FEA rotation 0.0299 rad; 9.3 psi gives 0.0118 lbf.
+  # The paper's FEA pairing (Sec. 6): at 5 and 9.3 psi in all chambers, the force whose
+  # rotation matches the FEA's (0.0299 and 0.3693 rad; the linear model prints these as
+  # 0.0010 and 0.0118 lbf). Each model matches with its own prediction, so with
+  # --model large the TCAs, kept as rods, get the blocked chamber forces that match.
   fea:
     points:
       - {pressure: 0 psi, force: 0}
       - {pressure: 5 psi, match_rotation: 0.0299}
-      - {pressure: 9.3 psi, force: 0.0118 lbf}
+      - {pressure: 9.3 psi, match_rotation: 0.3693}
 stage:
   reference_point: [0, 0, 4.88]              # top surface of the stage: origin of X'Y'Z'
 report:
@@ -47,6 +49,7 @@ actuation:
   # Chamber pressures through the calibration (chamber offset 0.13 in, chosen here: the
   # paper gives the chamber layout only in Fig. 8).
   - {name: leg1 at 5 psi, constraint: leg1, pressures: [5 psi, 5 psi, 5 psi]}
+  - {name: leg1 at 9.3 psi, constraint: leg1, pressures: [9.3 psi, 9.3 psi, 9.3 psi]}
   - {name: leg1 chamber 1 at 5 psi, constraint: leg1, pressures: [5 psi, 0 psi, 0 psi]}
 views:
   # Fig. 10: the robot, its three TCAs and their constraint lines.

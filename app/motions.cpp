@@ -1,0 +1,468 @@
+#include "app/motions.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fact/point_twist.h"
+#include "fact/screw.h"
+
+namespace app {
+namespace {
+
+// The AFS columns of constraint i, in load order.
+std::vector<const fact::LoadTwist*> columnsOf(const fact::Analysis& a, std::size_t i) {
+  std::vector<const fact::LoadTwist*> out;
+  for (const auto& lt : a.afs.loads)
+    if (lt.constraint == i) out.push_back(&lt);
+  return out;
+}
+
+std::string whyNoMotion(const fact::Analysis& a, const fact::Constraint& c, std::size_t i) {
+  for (const auto& is : a.afs.issues)
+    if (is.constraint == i) return is.message;
+  return "the load of constraint '" + c.name + "' has no defined motion";
+}
+
+const CalibrationSpec& calibrationSpec(const Scene& scene, const std::string& name) {
+  for (const auto& c : scene.calibrations)
+    if (c.name == name) return c;
+  throw SceneError({scene.path, 0, 0}, "calibrations", "no calibration named '" + name + "'");
+}
+
+// The first TCA driven by calibration `name`.
+std::optional<std::size_t> firstUser(const Scene& scene, const std::string& name) {
+  for (std::size_t i = 0; i < scene.tcas.size(); ++i)
+    if (scene.tcas[i].calibration == name) return i;
+  return std::nullopt;
+}
+
+fact::PressureCalibration makeCalibration(const CalibrationSpec& spec, const std::vector<double>& forces) {
+  std::vector<double> p;
+  for (const auto& pt : spec.points) p.push_back(pt.pressure);
+  try {
+    return fact::PressureCalibration(p, forces, spec.outside);
+  } catch (const fact::CalibrationError& e) {
+    throw SceneError(spec.where, "calibrations." + spec.name, e.what());
+  }
+}
+
+}  // namespace
+
+const Motion* SceneMotions::find(const std::string& name) const {
+  for (const Motion& m : motions)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::vector<std::string> SceneMotions::failures() const {
+  std::vector<std::string> out;
+  for (const Motion& m : motions)
+    if (m.large && !m.large->converged) out.push_back("'" + m.name + "': " + m.large->message);
+  return out;
+}
+
+std::optional<fact::Twist> axialTwistPerForce(const Scene& scene, const fact::Analysis& a, std::size_t i) {
+  const auto cols = columnsOf(a, i);
+  if (cols.empty()) return std::nullopt;
+  if (!scene.tcas[i].hasChambers) return cols.front()->twist;
+  // Three unit chamber forces on lines symmetric about the axis sum to three times a unit
+  // axial force, so the axial twist is their mean.
+  fact::Twist sum;
+  for (const auto* c : cols) sum += c->twist;
+  return sum * (1.0 / static_cast<double>(cols.size()));
+}
+
+fact::PressureCalibration resolveCalibration(const Scene& scene, const fact::Analysis& a, const std::string& name) {
+  const CalibrationSpec& spec = calibrationSpec(scene, name);
+  std::vector<double> f;
+  for (const auto& pt : spec.points) {
+    if (!pt.matchRotation) {
+      f.push_back(pt.force);
+      continue;
+    }
+    // The force that gives this rotation on the first constraint driven by the calibration.
+    const std::optional<std::size_t> user = firstUser(scene, name);
+    const std::optional<fact::Twist> perForce = user ? axialTwistPerForce(scene, a, *user) : std::nullopt;
+    if (!perForce || perForce->angular().norm() == 0.0)
+      throw SceneError(spec.where, "calibrations." + name, "match_rotation needs a TCA using this calibration whose axial force rotates the stage");
+    f.push_back(pt.rotation / perForce->angular().norm());
+  }
+  return makeCalibration(spec, f);
+}
+
+ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure) {
+  const UnitSystem& u = scene.units;
+  const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+  std::vector<std::optional<fact::PressureCalibration>> cals(scene.mechanism.constraints.size());
+  bool anyChambers = false;
+  for (std::size_t i = 0; i < scene.tcas.size(); ++i)
+    if (scene.tcas[i].hasChambers && !scene.tcas[i].calibration.empty()) {
+      cals[i] = resolveCalibration(scene, a, scene.tcas[i].calibration);
+      anyChambers = true;
+    }
+  if (!anyChambers) throw SceneError({scene.path, 0, 0}, "constraints", "no TCA has chambers: and a calibration:, so there are no pressures to solve for");
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto& cal = cals[a.afs.loads[static_cast<std::size_t>(k)].constraint];
+    if (!cal) continue;
+    const double pmax = maxPressure ? std::min(*maxPressure, cal->maxPressure()) : cal->maxPressure();
+    lo[k] = 0.0;
+    hi[k] = cal->force(std::max(pmax, cal->minPressure())) / 3.0;  // a chamber carries a third of the TCA's force
+  }
+  ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), Json::array()};
+  const fact::BoundedLoadSolution& s = out.solution;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const fact::LoadTwist& lt = a.afs.loads[static_cast<std::size_t>(k)];
+    const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
+    const auto& cal = cals[lt.constraint];
+    const bool bound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
+    Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(s.magnitudes[k], Dimension::Force)},
+           {"force_unit", u.force}, {"at_bound", bound}};
+    if (cal) e["pressure"] = u.fromSi(cal->pressure(3.0 * std::clamp(s.magnitudes[k], lo[k], hi[k])), Dimension::Pressure);
+    out.loads.push_back(e);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// The large-deflection model of a scene.
+
+struct LargeDeflectionModel::Solvers {
+  // One solver per set of ideal-actuator legs (they change the unknowns).
+  std::map<std::vector<bool>, fact::LargeDeflectionSolver> byLegs;
+};
+
+LargeDeflectionModel::LargeDeflectionModel(const Scene& scene, const fact::Analysis& a, const ModelOptions& options)
+    : scene_(scene), analysis_(a), options_(options), rods_(fact::robotRods(scene.mechanism, options.segments)), solvers_(std::make_unique<Solvers>()) {}
+
+LargeDeflectionModel::~LargeDeflectionModel() = default;
+
+bool LargeDeflectionModel::legIsRod(std::size_t i) const {
+  switch (options_.activeLegs) {
+    case ActiveLegModel::Rod: return true;
+    case ActiveLegModel::Actuator: return false;
+    case ActiveLegModel::Auto: break;
+  }
+  return scene_.mechanism.constraints[i].kind == fact::ConstraintKind::Tca;
+}
+
+std::string LargeDeflectionModel::description() const {
+  return fmt::format("large deflection: every leg a Kirchhoff rod (extensible, unshearable, large rotations; RK4 shooting with {} steps per rod), "
+                     "solved with the rigid stage by Newton's method and load continuation",
+                     options_.segments);
+}
+
+LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool warm) {
+  std::vector<bool> ideal(rods_.rods.size(), false);
+  for (const Term& t : terms) ideal[t.constraint] = !legIsRod(t.constraint);
+  fact::RobotRods rods = rods_;
+  rods.idealActuator = ideal;
+  auto it = solvers_->byLegs.find(ideal);
+  if (it == solvers_->byLegs.end()) it = solvers_->byLegs.emplace(ideal, fact::LargeDeflectionSolver(rods)).first;
+  fact::LargeDeflectionSolver& solver = it->second;
+  if (!warm) solver.reset();
+  fact::RobotLoading loading = fact::RobotLoading::none(rods.rods.size());
+  for (const Term& t : terms) fact::addLoad(loading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
+  const fact::RobotSolveReport r = solver.solve(loading);
+
+  LargeMotion out;
+  out.converged = r.converged;
+  out.message = r.message;
+  out.loadReached = r.loadReached;
+  out.iterations = r.iterations;
+  out.loadSteps = r.loadSteps;
+  out.residual = r.residual;
+  out.equilibrium = solver.equilibrium();
+  out.idealActuator = ideal;
+  out.screw = fact::log(out.equilibrium.stage);
+  // The paper's script on the scene's own measured points (the FEA posts), so that the
+  // large-deflection motion is read exactly as the measurement was; else a frame at the
+  // reference point, whose translation is then that point's displacement.
+  if (!scene_.measured.empty()) {
+    out.points = scene_.measured.front().before;
+  } else {
+    const fact::Vec3 c = scene_.mechanism.referencePoint;
+    const double l = 0.5 * scene_.mechanism.lengthScale();
+    out.points = {c, c + l * fact::Vec3::UnitX(), c + l * fact::Vec3::UnitY()};
+  }
+  fact::StagePoints moved;
+  for (std::size_t k = 0; k < 3; ++k) moved[k] = out.equilibrium.stage.applyToPoint(out.points[k]);
+  out.threePoint = fact::displacementTwist(out.points, moved);
+  return out;
+}
+
+LargeMotion LargeDeflectionModel::matchRotation(const std::vector<Term>& unit, double dtheta, double guess, double& magnitude) {
+  // Solve once at the guess to get the solver for these legs, then match from there.
+  std::vector<Term> scaled = unit;
+  for (Term& t : scaled) t.magnitude *= guess;
+  LargeMotion first = solve(scaled);
+  if (!first.converged) return first;
+  std::vector<bool> ideal(rods_.rods.size(), false);
+  for (const Term& t : unit) ideal[t.constraint] = !legIsRod(t.constraint);
+  fact::LargeDeflectionSolver& solver = solvers_->byLegs.at(ideal);
+  fact::RobotRods rods = rods_;
+  rods.idealActuator = ideal;
+  fact::RobotLoading unitLoading = fact::RobotLoading::none(rods.rods.size());
+  for (const Term& t : unit) fact::addLoad(unitLoading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
+  const fact::RotationMatch m = fact::matchRotation(solver, unitLoading, dtheta, guess);
+  magnitude = m.magnitude;
+  // Re-solve from rest at the matched load, so the result does not depend on the path.
+  scaled = unit;
+  for (Term& t : scaled) t.magnitude *= m.magnitude;
+  LargeMotion out = solve(scaled);
+  out.iterations += first.iterations + m.report.iterations;
+  if (!m.converged) {
+    out.converged = false;
+    out.message = m.message;
+  }
+  return out;
+}
+
+const fact::PressureCalibration& LargeDeflectionModel::calibrationFor(std::size_t i) {
+  const std::string& name = scene_.tcas[i].calibration;
+  const bool rod = legIsRod(i);
+  const std::string key = name + (rod ? "#rod" : "#actuator");
+  if (auto it = calibrations_.find(key); it != calibrations_.end()) return it->second;
+  if (!rod) return calibrations_.emplace(key, resolveCalibration(scene_, analysis_, name)).first->second;
+  // A TCA kept as a rod is driven from inside by its chambers: the calibration must give
+  // their blocked force (the TCA held at its rest length), or match a rotation on this model.
+  const CalibrationSpec& spec = calibrationSpec(scene_, name);
+  std::vector<double> forces;
+  for (std::size_t k = 0; k < spec.points.size(); ++k) {
+    const CalibrationSpec::Point& pt = spec.points[k];
+    if (pt.blockedForce) {
+      forces.push_back(*pt.blockedForce);
+      continue;
+    }
+    if (!pt.matchRotation)
+      throw SceneError(spec.where, fmt::format("calibrations.{}.points[{}].blocked_force", name, k),
+                       "a TCA modelled as a rod (large deflection) is driven by its chambers' blocked force: give blocked_force or match_rotation for "
+                       "this point, or model the actuated legs as ideal actuators (--active-legs actuator)");
+    const std::size_t user = *firstUser(scene_, name);
+    const std::optional<fact::Twist> perForce = axialTwistPerForce(scene_, analysis_, user);
+    if (!perForce || perForce->angular().norm() == 0.0)
+      throw SceneError(spec.where, "calibrations." + name, "match_rotation needs a TCA using this calibration whose axial force rotates the stage");
+    std::vector<Term> unit;
+    for (std::size_t j = 0; j < 3; ++j) unit.push_back({user, j, 1.0 / 3.0});
+    double f = 0.0;
+    const LargeMotion m = matchRotation(unit, pt.rotation, pt.rotation / perForce->angular().norm(), f);
+    if (!m.converged)
+      throw SceneError(spec.where, fmt::format("calibrations.{}.points[{}].match_rotation", name, k),
+                       "the large-deflection model finds no chamber force that rotates the stage by this angle: " + m.message);
+    forces.push_back(f);
+  }
+  return calibrations_.emplace(key, makeCalibration(spec, forces)).first->second;
+}
+
+std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::chamberTerms(std::size_t i, const std::array<double, 3>& pressures) {
+  const fact::PressureCalibration& cal = calibrationFor(i);
+  std::vector<Term> out;
+  for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, cal.force(pressures[k]) / 3.0});  // a third of the TCA's force per chamber
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+// What the large model's loads mean for a leg, for reports.
+std::string largeLoadMeaning(const LargeDeflectionModel& model, std::size_t i) {
+  return model.legIsRod(i) ? "internal actuation of the leg as a rod (a blocked force: the leg held at its rest length)"
+                           : "the load of an ideal actuator (Eq. (10)), following the stage";
+}
+
+// The measured motion taken at the same pressures as a pressure entry, if any.
+std::string measuredAtPressures(const Scene& scene, const std::array<double, 3>& p) {
+  if (!(p[0] > 0) || p[0] != p[1] || p[1] != p[2]) return "";
+  for (const MeasuredMotion& m : scene.measured)
+    if (m.pressure && std::abs(*m.pressure - p[0]) <= 1e-9 * p[0]) return m.name;
+  return "";
+}
+
+}  // namespace
+
+SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const ModelOptions& options) {
+  const UnitSystem& u = scene.units;
+  SceneMotions result;
+  result.options = options;
+  std::unique_ptr<LargeDeflectionModel> large;
+  if (options.model == MotionModel::Large) large = std::make_unique<LargeDeflectionModel>(scene, a, options);
+  using Term = LargeDeflectionModel::Term;
+  const auto fromSolved = [&](const Eigen::VectorXd& magnitudes) {
+    std::vector<Term> terms;
+    for (std::size_t k = 0; k < a.afs.loads.size(); ++k)
+      terms.push_back({a.afs.loads[k].constraint, a.afs.loads[k].load, magnitudes[static_cast<Eigen::Index>(k)]});
+    return terms;
+  };
+  const auto calibrationError = [](const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
+    return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
+  };
+
+  for (const ActuationSpec& s : scene.actuation) {
+    Motion m{s.name, "analytical", fact::Twist(), Json::object(), std::nullopt, ""};
+    if (s.mode == ActuationSpec::Mode::SolvePressures) {
+      const ChamberSolve cs = solveChambers(scene, a, s.desired, std::nullopt);
+      m.twist = cs.solution.achieved;
+      m.load = Json{{"kind", "solved chamber pressures"}, {"chambers", cs.loads}, {"unit", u.label(Dimension::Pressure)},
+                    {"reachable", cs.solution.reachable}, {"relative_residual", cs.solution.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      if (large) {
+        // The linear model's pressures, driven through the large-deflection model.
+        std::vector<Term> terms;
+        for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
+          const Json& ch = cs.loads[k];
+          const std::size_t i = a.afs.loads[k].constraint;
+          if (!ch.contains("pressure")) {
+            terms.push_back({i, a.afs.loads[k].load, cs.solution.magnitudes[static_cast<Eigen::Index>(k)]});
+            continue;
+          }
+          const double p = u.toSi(ch["pressure"].get<double>(), Dimension::Pressure);
+          terms.push_back({i, a.afs.loads[k].load, large->calibrationFor(i).force(p) / 3.0});
+        }
+        m.large = large->solve(terms);
+        m.large->load = Json{{"kind", "the linear model's solved chamber pressures"}, {"desired", twistJson(s.desired, u)}};
+      }
+    } else if (s.mode == ActuationSpec::Mode::SolveLoads) {
+      if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
+      const fact::LoadSolution ls = fact::solveLoads(a.afs, s.desired);
+      Json loads = Json::array();
+      for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
+        const fact::LoadTwist& lt = a.afs.loads[k];
+        const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
+        const Dimension dim = c.loads[lt.load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
+        loads.push_back(Json{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)},
+                             {"magnitude", u.fromSi(ls.magnitudes[static_cast<Eigen::Index>(k)], dim)}, {"unit", u.label(dim)}});
+      }
+      m.twist = ls.achieved;
+      m.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
+                    {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      if (large) {
+        m.large = large->solve(fromSolved(ls.magnitudes));
+        m.large->load = Json{{"kind", "the linear model's solved loads (Eq. 16)"}, {"desired", twistJson(s.desired, u)}};
+      }
+    } else {
+      const fact::Constraint& c = scene.mechanism.constraints[s.constraint];
+      const auto cols = columnsOf(a, s.constraint);
+      if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, c, s.constraint));
+      if (s.mode == ActuationSpec::Mode::Pressures) {
+        const fact::PressureCalibration cal = resolveCalibration(scene, a, scene.tcas[s.constraint].calibration);
+        Json ps = Json::array();
+        for (std::size_t k = 0; k < 3; ++k) {
+          try {
+            m.twist += cols[k]->twist * (cal.force(s.pressures[k]) / 3.0);  // each chamber carries a third of the calibrated force
+          } catch (const fact::CalibrationError& e) {
+            throw calibrationError(s, k, e);
+          }
+          ps.push_back(u.fromSi(s.pressures[k], Dimension::Pressure));
+        }
+        m.load = Json{{"constraint", c.name}, {"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)},
+                      {"chosen", "calibration '" + scene.tcas[s.constraint].calibration + "'"}};
+        m.measured = measuredAtPressures(scene, s.pressures);
+        if (large) {
+          std::vector<Term> terms;
+          try {
+            terms = large->chamberTerms(s.constraint, s.pressures);
+          } catch (const fact::CalibrationError& e) {
+            throw calibrationError(s, 0, e);
+          }
+          m.large = large->solve(terms);
+          Json forces = Json::array();
+          for (const Term& t : terms) forces.push_back(u.fromSi(t.magnitude, Dimension::Force));
+          m.large->load = Json{{"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)}, {"chamber_forces", forces},
+                               {"force_unit", u.force}, {"as", largeLoadMeaning(*large, s.constraint)}};
+        }
+      } else {
+        // A given magnitude, or the one that matches a rotation (the paper's choice of f).
+        std::vector<Term> unit;
+        fact::Twist unitTwist;
+        if (s.allChambers) {
+          unitTwist = *axialTwistPerForce(scene, a, s.constraint);
+          for (std::size_t j = 0; j < 3; ++j) unit.push_back({s.constraint, j, 1.0 / 3.0});
+        } else {
+          for (const auto* col : cols)
+            if (col->load == s.load) unitTwist = col->twist;
+          unit.push_back({s.constraint, s.load, 1.0});
+        }
+        double f = s.value, target = 0.0;
+        std::string how = "given";
+        if (s.mode != ActuationSpec::Mode::Magnitude) {
+          target = s.value;
+          if (s.mode == ActuationSpec::Mode::MatchMotion) {
+            for (const MeasuredMotion& mm : scene.measured)
+              if (mm.name == s.motion) target = fact::displacementTwist(mm.before, mm.after).angular().norm();
+            how = "matches the rotation of '" + s.motion + "'";
+            m.measured = s.motion;
+          } else {
+            how = fmt::format("matches a rotation of {:.6g} rad", target);
+          }
+          const double perForce = unitTwist.angular().norm();
+          if (perForce == 0.0) throw SceneError(s.where, "actuation", "'" + s.name + "': the load produces no rotation, so it cannot match one");
+          f = target / perForce;  // Eq. (10) is linear in f
+        }
+        const bool moment = !s.allChambers && c.loads[s.load].kind == fact::LoadSpec::Kind::Moment;
+        const Dimension dim = moment ? Dimension::Moment : Dimension::Force;
+        m.twist = unitTwist * f;
+        const Json which = s.allChambers ? Json("all chambers") : Json(s.load + 1);
+        const std::string kind = s.allChambers ? std::string("axial force (all chambers alike)") : loadName(c, s.load);
+        m.load = Json{{"constraint", c.name}, {"load", which}, {"kind", kind}, {"magnitude", u.fromSi(f, dim)}, {"unit", u.label(dim)}, {"chosen", how}};
+        if (large) {
+          double fl = f;
+          if (s.mode == ActuationSpec::Mode::Magnitude) {
+            std::vector<Term> terms = unit;
+            for (Term& t : terms) t.magnitude *= f;
+            m.large = large->solve(terms);
+          } else {
+            m.large = large->matchRotation(unit, target, f, fl);
+          }
+          m.large->load = Json{{"constraint", c.name}, {"load", which}, {"kind", kind}, {"magnitude", u.fromSi(fl, dim)}, {"unit", u.label(dim)},
+                               {"chosen", how}, {"as", largeLoadMeaning(*large, s.constraint)}};
+        }
+      }
+    }
+    result.motions.push_back(std::move(m));
+  }
+  for (const MeasuredMotion& mm : scene.measured) {
+    result.motions.push_back({mm.name, "measured (small-motion twist)", fact::displacementTwist(mm.before, mm.after), Json(), std::nullopt, ""});
+    result.motions.push_back(
+        {mm.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(mm.before, mm.after), Json(), std::nullopt, ""});
+  }
+  return result;
+}
+
+Json screwJson(const fact::Twist& t, const UnitSystem& u, const fact::Vec3& reference, const std::optional<fact::Plane>& plane, double lengthScale,
+               double tolerance) {
+  const double L = u.metresPerLength;
+  const fact::ScrewParameters s = fact::decompose(t, lengthScale, tolerance);
+  Json j{{"twist", twistJson(t, u)}};
+  switch (s.kind) {
+    case fact::ScrewParameters::Kind::Zero:
+      j["kind"] = "zero";
+      j["dtheta"] = 0.0;
+      j["v"] = j["c"] = j["c_nearest"] = j["p"] = Json();
+      break;
+    case fact::ScrewParameters::Kind::Translation:
+      j["kind"] = "translation";
+      j["dtheta"] = 0.0;
+      j["distance"] = s.magnitude / L;
+      j["v"] = vec(s.direction);
+      j["c"] = j["c_nearest"] = Json();
+      j["p"] = "infinite";
+      break;
+    case fact::ScrewParameters::Kind::Screw: {
+      j["kind"] = std::abs(s.pitch) <= 1e-9 * lengthScale ? "rotation" : "screw";
+      j["dtheta"] = s.magnitude;
+      j["v"] = vec(s.direction);
+      j["p"] = s.pitch / L;
+      j["c_nearest"] = vec(s.point / L);
+      const std::optional<fact::Vec3> onPlane = plane ? s.pointOnPlane(*plane) : std::nullopt;
+      j["c"] = onPlane ? vec(*onPlane / L) : vec(s.point / L);
+      j["c_convention"] = onPlane ? "where the axis crosses the report plane" : "the axis point nearest the origin";
+      break;
+    }
+  }
+  j["at_reference"] = Json{{"point", vec(reference / L)}, {"rotation", vec(t.angular())}, {"translation", vec(t.displacementAt(reference) / L)}};
+  return j;
+}
+
+}  // namespace app
