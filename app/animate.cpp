@@ -91,66 +91,107 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
   return sweep;
 }
 
+namespace {
+
+// One panel of the sweep plot: curves against pressure, and measured points.
+struct PlotCurve {
+  std::vector<std::pair<double, double>> points;
+  std::string colour, label;
+  bool dashed = false, dots = false;  ///< dots: measured points, no line
+};
+
+std::string plotPanel(const std::vector<PlotCurve>& curves, const std::string& title, const std::string& xLabel, int top, int W, int H) {
+  const int pad = 56, right = 110;  // room on the right for the curves' end labels
+  double xmax = 0, ymin = 0, ymax = 0;
+  for (const PlotCurve& c : curves)
+    for (const auto& [x, y] : c.points) xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  xmax = xmax > 0 ? xmax : 1;
+  const double span = ymax - ymin > 0 ? ymax - ymin : 1;
+  ymax += 0.08 * span * (ymax > 0);
+  ymin -= 0.08 * span * (ymin < 0);
+  if (!(ymax > ymin)) ymax = ymin + 1;
+  const auto X = [&](double x) { return pad + (W - pad - right) * x / xmax; };
+  const auto Y = [&](double y) { return top + H - pad - (H - 2 * pad) * (y - ymin) / (ymax - ymin); };
+  std::string svg;
+  svg += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"black\"/>\n", pad, Y(0), W - right, Y(0));
+  svg += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\"/>\n", pad, top + pad, pad, top + H - pad);
+  // Ticks at round numbers: 1, 2 or 5 times a power of ten, about four to an axis.
+  const auto niceStep = [](double range) {
+    const double raw = range / 4, mag = std::pow(10.0, std::floor(std::log10(raw))), r = raw / mag;
+    return (r < 1.5 ? 1.0 : r < 3.5 ? 2.0 : r < 7.5 ? 5.0 : 10.0) * mag;
+  };
+  const double xs = niceStep(xmax), ys = niceStep(ymax - ymin);
+  for (double x = 0; x <= xmax * (1 + 1e-9); x += xs) {
+    svg += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"black\"/>\n", X(x), top + H - pad, top + H - pad + 4);
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:g}</text>\n", X(x), top + H - pad + 18, x);
+  }
+  for (double y = std::ceil(ymin / ys - 1e-9) * ys; y <= ymax * (1 + 1e-9) + 1e-12 * ys; y += ys) {
+    const double shown = std::abs(y) < 1e-9 * ys ? 0.0 : y;
+    svg += fmt::format("<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#dddddd\"/>\n", pad, Y(y), W - right);
+    svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", pad - 6, Y(y) + 4, shown);
+  }
+  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", (W - right + pad) / 2, top + H - 14, xLabel);
+  svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", pad, top + pad - 14, title);
+  for (const PlotCurve& c : curves) {
+    if (c.points.empty()) continue;
+    if (c.dots) {
+      for (const auto& [x, y] : c.points) svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"{}\"/>\n", X(x), Y(y), c.colour);
+      continue;
+    }
+    std::string path;
+    for (const auto& [x, y] : c.points) path += fmt::format("{}{:.1f},{:.1f}", path.empty() ? "M" : " L", X(x), Y(y));
+    svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + c.colour + "\" stroke-width=\"2\"" + (c.dashed ? " stroke-dasharray=\"7 4\"" : "") + "/>\n";
+    if (!c.label.empty())
+      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"{}\">{}</text>\n", X(c.points.back().first) + 6, Y(c.points.back().second) + 4, c.colour, c.label);
+  }
+  return svg;
+}
+
+}  // namespace
+
 std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep) {
   const UnitSystem& u = scene.units;
   const fact::Vec3 ref = scene.mechanism.referencePoint;
-  struct Series {
-    std::vector<std::pair<double, double>> predicted, large, measured;
-    std::string label;
-  };
-  Series rot{{}, {}, {}, "stage rotation dtheta (rad)"}, disp{{}, {}, {}, "displacement of " + fmt::format("({:.3g}, {:.3g}, {:.3g})", ref.x() / u.metresPerLength, ref.y() / u.metresPerLength, ref.z() / u.metresPerLength) + " (" + u.length + ")"};
+  const double L = u.metresPerLength;
+  const char* kLinear = "#c0100c";
+  const char* kLarge = "#1f4fbf";
+  const char* kMeasured = "#2e8b3e";
+  // Rotation, and the reference point's translation along X' and Z' (Table 2's rows): the
+  // components show where the two models part, which a length would hide.
+  PlotCurve rotLinear{{}, kLinear, "", false, false}, rotLarge{{}, kLarge, "", true, false}, rotMeasured{{}, kMeasured, "", false, true};
+  std::array<PlotCurve, 2> trLinear{PlotCurve{{}, kLinear, "X' linear", false, false}, PlotCurve{{}, kLinear, "Z' linear", false, false}};
+  std::array<PlotCurve, 2> trLarge{PlotCurve{{}, kLarge, "X' large", true, false}, PlotCurve{{}, kLarge, "Z' large", true, false}};
+  PlotCurve trMeasured{{}, kMeasured, "", false, true};
+  const int axes[2] = {0, 2};
   for (const AnimationFrame& f : sweep.frames) {
     const double p = u.fromSi(f.pressure, Dimension::Pressure);
-    rot.predicted.emplace_back(p, f.twist.angular().norm());
-    disp.predicted.emplace_back(p, f.twist.displacementAt(ref).norm() / u.metresPerLength);
+    rotLinear.points.emplace_back(p, f.twist.angular().norm());
+    for (int k = 0; k < 2; ++k) trLinear[static_cast<std::size_t>(k)].points.emplace_back(p, f.twist.displacementAt(ref)[axes[k]] / L);
     if (!f.large) continue;
     // Read as the measurements are: the paper's three-point script on the same points.
-    rot.large.emplace_back(p, f.large->threePoint.angular().norm());
-    disp.large.emplace_back(p, f.large->threePoint.displacementAt(ref).norm() / u.metresPerLength);
+    rotLarge.points.emplace_back(p, f.large->threePoint.angular().norm());
+    for (int k = 0; k < 2; ++k) trLarge[static_cast<std::size_t>(k)].points.emplace_back(p, f.large->threePoint.displacementAt(ref)[axes[k]] / L);
   }
   for (const MeasuredMotion& m : scene.measured) {
     if (!m.pressure) continue;
     const fact::Twist t = fact::displacementTwist(m.before, m.after);
     const double p = u.fromSi(*m.pressure, Dimension::Pressure);
-    rot.measured.emplace_back(p, t.angular().norm());
-    disp.measured.emplace_back(p, t.displacementAt(ref).norm() / u.metresPerLength);
+    rotMeasured.points.emplace_back(p, t.angular().norm());
+    for (int k = 0; k < 2; ++k) trMeasured.points.emplace_back(p, t.displacementAt(ref)[axes[k]] / L);
   }
-  const int W = 720, H = 300, pad = 56;
-  std::string svg = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"12\">\n", W, 2 * H);
+  const bool large = !rotLarge.points.empty();
+  const int W = 760, H = 300;
+  std::string svg = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"12\">\n", W, 2 * H + 24);
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  int panel = 0;
-  for (const Series* s : {&rot, &disp}) {
-    const int top = panel++ * H;
-    double xmax = 0, ymax = 0;
-    for (const auto* pts : {&s->predicted, &s->large, &s->measured})
-      for (const auto& [x, y] : *pts) xmax = std::max(xmax, x), ymax = std::max(ymax, y);
-    xmax = xmax > 0 ? xmax : 1;
-    ymax = ymax > 0 ? ymax * 1.1 : 1;
-    const auto X = [&](double x) { return pad + (W - 2 * pad) * x / xmax; };
-    const auto Y = [&](double y) { return top + H - pad + -(H - 2 * pad) * y / ymax; };
-    svg += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\"/>\n", pad, top + H - pad, W - pad, top + H - pad);
-    svg += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\"/>\n", pad, top + pad, pad, top + H - pad);
-    for (int t = 0; t <= 4; ++t) {
-      svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", X(xmax * t / 4), top + H - pad + 16, xmax * t / 4);
-      svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:.3g}</text>\n", pad - 6, Y(ymax * t / 4) + 4, ymax * t / 4);
-    }
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">pressure ({})</text>\n", W / 2, top + H - 14, u.label(Dimension::Pressure));
-    svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", pad, top + pad - 14, s->label);
-    std::string path;
-    for (const auto& [x, y] : s->predicted) path += fmt::format("{}{:.1f},{:.1f}", path.empty() ? "M" : " L", X(x), Y(y));
-    svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"#c0100c\" stroke-width=\"2\"/>\n";
-    std::string largePath;
-    for (const auto& [x, y] : s->large) largePath += fmt::format("{}{:.1f},{:.1f}", largePath.empty() ? "M" : " L", X(x), Y(y));
-    if (!largePath.empty()) {
-      svg += "<path d=\"" + largePath + "\" fill=\"none\" stroke=\"#1f4fbf\" stroke-width=\"2\" stroke-dasharray=\"7 4\"/>\n";
-      svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#1f4fbf\">large deflection</text>\n", W - pad - 260, top + pad + 2);
-    }
-    for (const auto& [x, y] : s->measured)
-      svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"#2e8b3e\"/>\n", X(x), Y(y));
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c0100c\">linear FACT (small motion)</text>\n", W - pad - 260, top + pad - 14);
-    if (!s->measured.empty()) svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#2e8b3e\">measured</text>\n", W - pad - 80, top + pad - 14);
-  }
-  return svg + "</svg>\n";
+  const std::string xLabel = "pressure (" + u.label(Dimension::Pressure) + ")";
+  svg += plotPanel({rotLinear, rotLarge, rotMeasured}, "stage rotation dtheta (rad)", xLabel, 0, W, H);
+  svg += plotPanel({trLinear[0], trLinear[1], trLarge[0], trLarge[1], trMeasured},
+                   fmt::format("translation of ({:.3g}, {:.3g}, {:.3g}) along X' and Z' ({})", ref.x() / L, ref.y() / L, ref.z() / L, u.length), xLabel, H, W, H);
+  // The key.
+  std::string key = fmt::format("<text x=\"56\" y=\"{}\" fill=\"{}\">&#8212; linear FACT (small motion)</text>", 2 * H + 12, kLinear);
+  if (large) key += fmt::format("<text x=\"290\" y=\"{}\" fill=\"{}\">- - large deflection (rods)</text>", 2 * H + 12, kLarge);
+  if (!rotMeasured.points.empty()) key += fmt::format("<text x=\"500\" y=\"{}\" fill=\"{}\">&#9679; measured</text>", 2 * H + 12, kMeasured);
+  return svg + key + "\n</svg>\n";
 }
 
 }  // namespace app

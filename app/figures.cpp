@@ -76,7 +76,7 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
   o.markers = view.markers;
   for (const auto& [text, at] : view.labels) o.labels.push_back({text, at, geometry::Appearance{0.02f, 0.02f, 0.02f}});
   if (!view.motions.empty()) {
-    const SceneMotions all = computeMotions(scene, a);
+    const SceneMotions all = computeMotions(scene, a, scene.model.with(view.model));
     for (const std::string& name : view.motions) {
       const Motion* m = all.find(name);
       if (!m) continue;
@@ -85,7 +85,8 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
         continue;
       }
       // Large deflection: the solved pose itself (its finite screw), with the legs as solved.
-      geometry::ShownMotion shown{m->large->converged ? m->name : fmt::format("{} (solved to {:.0f} % of its load)", m->name, 100 * m->large->loadReached),
+      geometry::ShownMotion shown{m->large->converged ? m->name + " (large deflection)"
+                                                      : fmt::format("{} (large deflection, solved to {:.0f} % of its load)", m->name, 100 * m->large->loadReached),
                                   m->large->screw, false, true, {}};
       for (const fact::LegEquilibrium& leg : m->large->equilibrium.legs) shown.legShapes.push_back(leg.nodes);
       o.motions.push_back(shown);

@@ -166,7 +166,7 @@ std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& an
   if (!view.motions.empty()) {
     std::string names;
     for (std::size_t k = 0; k < view.motions.size(); ++k) names += (k ? ", " : "") + fmt::format("T{} {}", k + 1, view.motions[k]);
-    const bool large = analysis.is_object() && analysis.contains("model") && str(analysis["model"], "name") == "large";
+    const bool large = scene.model.with(view.model).model == MotionModel::Large;
     if (large)
       parts.push_back("Motions (" + names + "): large deflection, solved with every leg a rod: the twist axes are the solved finite screws, the moved "
                       "stages and legs (translucent) stand at the solved poses and shapes, not exaggerated; measured axes in shades of green");

@@ -324,19 +324,21 @@ int main(int argc, char** argv) {
           if (figuresCmd->count("--spp") == 0) aro.spp = 4;
           const std::string base = stem + "-" + an.name;
           const std::string target = (std::filesystem::path(outDir) / base).string() + (an.format == "frames" ? "" : "." + an.format);
-          const app::SweepOutputs outs = app::animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, aro, target);
+          app::Scene own = scene;  // the animation may ask for its own model
+          own.model = scene.model.with(an.model);
+          const app::SweepOutputs outs = app::animateSweep(own, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, aro, target);
           if (!outs.stopped.empty()) {
             std::cerr << "factstudio: " << scene.path << ": animation " << an.name << ": " << outs.stopped << "\n";
             incomplete = true;
           }
           const auto rel = [&](const std::string& f) { return std::filesystem::relative(f, outDir).string(); };
           sec.items.push_back({rel(outs.animation), an.name, "Chamber pressures of '" + an.actuation + "' swept over " + an.sweep +
-                               (scene.model.model == app::MotionModel::Large
+                               (own.model.model == app::MotionModel::Large
                                    ? ": the stage and legs stand at each pressure's solved large-deflection pose and shapes (not exaggerated), the swept chambers are tinted by pressure."
                                    : ": the stage moves by the predicted small-motion twist (exaggerated), the swept chambers are tinted by pressure."),
                                app::GalleryItem::Kind::Animation});
           sec.items.push_back({rel(outs.plot), an.name + " (plot)", std::string("Rotation and reference-point displacement against chamber pressure") +
-                                   (scene.model.model == app::MotionModel::Large ? ", by the linear model (red) and the large-deflection model (blue, dashed)" : "") +
+                                   (own.model.model == app::MotionModel::Large ? ", by the linear model (red) and the large-deflection model (blue, dashed)" : "") +
                                    "; dots are the scene's measured points.",
                                app::GalleryItem::Kind::Plot});
           ++count;

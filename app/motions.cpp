@@ -256,6 +256,33 @@ const fact::PressureCalibration& LargeDeflectionModel::calibrationFor(std::size_
   return calibrations_.emplace(key, makeCalibration(spec, forces)).first->second;
 }
 
+LargeDeflectionModel::TwistSolve LargeDeflectionModel::solveForTwist(const fact::Twist& desired, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  // This model's twist per unit load at rest: a rod leg's own stiffness resists its load.
+  fact::ActiveFreedomSpace afs = analysis_.afs;
+  for (fact::LoadTwist& lt : afs.loads)
+    if (legIsRod(lt.constraint))
+      if (const auto t = analysis_.stiffness.solve(scene_.mechanism.constraints[lt.constraint].loadWrench(lt.load))) lt.twist = *t;
+  const double s = afs.span.lengthScale;
+  const double size = fact::scaled(desired, s).norm();
+  TwistSolve out;
+  fact::Twist target = desired;
+  for (int it = 0; it < 12; ++it) {
+    const fact::BoundedLoadSolution b = fact::solveBoundedLoads(afs, target, lo, hi);
+    out.terms.clear();
+    for (std::size_t k = 0; k < afs.loads.size(); ++k) out.terms.push_back({afs.loads[k].constraint, afs.loads[k].load, b.magnitudes[static_cast<Eigen::Index>(k)]});
+    out.motion = solve(out.terms);
+    out.corrections = it;
+    const fact::Twist error = desired - out.motion.screw;
+    out.relativeResidual = size > 0 ? fact::scaled(error, s).norm() / size : 0.0;
+    if (!out.motion.converged || out.relativeResidual <= 1e-6) break;
+    // Where the bounds hold a load back, the correction cannot help; stop once it stalls.
+    if (it > 0 && b.relativeResidual > 1e-6 && !b.atBound.empty()) break;
+    target = target + error;
+  }
+  out.reachable = out.motion.converged && out.relativeResidual <= 1e-6;
+  return out;
+}
+
 std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::chamberTerms(std::size_t i, const std::array<double, 3>& pressures) {
   const fact::PressureCalibration& cal = calibrationFor(i);
   std::vector<Term> out;
@@ -290,12 +317,6 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
   std::unique_ptr<LargeDeflectionModel> large;
   if (options.model == MotionModel::Large) large = std::make_unique<LargeDeflectionModel>(scene, a, options);
   using Term = LargeDeflectionModel::Term;
-  const auto fromSolved = [&](const Eigen::VectorXd& magnitudes) {
-    std::vector<Term> terms;
-    for (std::size_t k = 0; k < a.afs.loads.size(); ++k)
-      terms.push_back({a.afs.loads[k].constraint, a.afs.loads[k].load, magnitudes[static_cast<Eigen::Index>(k)]});
-    return terms;
-  };
   const auto calibrationError = [](const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
     return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
   };
@@ -308,20 +329,33 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
       m.load = Json{{"kind", "solved chamber pressures"}, {"chambers", cs.loads}, {"unit", u.label(Dimension::Pressure)},
                     {"reachable", cs.solution.reachable}, {"relative_residual", cs.solution.relativeResidual}, {"desired", twistJson(s.desired, u)}};
       if (large) {
-        // The linear model's pressures, driven through the large-deflection model.
-        std::vector<Term> terms;
-        for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
-          const Json& ch = cs.loads[k];
-          const std::size_t i = a.afs.loads[k].constraint;
-          if (!ch.contains("pressure")) {
-            terms.push_back({i, a.afs.loads[k].load, cs.solution.magnitudes[static_cast<Eigen::Index>(k)]});
-            continue;
-          }
-          const double p = u.toSi(ch["pressure"].get<double>(), Dimension::Pressure);
-          terms.push_back({i, a.afs.loads[k].load, large->calibrationFor(i).force(p) / 3.0});
+        // The pressures solved again on this model, chambers pushing only, up to the top of
+        // the calibration as this model reads it.
+        const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+        Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
+          if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
+          const fact::PressureCalibration& cal = large->calibrationFor(i);
+          lo[k] = 0.0;
+          hi[k] = cal.force(cal.maxPressure()) / 3.0;
         }
-        m.large = large->solve(terms);
-        m.large->load = Json{{"kind", "the linear model's solved chamber pressures"}, {"desired", twistJson(s.desired, u)}};
+        const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, lo, hi);
+        Json chambers = Json::array();
+        for (std::size_t k = 0; k < ts.terms.size(); ++k) {
+          const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
+          Json e{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
+                 {"force", u.fromSi(ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
+          if (std::isfinite(hi[static_cast<Eigen::Index>(k)])) {
+            const fact::PressureCalibration& cal = large->calibrationFor(ts.terms[k].constraint);
+            e["pressure"] = u.fromSi(cal.pressure(3.0 * std::clamp(ts.terms[k].magnitude, 0.0, hi[static_cast<Eigen::Index>(k)])), Dimension::Pressure);
+          }
+          chambers.push_back(e);
+        }
+        m.large = ts.motion;
+        m.large->load = Json{{"kind", "chamber pressures solved on the large-deflection model"}, {"chambers", chambers}, {"unit", u.label(Dimension::Pressure)},
+                             {"reachable", ts.reachable}, {"relative_residual", ts.relativeResidual}, {"corrections", ts.corrections},
+                             {"desired", twistJson(s.desired, u)}};
       }
     } else if (s.mode == ActuationSpec::Mode::SolveLoads) {
       if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
@@ -338,8 +372,19 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
       m.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
                     {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
       if (large) {
-        m.large = large->solve(fromSolved(ls.magnitudes));
-        m.large->load = Json{{"kind", "the linear model's solved loads (Eq. 16)"}, {"desired", twistJson(s.desired, u)}};
+        const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+        const LargeDeflectionModel::TwistSolve ts =
+            large->solveForTwist(s.desired, Eigen::VectorXd::Constant(n, -INFINITY), Eigen::VectorXd::Constant(n, INFINITY));
+        Json largeLoads = Json::array();
+        for (std::size_t k = 0; k < ts.terms.size(); ++k) {
+          const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
+          const Dimension dim = c.loads[ts.terms[k].load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
+          largeLoads.push_back(Json{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
+                                    {"magnitude", u.fromSi(ts.terms[k].magnitude, dim)}, {"unit", u.label(dim)}});
+        }
+        m.large = ts.motion;
+        m.large->load = Json{{"kind", "loads solved on the large-deflection model"}, {"loads", largeLoads}, {"reachable", ts.reachable},
+                             {"relative_residual", ts.relativeResidual}, {"corrections", ts.corrections}, {"desired", twistJson(s.desired, u)}};
       }
     } else {
       const fact::Constraint& c = scene.mechanism.constraints[s.constraint];

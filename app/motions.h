@@ -97,6 +97,19 @@ class LargeDeflectionModel {
   /// paper's way of choosing a load), from the linear model's `guess`.
   LargeMotion matchRotation(const std::vector<Term>& unit, double dtheta, double guess, double& magnitude);
 
+  /// Loads for a desired twist on this model, each AFS column's load within [lo, hi]: the
+  /// bounded Eq. (16) on this model's own twists per unit load at rest (a rod leg keeps its
+  /// stiffness: K_TW^-1 W), then corrected by the large-deflection residual until the
+  /// solved finite screw is the desired twist, or the bounds or a failed solve stop it.
+  struct TwistSolve {
+    std::vector<Term> terms;  ///< one per AFS column
+    LargeMotion motion;
+    double relativeResidual = 0.0;  ///< |desired - solved screw| / |desired| (scaled)
+    bool reachable = false;
+    int corrections = 0;
+  };
+  TwistSolve solveForTwist(const fact::Twist& desired, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi);
+
   /// Whether the actuated leg `i` is an elastic rod (true) or an ideal actuator.
   bool legIsRod(std::size_t i) const;
   /// The chamber loads of TCA `i` at these chamber pressures, through its calibration as this

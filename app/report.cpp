@@ -280,8 +280,22 @@ void largeText(const Json& g, const std::string& L, const Line& line) {
                      load["chosen"].get<std::string>(), load["as"].get<std::string>()));
   else if (load.contains("chamber_forces"))
     line(fmt::format("      chamber forces {} {} ({})", fmtVec(load["chamber_forces"]), load["force_unit"].get<std::string>(), load["as"].get<std::string>()));
-  else if (load.contains("kind"))
-    line("      loads: " + load["kind"].get<std::string>());
+  else if (load.contains("chambers")) {
+    std::string list;
+    for (const Json& ch : load["chambers"])
+      if (ch.contains("pressure") && ch["pressure"].get<double>() > 1e-9)
+        list += fmt::format("{}{} ch{} {:.3g}", list.empty() ? "" : ", ", ch["constraint"].get<std::string>(), ch["load"].get<std::size_t>(), ch["pressure"].get<double>());
+    line(fmt::format("      {} ({}): {}", load["kind"].get<std::string>(), load["unit"].get<std::string>(), list.empty() ? "none" : list));
+    line(fmt::format("      {} (relative residual {:.3g} after {} corrections)", load["reachable"].get<bool>() ? "reachable" : "OUT OF REACH: the nearest solved motion is shown",
+                     load["relative_residual"].get<double>(), load["corrections"].get<int>()));
+  } else if (load.contains("loads")) {
+    std::string list;
+    for (const Json& l : load["loads"])
+      list += fmt::format("{}{} {} {}", list.empty() ? "" : ", ", l["constraint"].get<std::string>(), fmtNum(l["magnitude"]), l["unit"].get<std::string>());
+    line("      " + load["kind"].get<std::string>() + ": " + list);
+    line(fmt::format("      {} (relative residual {:.3g} after {} corrections)", load["reachable"].get<bool>() ? "reached" : "NOT REACHED: the nearest solved motion is shown",
+                     load["relative_residual"].get<double>(), load["corrections"].get<int>()));
+  }
   if (t["kind"] == "rotation" || t["kind"] == "screw") {
     line(fmt::format("      three-point script: c = {} {}, v = {}, p = {} {}/rad, dtheta = {} rad", fmtVec(t["c"]), L, fmtVec(t["v"]), fmtNum(t["p"]), L,
                      fmtNum(t["dtheta"])));

@@ -106,6 +106,7 @@ void ModelOverride::applyTo(ModelOptions& o) const {
   if (model == "linear") o.model = MotionModel::Linear;
   else if (model == "large") o.model = MotionModel::Large;
   else if (!model.empty()) throw UnitError("--model: expected linear or large, got '" + model + "'");
+  o.forced = o.forced || !model.empty();
   if (!activeLegs.empty() && !parseActiveLegs(activeLegs, o.activeLegs)) throw UnitError("--active-legs: expected auto, rod or actuator, got '" + activeLegs + "'");
   if (segments != 0) {
     if (segments < 2 || segments > 4096) throw UnitError("--segments: expected 2 to 4096 RK4 steps per rod, got " + std::to_string(segments));
@@ -123,6 +124,16 @@ fact::Plane parsePlane(const std::string& text, const UnitSystem& units) {
   const fact::Vec3 normal = fact::Vec3::Unit(axis == "x" ? 0 : axis == "y" ? 1 : 2);
   return fact::Plane{normal, parseQuantity(text.substr(eq + 1), Dimension::Length, units)};
 }
+
+namespace {
+MotionModel modelName(const Reader& rd, const YAML::Node& n, const std::string& field) {
+  const std::string model = rd.string(n, field);
+  if (model == "linear") return MotionModel::Linear;
+  if (model == "large") return MotionModel::Large;
+  rd.fail(n, field, "expected linear or large, got '" + model + "'");
+  return MotionModel::Linear;
+}
+}  // namespace
 
 Scene parseScene(const std::string& text, const std::string& path) {
   Reader rd(path);
@@ -178,12 +189,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     }
   }
 
-  if (const YAML::Node m = root["model"]) {
-    const std::string model = rd.string(m, "model");
-    if (model == "linear") s.model.model = MotionModel::Linear;
-    else if (model == "large") s.model.model = MotionModel::Large;
-    else rd.fail(m, "model", "expected linear or large, got '" + model + "'");
-  }
+  if (const YAML::Node m = root["model"]) s.model.model = modelName(rd, m, "model");
   if (const YAML::Node ld = root["large_deflection"]) {
     rd.expectMap(ld, "large_deflection", {"active_legs", "segments"});
     if (ld["active_legs"]) {
@@ -462,12 +468,14 @@ Scene parseScene(const std::string& text, const std::string& path) {
     std::set<std::string> viewNames;
     std::set<std::string> motionsKnown = motionNames;
     for (const ActuationSpec& a : s.actuation) motionsKnown.insert(a.name);
+    for (const MeasuredMotion& m : s.measured) motionsKnown.insert(m.name + " [exact finite screw]");  // reported beside each measurement
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const YAML::Node v = vs[i];
       const std::string field = Reader::index("views", i);
-      rd.expectMap(v, field, {"name", "camera", "extent", "show", "motions", "exaggeration", "size", "cutaway", "markers", "labels"});
+      rd.expectMap(v, field, {"name", "camera", "extent", "show", "motions", "exaggeration", "size", "cutaway", "markers", "labels", "model"});
       ViewSpec view;
       view.where = rd.at(v);
+      if (v["model"]) view.model = modelName(rd, v["model"], field + ".model");
       view.name = rd.string(rd.require(v, "name", field), field + ".name");
       if (view.name.empty() || view.name.find_first_of("/\\ ") != std::string::npos)
         rd.fail(v["name"], field + ".name", "a view name must be non-empty, without spaces or slashes (it names the output file)");
@@ -553,9 +561,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
     for (std::size_t i = 0; i < an.size(); ++i) {
       const YAML::Node a = an[i];
       const std::string field = Reader::index("animations", i);
-      rd.expectMap(a, field, {"name", "actuation", "sweep", "frames", "view", "exaggeration", "format"});
+      rd.expectMap(a, field, {"name", "actuation", "sweep", "frames", "view", "exaggeration", "format", "model"});
       Scene::AnimationSpec spec;
       spec.where = rd.at(a);
+      if (a["model"]) spec.model = modelName(rd, a["model"], field + ".model");
       spec.name = out.name(a, field, "animation");
       spec.actuation = rd.string(rd.require(a, "actuation", field), field + ".actuation");
       spec.sweep = rd.string(rd.require(a, "sweep", field), field + ".sweep");

@@ -96,25 +96,6 @@ struct MeshRef {
   bool empty() const { return spec.empty(); }
 };
 
-/// A figure of the scene: camera, extent box, what to show (`views:` in the file).
-struct ViewSpec {
-  std::string name;
-  bool hasCamera = false;
-  fact::Vec3 eye = fact::Vec3::Zero(), target = fact::Vec3::Zero(), up = fact::Vec3::UnitZ();  ///< SI
-  double fovDegrees = 30.0;
-  double orthoHeight = 0.0;  ///< SI; > 0 for an orthographic camera
-  bool hasExtent = false;
-  fact::Vec3 extentMin = fact::Vec3::Zero(), extentMax = fact::Vec3::Zero();  ///< SI
-  bool mechanism = true, freedomSpace = false, constraintSpace = false, afs = false;
-  bool cutaway = false;  ///< cut TCAs open to show their chambers
-  std::vector<std::string> motions;  ///< names of actuation entries or measured motions to draw
-  double exaggeration = 1.0;
-  int width = 0, height = 0;  ///< 0: the command's default
-  std::vector<fact::Vec3> markers;  ///< SI
-  std::vector<std::pair<std::string, fact::Vec3>> labels;  ///< text and anchor (SI)
-  SceneLocation where;
-};
-
 /// Which model computes the motions (`model:`, `large_deflection:`; `--model` overrides).
 enum class MotionModel { Linear, Large };
 /// How an actuated leg enters the large-deflection model: `rod` keeps it as an elastic rod
@@ -128,6 +109,33 @@ struct ModelOptions {
   MotionModel model = MotionModel::Linear;
   ActiveLegModel activeLegs = ActiveLegModel::Auto;
   int segments = 24;  ///< RK4 steps per rod
+  bool forced = false;  ///< the command line chose the model: views and animations may not change it
+  /// These options with a view's or animation's own model, unless the command line chose.
+  ModelOptions with(const std::optional<MotionModel>& own) const {
+    ModelOptions o = *this;
+    if (own && !forced) o.model = *own;
+    return o;
+  }
+};
+
+/// A figure of the scene: camera, extent box, what to show (`views:` in the file).
+struct ViewSpec {
+  std::string name;
+  bool hasCamera = false;
+  fact::Vec3 eye = fact::Vec3::Zero(), target = fact::Vec3::Zero(), up = fact::Vec3::UnitZ();  ///< SI
+  double fovDegrees = 30.0;
+  double orthoHeight = 0.0;  ///< SI; > 0 for an orthographic camera
+  bool hasExtent = false;
+  fact::Vec3 extentMin = fact::Vec3::Zero(), extentMax = fact::Vec3::Zero();  ///< SI
+  bool mechanism = true, freedomSpace = false, constraintSpace = false, afs = false;
+  bool cutaway = false;  ///< cut TCAs open to show their chambers
+  std::vector<std::string> motions;  ///< names of actuation entries or measured motions to draw
+  double exaggeration = 1.0;
+  std::optional<MotionModel> model;  ///< the view's own model (empty: the scene's)
+  int width = 0, height = 0;  ///< 0: the command's default
+  std::vector<fact::Vec3> markers;  ///< SI
+  std::vector<std::pair<std::string, fact::Vec3>> labels;  ///< text and anchor (SI)
+  SceneLocation where;
 };
 
 /// A command line's choice of model, over the scene's own.
@@ -156,6 +164,7 @@ struct Scene {
     std::string name, actuation, sweep, view, format = "gif";
     int frames = 24;
     double exaggeration = 0.0;  ///< 0: the view's
+    std::optional<MotionModel> model;  ///< the animation's own model (empty: the scene's)
     SceneLocation where;
   };
   std::vector<AnimationSpec> animations;

@@ -212,7 +212,9 @@ class Loop {
         const auto target = [&](const std::string& base, const std::string& format) { return out(base) + (format == "frames" ? "" : "." + format); };
         for (const Scene::AnimationSpec& an : scene.animations) {
           if (superseded()) return;
-          animateSweep(scene, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, mo, target("anim-" + an.name, an.format));
+          Scene own = scene;
+          own.model = scene.model.with(an.model);
+          animateSweep(own, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, mo, target("anim-" + an.name, an.format));
           listItems(scene, report);
           publish();
         }

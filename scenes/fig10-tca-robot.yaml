@@ -7,6 +7,9 @@ description: >
   Three trichamber actuators in parallel between a fixed base and a rigid stage. With all
   three chambers of a TCA pressurised alike, each TCA imparts a pure axial force.
 units: {length: in, force: lbf}
+# Motions by both models side by side: the linear FACT model of the paper, and beside it the
+# large-deflection model (every leg a rod; the TCAs driven from inside by their chambers).
+model: large
 materials:
   silicone: {E: 316 kPa, G: 117.55 kPa}      # Mold Star 16 FAST, measured in Sec. 5.3
 calibrations:
@@ -58,12 +61,20 @@ views:
     cutaway: true
   # Fig. 11(a): the analytical twist axis of TCA (1) and the FEA twist axes (greens).
   - name: fig11a-twists
+    model: linear                    # the paper's figure: its analytical (small-motion) axis
     show: [mechanism]
     motions: [leg1 axial force matching FEA 5 psi, FEA 5 psi (Table 3), FEA 9.3 psi (Table 3)]
     markers: [[1.1549, -0.4784, 5.1300], [-0.9917, -0.7610, 5.1300], [-0.1632, 1.2393, 5.1300]]   # the posts at rest
     labels: [{text: "(1)", at: [1.5574, 0, 2.0]}, {text: "X'Y'Z'", at: [0, 0, 4.88]}]
+  # The 9.3 psi case solved at large deflection: stage and legs at the solved pose and
+  # shapes, and the solved motion's finite-screw axis beside the FEA motion's.
+  - name: fig10-large-9.3psi
+    show: [mechanism]
+    motions: [leg1 at 9.3 psi, "FEA 9.3 psi (Table 3) [exact finite screw]"]
+    markers: [[1.1549, -0.4784, 5.1300], [-0.9917, -0.7610, 5.1300], [-0.1632, 1.2393, 5.1300]]
 animations:
-  # Sec. 6: pressurising all chambers of TCA (1) from 0 to 9.3 psi, the FEA's range.
+  # Sec. 6: pressurising all chambers of TCA (1) from 0 to 9.3 psi, the FEA's range, solved
+  # at large deflection (the plot shows both models' curves and the FEA points).
   - {name: leg1-pressure-sweep, actuation: leg1, sweep: "0:9.3psi", frames: 24, view: fig11a-twists, exaggeration: 1}
 turntables:
   # The robot seen from every side, chambers cut open towards the camera as it turns.

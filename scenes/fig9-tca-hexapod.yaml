@@ -9,12 +9,15 @@ materials:
   silicone: {E: 316 kPa, G: 117.55 kPa}
 calibrations:
   # The TCA calibration that Sec. 6 implies for these actuators: 5 psi ~ 0.00096 lbf and
-  # 9.3 psi ~ 0.0118 lbf of axial force with all chambers alike.
+  # 9.3 psi ~ 0.0118 lbf of axial force with all chambers alike (the linear model's force).
+  # blocked_force drives a TCA kept as a rod (--model large): the chamber force with the
+  # TCA held at its rest length, which the Fig. 10 scene's large-deflection model matches
+  # to the FEA rotations at 5 and 9.3 psi for this same TCA.
   tca:
     points:
       - {pressure: 0 psi, force: 0}
-      - {pressure: 5 psi, force: 0.000955 lbf}
-      - {pressure: 9.3 psi, force: 0.0118 lbf}
+      - {pressure: 5 psi, force: 0.000955 lbf, blocked_force: 0.1508 lbf}
+      - {pressure: 9.3 psi, force: 0.0118 lbf, blocked_force: 1.8704 lbf}
 stage:
   reference_point: [0, 0, 4.75]
 constraints:
