@@ -483,8 +483,14 @@ int main(int argc, char** argv) {
       if (wantPressures) {
         std::optional<double> pmax;
         if (!maxPressureText.empty()) pmax = app::parseQuantity(maxPressureText, app::Dimension::Pressure, scene.units);
-        const app::Json r = app::pressuresJson(scene, a, desired, pmax);
-        print(r, json, json ? "" : app::pressuresText(r));
+        app::Json r = app::pressuresJson(scene, a, desired, pmax);
+        const bool large = scene.model.model == app::MotionModel::Large;
+        if (large) r["large"] = app::largeLoadsJson(scene, a, desired, true, pmax);
+        print(r, json, json ? "" : app::pressuresText(r) + (large ? app::largeLoadsText(r["large"]) : ""));
+        if (large && !r["large"]["reachable"].get<bool>()) {
+          std::cerr << "factstudio: the desired twist is out of reach of the chamber pressures at large deflection\n";
+          return kExitNotReachable;
+        }
         if (!r["reachable"].get<bool>()) {
           std::cerr << "factstudio: the desired twist is out of reach of the chamber pressures\n";
           return kExitNotReachable;
@@ -492,8 +498,14 @@ int main(int argc, char** argv) {
         return 0;
       }
       const fact::LoadSolution s = fact::solveLoads(a.afs, desired);
-      const app::Json r = app::loadsJson(scene, a, desired, s);
-      print(r, json, json ? "" : app::loadsText(r));
+      app::Json r = app::loadsJson(scene, a, desired, s);
+      const bool large = scene.model.model == app::MotionModel::Large;
+      if (large) r["large"] = app::largeLoadsJson(scene, a, desired, false, std::nullopt);
+      print(r, json, json ? "" : app::loadsText(r) + (large ? app::largeLoadsText(r["large"]) : ""));
+      if (large && !r["large"]["reachable"].get<bool>()) {
+        std::cerr << "factstudio: the large-deflection model does not reach the desired twist\n";
+        return kExitNotReachable;
+      }
       if (!s.inSpace) {
         std::cerr << "factstudio: the desired twist is not in the scene's AFS (relative residual " << s.relativeResidual
                   << "); the loads shown give the nearest reachable twist\n";

@@ -513,6 +513,59 @@ std::string pressuresText(const Json& r) {
   return out;
 }
 
+Json largeLoadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, bool pressures, std::optional<double> maxPressure) {
+  const UnitSystem& u = scene.units;
+  LargeDeflectionModel model(scene, a, scene.model);
+  const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+  for (Eigen::Index k = 0; pressures && k < n; ++k) {
+    const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
+    if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
+    const fact::PressureCalibration& cal = model.calibrationFor(i);
+    const double pmax = maxPressure ? std::min(*maxPressure, cal.maxPressure()) : cal.maxPressure();
+    lo[k] = 0.0;
+    hi[k] = cal.force(std::max(pmax, cal.minPressure())) / 3.0;
+  }
+  const LargeDeflectionModel::TwistSolve ts = model.solveForTwist(desired, lo, hi);
+  Json loads = Json::array();
+  for (std::size_t k = 0; k < ts.terms.size(); ++k) {
+    const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
+    const Dimension dim = c.loads[ts.terms[k].load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
+    Json e{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)}, {"magnitude", u.fromSi(ts.terms[k].magnitude, dim)},
+           {"unit", u.label(dim)}, {"leg_model", model.legIsRod(ts.terms[k].constraint) ? "rod" : "ideal actuator"}};
+    if (std::isfinite(hi[static_cast<Eigen::Index>(k)]))
+      e["pressure"] = u.fromSi(model.calibrationFor(ts.terms[k].constraint).pressure(3.0 * std::clamp(ts.terms[k].magnitude, 0.0, hi[static_cast<Eigen::Index>(k)])),
+                               Dimension::Pressure);
+    loads.push_back(e);
+  }
+  const double L = u.metresPerLength;
+  Json j{{"model", model.description()},
+         {"loads", loads},
+         {"pressure_unit", u.label(Dimension::Pressure)},
+         {"converged", ts.motion.converged},
+         {"reachable", ts.reachable},
+         {"relative_residual", ts.relativeResidual},
+         {"corrections", ts.corrections},
+         {"achieved", twistJson(ts.motion.screw, u)},
+         {"finite_screw", screwJson(ts.motion.screw, u, scene.mechanism.referencePoint, scene.axisPlane, a.lengthScale, 1e-9)},
+         {"reference_displacement", vec((ts.motion.equilibrium.stage.applyToPoint(scene.mechanism.referencePoint) - scene.mechanism.referencePoint) / L)}};
+  if (!ts.motion.converged) j["message"] = ts.motion.message;
+  return j;
+}
+
+std::string largeLoadsText(const Json& g) {
+  std::string out = "Large deflection (" + g["model"].get<std::string>() + "):\n";
+  for (const Json& l : g["loads"])
+    out += fmt::format("  {:<10} {:<4} {:<14} {:>10.6g} {:<4} {}{}\n", l["constraint"].get<std::string>(), l["load"].get<std::size_t>(), l["kind"].get<std::string>(),
+                       l["magnitude"].get<double>(), l["unit"].get<std::string>(), l.contains("pressure") ? fmt::format("at {:.3g} {} ", l["pressure"].get<double>(), g["pressure_unit"].get<std::string>()) : "",
+                       "(" + l["leg_model"].get<std::string>() + ")");
+  const std::string verdict = !g["converged"].get<bool>() ? "DID NOT CONVERGE: " + g["message"].get<std::string>()
+                              : g["reachable"].get<bool>() ? "the solved motion is the desired twist (its exact finite screw)"
+                                                           : "NOT REACHED: the nearest solved motion is shown";
+  out += fmt::format("  relative residual {:.3g} after {} corrections: {}\n", g["relative_residual"].get<double>(), g["corrections"].get<int>(), verdict);
+  return out;
+}
+
 Json pointsTwistJson(const fact::StagePoints& before, const fact::StagePoints& after, const UnitSystem& u,
                      const fact::Vec3& reference, const std::optional<fact::Plane>& plane) {
   double scale = reference.norm();

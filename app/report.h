@@ -32,6 +32,12 @@ std::string loadsText(const Json& report);
 Json pressuresJson(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure);
 std::string pressuresText(const Json& report);
 
+/// The same desired twist driven through the large-deflection model: its loads (or, with
+/// `pressures`, chamber pressures bounded as pressuresJson's) solved so that the solved
+/// finite screw is the desired twist, the motion reached, and whether it was.
+Json largeLoadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, bool pressures, std::optional<double> maxPressure);
+std::string largeLoadsText(const Json& large);
+
 Json pointsTwistJson(const fact::StagePoints& before, const fact::StagePoints& after, const UnitSystem& units,
                      const fact::Vec3& reference, const std::optional<fact::Plane>& plane);
 std::string pointsTwistText(const Json& report);

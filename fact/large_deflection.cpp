@@ -161,6 +161,13 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& 
     lastNorm = norm;
     const Eigen::MatrixXd Js = residualScale.asDiagonal() * J * unknownScale.asDiagonal();
     Eigen::PartialPivLU<Eigen::MatrixXd> lu(Js);
+    // A stage that the rods leave free in some direction (every leg an ideal actuator,
+    // say) makes the scaled Jacobian singular: no Newton step exists.
+    const Eigen::VectorXd pivots = lu.matrixLU().diagonal().cwiseAbs();
+    if (!(pivots.minCoeff() > 1e-13 * pivots.maxCoeff())) {
+      out.singular = true;
+      break;
+    }
     const Eigen::VectorXd dx = unknownScale.cwiseProduct(lu.solve(Eigen::VectorXd(-residualScale.cwiseProduct(r))));
     if (!dx.allFinite()) break;
     ++out.iterations;
@@ -227,6 +234,11 @@ RobotSolveReport LargeDeflectionSolver::solve(const RobotLoading& target) {
       continue;
     }
     state_ = before;
+    if (nw.singular && reached == 0.0 && loading_.follower.vector().isZero(0.0) && state_.stage.isApprox(RigidTransform(), 0.0)) {
+      report.message = "the rods that are not ideal actuators leave the stage free in some direction, so these loads have no equilibrium "
+                       "(Eq. (10)'s ideal actuators add no stiffness; model the driven legs as rods)";
+      break;
+    }
     h *= 0.5;
     if (h < options_.minLoadStep) {
       std::ostringstream why;

@@ -97,6 +97,7 @@ class LargeDeflectionSolver {
  private:
   struct Newton {
     bool converged = false;
+    bool singular = false;  ///< the equilibrium equations have no unique solution here
     int iterations = 0;
     double residual = 0.0;
   };

@@ -66,6 +66,7 @@ double PressureCalibration::pressure(double f) const {
     if (slope_[i] <= 0.0) throw CalibrationError("the calibration is flat at its end: no pressure gives that force");
     return p_[i] + (f - f_[i]) / slope_[i];
   }
+  if (f <= force(lo)) return lo;  // the bottom of the table exactly (a chamber at rest), not a bisection's crumb
   for (int it = 0; it < 200 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++it) {
     const double mid = 0.5 * (lo + hi);
     (force(mid) < f ? lo : hi) = mid;
