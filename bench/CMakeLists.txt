@@ -11,3 +11,7 @@ add_executable(watch_bench watch_bench.cpp)
 target_include_directories(watch_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(watch_bench PRIVATE app_core benchmark::benchmark fact_warnings)
 target_compile_definitions(watch_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(large_deflection_bench large_deflection_bench.cpp)
+target_include_directories(large_deflection_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(large_deflection_bench PRIVATE fact::fact benchmark::benchmark fact_warnings)

@@ -1,0 +1,81 @@
+// Large-deflection solves per second (fact/large_deflection.h): the Fig. 10 robot at its
+// 9.3 psi load from rest, a warm-started 50-step sweep up to it, and the six-rod hexapod;
+// then the cost against rod discretisation (RK4 steps per rod).
+//
+// Baseline, measured in the same run: the linear FACT analysis of the same robot (K_TW,
+// PFS, AFS and its Eq. (10) twist), the model the large one stands beside. Compare the
+// ratio of the two, not absolute times, across machines.
+
+#include <benchmark/benchmark.h>
+
+#include "fact/analysis.h"
+#include "fact/large_deflection.h"
+#include "support/paper_mechanisms.h"
+
+namespace {
+
+using namespace fact;
+
+// The blocked axial force of TCA (1) whose large-deflection rotation is the FEA's 0.3693
+// rad at 9.3 psi (the Fig. 10 scene's calibration, matched on this model).
+constexpr double kBlocked93 = 1.8704 * testing::kPoundForce;
+
+RobotLoading axialOnLeg1(const Mechanism& m, const RobotRods& rods, double f) {
+  RobotLoading l = RobotLoading::none(rods.rods.size());
+  addLoad(l, m, rods, 0, 0, f);
+  return l;
+}
+
+void solveFromRest(benchmark::State& state, const Mechanism& m, int segments) {
+  const RobotRods rods = robotRods(m, segments);
+  const RobotLoading load = axialOnLeg1(m, rods, kBlocked93);
+  LargeDeflectionSolver solver(rods);
+  RobotSolveReport r;
+  for (auto _ : state) {
+    solver.reset();
+    r = solver.solve(load);
+    benchmark::DoNotOptimize(solver.equilibrium().stage);
+  }
+  if (!r.converged) state.SkipWithError(r.message.c_str());
+  state.counters["solves/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["newton_iterations"] = r.iterations;
+  state.counters["load_steps"] = r.loadSteps;
+}
+
+void BM_Fig10_LargeFromRest(benchmark::State& state) { solveFromRest(state, testing::fig10Robot(), static_cast<int>(state.range(0))); }
+BENCHMARK(BM_Fig10_LargeFromRest)->Arg(12)->Arg(24)->Arg(48)->Arg(96)->Unit(benchmark::kMillisecond);
+
+void BM_Hexapod_LargeFromRest(benchmark::State& state) { solveFromRest(state, testing::hexapod(), static_cast<int>(state.range(0))); }
+BENCHMARK(BM_Hexapod_LargeFromRest)->Arg(24)->Unit(benchmark::kMillisecond);
+
+void BM_Fig10_LargeSweep50Warm(benchmark::State& state) {
+  const Mechanism m = testing::fig10Robot();
+  const RobotRods rods = robotRods(m, 24);
+  LargeDeflectionSolver solver(rods);
+  bool ok = true;
+  for (auto _ : state) {
+    solver.reset();
+    for (int k = 1; k <= 50; ++k) ok = solver.solve(axialOnLeg1(m, rods, kBlocked93 * k / 50.0)).converged && ok;
+    benchmark::DoNotOptimize(solver.equilibrium().stage);
+  }
+  if (!ok) state.SkipWithError("a sweep step did not converge");
+  state.counters["sweeps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fig10_LargeSweep50Warm)->Unit(benchmark::kMillisecond);
+
+// The baseline: the linear analysis and the Eq. (10) twist of the same load.
+void linearBaseline(benchmark::State& state, const Mechanism& m) {
+  for (auto _ : state) {
+    const Analysis a = analyze(m);
+    benchmark::DoNotOptimize(a.afs.loads.front().twist * kBlocked93);
+  }
+  state.counters["solves/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_Fig10_LinearBaseline(benchmark::State& state) { linearBaseline(state, testing::fig10Robot()); }
+BENCHMARK(BM_Fig10_LinearBaseline)->Unit(benchmark::kMillisecond);
+void BM_Hexapod_LinearBaseline(benchmark::State& state) { linearBaseline(state, testing::hexapod()); }
+BENCHMARK(BM_Hexapod_LinearBaseline)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
