@@ -132,6 +132,9 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
 struct LargeDeflectionModel::Solvers {
   // One solver per set of ideal-actuator legs (they change the unknowns).
   std::map<std::vector<bool>, fact::LargeDeflectionSolver> byLegs;
+  // Under gravity, the robot at rest sagging under its weight, per set of legs.
+  std::map<std::vector<bool>, fact::RobotSolveReport> sagReport;
+  std::map<std::vector<bool>, fact::RigidTransform> sag;
 };
 
 LargeDeflectionModel::LargeDeflectionModel(const Scene& scene, const fact::Analysis& a, const ModelOptions& options)
@@ -162,10 +165,26 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
   auto it = solvers_->byLegs.find(ideal);
   if (it == solvers_->byLegs.end()) it = solvers_->byLegs.emplace(ideal, fact::LargeDeflectionSolver(rods)).first;
   fact::LargeDeflectionSolver& solver = it->second;
+  // Gravity: motions are measured from the robot sagging under its own weight, as an
+  // experiment measures them from the unpressurised robot.
+  const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
+  const fact::RobotLoading weight = fact::gravityLoading(scene_.mechanism);
+  if (heavy && !solvers_->sag.count(ideal)) {
+    solver.reset();
+    const fact::RobotSolveReport sr = solver.solve(weight);
+    solvers_->sagReport[ideal] = sr;
+    solvers_->sag[ideal] = solver.equilibrium().stage;
+    warm = false;
+  }
   if (!warm) solver.reset();
   fact::RobotLoading loading = fact::RobotLoading::none(rods.rods.size());
   for (const Term& t : terms) fact::addLoad(loading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
-  const fact::RobotSolveReport r = solver.solve(loading);
+  if (heavy) loading = fact::sumOf(weight, loading);
+  fact::RobotSolveReport r = solver.solve(loading);
+  if (heavy && !solvers_->sagReport[ideal].converged) {
+    r.converged = false;
+    r.message = "under its own weight alone: " + solvers_->sagReport[ideal].message;
+  }
 
   LargeMotion out;
   out.converged = r.converged;
@@ -176,7 +195,9 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
   out.residual = r.residual;
   out.equilibrium = solver.equilibrium();
   out.idealActuator = ideal;
-  out.screw = fact::log(out.equilibrium.stage);
+  const fact::RigidTransform rest = heavy ? solvers_->sag[ideal] : fact::RigidTransform();
+  if (heavy) out.sag = rest;
+  out.screw = fact::log(out.equilibrium.stage * rest.inverse());
   // The paper's script on the scene's own measured points (the FEA posts), so that the
   // large-deflection motion is read exactly as the measurement was; else a frame at the
   // reference point, whose translation is then that point's displacement.
@@ -187,9 +208,12 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
     const double l = 0.5 * scene_.mechanism.lengthScale();
     out.points = {c, c + l * fact::Vec3::UnitX(), c + l * fact::Vec3::UnitY()};
   }
-  fact::StagePoints moved;
-  for (std::size_t k = 0; k < 3; ++k) moved[k] = out.equilibrium.stage.applyToPoint(out.points[k]);
-  out.threePoint = fact::displacementTwist(out.points, moved);
+  fact::StagePoints before, moved;
+  for (std::size_t k = 0; k < 3; ++k) {
+    before[k] = rest.applyToPoint(out.points[k]);
+    moved[k] = out.equilibrium.stage.applyToPoint(out.points[k]);
+  }
+  out.threePoint = fact::displacementTwist(before, moved);
   return out;
 }
 
@@ -206,7 +230,10 @@ LargeMotion LargeDeflectionModel::matchRotation(const std::vector<Term>& unit, d
   rods.idealActuator = ideal;
   fact::RobotLoading unitLoading = fact::RobotLoading::none(rods.rods.size());
   for (const Term& t : unit) fact::addLoad(unitLoading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
-  const fact::RotationMatch m = fact::matchRotation(solver, unitLoading, dtheta, guess);
+  const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
+  const fact::RobotLoading weight = fact::gravityLoading(scene_.mechanism);
+  const fact::RotationMatch m = fact::matchRotation(solver, unitLoading, dtheta, guess, heavy ? &weight : nullptr,
+                                                    heavy ? solvers_->sag.at(ideal) : fact::RigidTransform());
   magnitude = m.magnitude;
   // Re-solve from rest at the matched load, so the result does not depend on the path.
   scaled = unit;

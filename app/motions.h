@@ -27,7 +27,10 @@ struct LargeMotion {
   double loadReached = 1.0;  ///< fraction of the load at which the kept equilibrium stands
   fact::RobotEquilibrium equilibrium;  ///< stage pose, each leg's centre line and ground reaction
   std::vector<bool> idealActuator;     ///< per leg: modelled as an ideal actuator (else a rod)
-  fact::Twist screw;       ///< exact finite screw from rest (its exp() is the pose)
+  /// Under gravity: the stage's pose sagging under the robot's weight alone, from which
+  /// the motion is measured. Empty without gravity.
+  std::optional<fact::RigidTransform> sag;
+  fact::Twist screw;       ///< exact finite screw from rest, or from the sag (exp() of it times the sag is the pose)
   fact::StagePoints points;  ///< stage points (at rest) for the paper's three-point script...
   fact::Twist threePoint;    ///< ...and the twist it gives for the solved pose
   int iterations = 0, loadSteps = 0;

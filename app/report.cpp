@@ -84,12 +84,13 @@ Json unitsJson(const UnitSystem& u) {
 namespace {
 
 // Relative error of each component of `model` against `measured`, or null for components
-// the measurement shows as zero (below 1e-3 of its largest).
+// the measurement shows as next to nothing (below 2 % of its largest, like the FEA's Y'
+// 0.0045 in beside X' 0.98 in), where a percentage says nothing.
 Json relativeErrors(const fact::Vec3& model, const fact::Vec3& measured) {
   Json out = Json::array();
   const double big = measured.cwiseAbs().maxCoeff();
   for (int k = 0; k < 3; ++k)
-    out.push_back(std::abs(measured[k]) > 1e-3 * big && big > 0 ? Json((model[k] - measured[k]) / std::abs(measured[k])) : Json());
+    out.push_back(std::abs(measured[k]) > 2e-2 * big && big > 0 ? Json((model[k] - measured[k]) / std::abs(measured[k])) : Json());
   return out;
 }
 
@@ -132,6 +133,12 @@ Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& sc
          {"minus_linear", Json{{"rotation", vec(lm.threePoint.angular() - linear.angular())},
                                {"translation", vec((lm.threePoint.displacementAt(ref) - linear.displacementAt(ref)) / L)}}},
          {"solver", Json{{"iterations", lm.iterations}, {"load_steps", lm.loadSteps}, {"residual", lm.residual}, {"segments_per_rod", segments}}}};
+  if (lm.sag) {
+    // Under gravity the motion is measured from here, as an experiment would measure it.
+    j["sag"] = Json{{"rotation_vector", vec(fact::rotationLog(lm.sag->rotation()))},
+                    {"translation", vec(lm.sag->translation() / L)},
+                    {"reference_displacement", vec((lm.sag->applyToPoint(ref) - ref) / L)}};
+  }
   if (!lm.converged) j["message"] = lm.message;
   return j;
 }
@@ -240,6 +247,7 @@ Json analysisJson(const Scene& scene, const fact::Analysis& a, const SceneMotion
   if (sm.options.model == MotionModel::Large) {
     const LargeDeflectionModel model(scene, a, sm.options);
     r["model"] = Json{{"name", "large"}, {"description", model.description()},
+                      {"gravity", vec(mech.gravity / u.metresPerLength)}, {"gravity_unit", u.label(Dimension::Acceleration)},
                       {"active_legs", sm.options.activeLegs == ActiveLegModel::Rod ? "rod" : sm.options.activeLegs == ActiveLegModel::Actuator ? "actuator" : "auto"},
                       {"segments_per_rod", sm.options.segments}};
   } else {
@@ -309,6 +317,8 @@ void largeText(const Json& g, const std::string& L, const Line& line) {
   }
   line(fmt::format("      X'Y'Z' rotation {} rad   translation {} {}", fmtVec(t["at_reference"]["rotation"]), fmtVec(t["at_reference"]["translation"]), L));
   line(fmt::format("      minus linear: rotation {} rad   translation {} {}", fmtVec(g["minus_linear"]["rotation"]), fmtVec(g["minus_linear"]["translation"]), L));
+  if (g.contains("sag"))
+    line(fmt::format("      measured from the sag under gravity (reference point moved {} {} by the robot's weight alone)", fmtVec(g["sag"]["reference_displacement"]), L));
   const Json& sv = g["solver"];
   line(fmt::format("      solver: {} Newton iterations, {} load steps, residual {:.2g}", sv["iterations"].get<int>(), sv["load_steps"].get<int>(),
                    sv["residual"].get<double>()));

@@ -48,6 +48,7 @@ MeshRef meshRef(const Reader& rd, const YAML::Node& parent, const std::string& f
 
 struct Material {
   double E = 0, G = 0;
+  double density = 0;  ///< kg/m^3; 0: weightless
 };
 
 fact::StagePoints points(const Reader& rd, const YAML::Node& n, const std::string& field, const UnitSystem& u) {
@@ -138,7 +139,7 @@ MotionModel modelName(const Reader& rd, const YAML::Node& n, const std::string& 
 Scene parseScene(const std::string& text, const std::string& path) {
   Reader rd(path);
   const YAML::Node root = detail::parseYaml(text, path, "scene file");
-  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection"});
+  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection", "gravity"});
 
   Scene s;
   s.path = path;
@@ -170,7 +171,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       const std::string name = kv.first.as<std::string>();
       const std::string field = "materials." + name;
       const YAML::Node m = kv.second;
-      rd.expectMap(m, field, {"E", "G", "nu"});
+      rd.expectMap(m, field, {"E", "G", "nu", "density"});
       Material mat;
       mat.E = rd.quantity(rd.require(m, "E", field), field + ".E", Dimension::Pressure, U);
       if (!(mat.E > 0)) rd.fail(m["E"], field + ".E", "Young's modulus must be positive");
@@ -185,11 +186,16 @@ Scene parseScene(const std::string& text, const std::string& path) {
         rd.fail(m, field + ".G", "missing required field (give the shear modulus G, or Poisson's ratio nu)");
       }
       if (!(mat.G > 0)) rd.fail(m["G"], field + ".G", "shear modulus must be positive");
+      if (m["density"]) {
+        mat.density = rd.quantity(m["density"], field + ".density", Dimension::Density, U);
+        if (!(mat.density >= 0)) rd.fail(m["density"], field + ".density", "a density cannot be negative");
+      }
       materials[name] = mat;
     }
   }
 
   if (const YAML::Node m = root["model"]) s.model.model = modelName(rd, m, "model");
+  if (const YAML::Node g = root["gravity"]) s.mechanism.gravity = rd.vec3(g, "gravity", Dimension::Acceleration, U);
   if (const YAML::Node ld = root["large_deflection"]) {
     rd.expectMap(ld, "large_deflection", {"active_legs", "segments"});
     if (ld["active_legs"]) {
@@ -250,8 +256,14 @@ Scene parseScene(const std::string& text, const std::string& path) {
   }
 
   if (const YAML::Node st = root["stage"]) {
-    rd.expectMap(st, "stage", {"reference_point", "mesh", "mesh_scale"});
+    rd.expectMap(st, "stage", {"reference_point", "mesh", "mesh_scale", "mass", "centre_of_mass"});
     if (st["reference_point"]) s.mechanism.referencePoint = rd.vec3(st["reference_point"], "stage.reference_point", Dimension::Length, U);
+    s.mechanism.stageCentreOfMass = s.mechanism.referencePoint;
+    if (st["mass"]) {
+      s.mechanism.stageMass = rd.quantity(st["mass"], "stage.mass", Dimension::Mass, U);
+      if (!(s.mechanism.stageMass >= 0)) rd.fail(st["mass"], "stage.mass", "a mass cannot be negative");
+    }
+    if (st["centre_of_mass"]) s.mechanism.stageCentreOfMass = rd.vec3(st["centre_of_mass"], "stage.centre_of_mass", Dimension::Length, U);
     s.stageMesh = meshRef(rd, st, "stage", path, U);
   }
   if (const YAML::Node gr = root["ground"]) {
@@ -293,6 +305,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     const auto m = materials.find(mat);
     if (m == materials.end()) rd.fail(c["material"], field + ".material", "unknown material '" + mat + "' (define it under materials:)");
     k.section = fact::BeamSection::roundRod(d, m->second.E, m->second.G);
+    k.massPerLength = m->second.density * M_PI * d * d / 4.0;
     if (c["active"]) k.active = rd.boolean(c["active"], field + ".active");
     if (const YAML::Node ls = c["loads"]) {
       if (!ls.IsSequence() || ls.size() == 0) rd.fail(ls, field + ".loads", "expected a non-empty list of loads");

@@ -17,7 +17,7 @@ struct UnitDef {
 constexpr double kInch = 0.0254;
 constexpr double kPoundForce = 4.4482216152605;
 
-constexpr std::array<UnitDef, 17> kUnits{{
+constexpr std::array<UnitDef, 28> kUnits{{
     {"m", Dimension::Length, 1.0},
     {"cm", Dimension::Length, 1e-2},
     {"mm", Dimension::Length, 1e-3},
@@ -35,6 +35,17 @@ constexpr std::array<UnitDef, 17> kUnits{{
     {"rad", Dimension::Angle, 1.0},
     {"deg", Dimension::Angle, M_PI / 180.0},
     {"N*m", Dimension::Moment, 1.0},
+    {"m/s^2", Dimension::Acceleration, 1.0},
+    {"mm/s^2", Dimension::Acceleration, 1e-3},
+    {"in/s^2", Dimension::Acceleration, kInch},
+    {"ft/s^2", Dimension::Acceleration, 0.3048},
+    {"g0", Dimension::Acceleration, 9.80665},  // standard gravity
+    {"kg/m^3", Dimension::Density, 1.0},
+    {"g/cm^3", Dimension::Density, 1e3},
+    {"lb/in^3", Dimension::Density, 0.45359237 / (kInch * kInch * kInch)},
+    {"kg", Dimension::Mass, 1.0},
+    {"g", Dimension::Mass, 1e-3},
+    {"lb", Dimension::Mass, 0.45359237},
 }};
 
 const UnitDef* findUnit(const std::string& name) {
@@ -53,6 +64,9 @@ std::string dimensionName(Dimension dim) {
     case Dimension::Angle: return "angle";
     case Dimension::Moment: return "moment";
     case Dimension::Number: return "plain number";
+    case Dimension::Acceleration: return "acceleration";
+    case Dimension::Density: return "density";
+    case Dimension::Mass: return "mass";
   }
   return "quantity";
 }
@@ -84,6 +98,9 @@ double UnitSystem::toSi(double value, Dimension dim) const {
     case Dimension::Angle: return value;
     case Dimension::Moment: return value * newtonsPerForce * metresPerLength;
     case Dimension::Number: return value;
+    case Dimension::Acceleration: return value * metresPerLength;  // length per s^2
+    case Dimension::Density:
+    case Dimension::Mass: return value;  // SI; parseQuantity asks for a unit
   }
   return value;
 }
@@ -99,6 +116,9 @@ std::string UnitSystem::label(Dimension dim) const {
     case Dimension::Angle: return "rad";
     case Dimension::Moment: return force + "*" + length;
     case Dimension::Number: return "";
+    case Dimension::Acceleration: return length + "/s^2";
+    case Dimension::Density: return "kg/m^3";
+    case Dimension::Mass: return "kg";
   }
   return "";
 }
@@ -114,6 +134,8 @@ double parseQuantity(const std::string& text, Dimension dim, const UnitSystem& u
   std::string unit(end);
   const auto first = unit.find_first_not_of(" \t");
   unit = first == std::string::npos ? "" : unit.substr(first, unit.find_last_not_of(" \t") - first + 1);
+  if (unit.empty() && (dim == Dimension::Density || dim == Dimension::Mass))
+    throw UnitError("the " + dimensionName(dim) + " \"" + text + "\" needs a unit (one of: " + acceptedUnits(dim) + ")");
   if (unit.empty()) return units.toSi(value, dim);
   if (dim == Dimension::Number) throw UnitError("expected a plain number without a unit, got \"" + text + "\"");
 

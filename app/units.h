@@ -7,7 +7,10 @@
 
 namespace app {
 
-enum class Dimension { Length, Force, Pressure, Angle, Moment, Number };
+/// Acceleration, Density and Mass serve gravity (self-weight and stage weight in the
+/// large-deflection model). A bare acceleration is in the scene's length unit per s^2;
+/// densities and masses must name their unit (kg/m^3, g, lb...).
+enum class Dimension { Length, Force, Pressure, Angle, Moment, Number, Acceleration, Density, Mass };
 
 /// A scene's length and force units; everything else derives from them (a bare modulus
 /// is force/length^2, e.g. psi for in and lbf).

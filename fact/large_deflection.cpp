@@ -336,18 +336,41 @@ void addLoad(RobotLoading& loading, const Mechanism& m, const RobotRods& rods, s
   loading.follower += c.loadWrench(j) * f;
 }
 
+RobotLoading gravityLoading(const Mechanism& m) {
+  RobotLoading l = RobotLoading::none(m.constraints.size());
+  for (std::size_t i = 0; i < m.constraints.size(); ++i) l.weightPerLength[i] = m.constraints[i].massPerLength * m.gravity;
+  l.deadForce = m.stageMass * m.gravity;
+  l.deadPoint = m.stageCentreOfMass;
+  return l;
+}
+
+RobotLoading sumOf(const RobotLoading& a, const RobotLoading& b) {
+  const auto at = [](const auto& v, std::size_t i, auto zero) { return i < v.size() ? v[i] : zero; };
+  RobotLoading l = RobotLoading::none(std::max(a.actuation.size(), b.actuation.size()));
+  for (std::size_t i = 0; i < l.actuation.size(); ++i) {
+    l.actuation[i] = at(a.actuation, i, RodActuation{}) + at(b.actuation, i, RodActuation{});
+    l.weightPerLength[i] = at(a.weightPerLength, i, Vec3(Vec3::Zero())) + at(b.weightPerLength, i, Vec3(Vec3::Zero()));
+  }
+  l.follower = a.follower + b.follower;
+  // One dead force through one point: the stage's weight comes from one of them.
+  l.deadForce = a.deadForce + b.deadForce;
+  l.deadPoint = a.deadForce.isZero(0.0) ? b.deadPoint : a.deadPoint;
+  return l;
+}
+
 RobotLoading scaledLoading(const RobotLoading& unit, double s) {
   return RobotLoading::between(RobotLoading::none(unit.actuation.size()), unit, s);
 }
 
-RotationMatch matchRotation(LargeDeflectionSolver& solver, const RobotLoading& unit, double dtheta, double guess) {
+RotationMatch matchRotation(LargeDeflectionSolver& solver, const RobotLoading& unit, double dtheta, double guess, const RobotLoading* base,
+                            const RigidTransform& from) {
   RotationMatch out;
   int iterations = 0;
   const auto angleAt = [&](double s, bool& ok) {
-    out.report = solver.solve(scaledLoading(unit, s));
+    out.report = solver.solve(base ? sumOf(*base, scaledLoading(unit, s)) : scaledLoading(unit, s));
     iterations += out.report.iterations;
     ok = out.report.converged;
-    return rotationLog(solver.equilibrium().stage.rotation()).norm();
+    return rotationLog(solver.equilibrium().stage.rotation() * from.rotation().transpose()).norm();
   };
   bool ok = false;
   double s0 = guess, a0 = angleAt(s0, ok);

@@ -127,6 +127,13 @@ RobotRods robotRods(const Mechanism& m, int segments = 24);
 /// stage at the leg's attachment.
 void addLoad(RobotLoading& loading, const Mechanism& m, const RobotRods& rods, std::size_t i, std::size_t j, double f);
 
+/// The weight of the legs and the stage under the mechanism's gravity (none when it is zero).
+RobotLoading gravityLoading(const Mechanism& m);
+
+/// `a + b`, part by part. At most one of them may carry a dead force (or both through the
+/// same point).
+RobotLoading sumOf(const RobotLoading& a, const RobotLoading& b);
+
 /// `unit` scaled by `s` (every part of a loading is linear in its magnitude).
 RobotLoading scaledLoading(const RobotLoading& unit, double s);
 
@@ -140,6 +147,9 @@ struct RotationMatch {
   RobotSolveReport report;  ///< of the last solve (iterations summed over all)
   std::string message;
 };
-RotationMatch matchRotation(LargeDeflectionSolver& solver, const RobotLoading& unit, double dtheta, double guess);
+/// `base` (e.g. the robot's weight) acts throughout, and the rotation is measured from the
+/// pose `from` (where `base` alone leaves the stage).
+RotationMatch matchRotation(LargeDeflectionSolver& solver, const RobotLoading& unit, double dtheta, double guess, const RobotLoading* base = nullptr,
+                            const RigidTransform& from = RigidTransform());
 
 }  // namespace fact

@@ -34,6 +34,7 @@ struct Constraint {
   BeamSection section;
   bool active = true;
   std::vector<LoadSpec> loads{LoadSpec{}};  ///< used when active
+  double massPerLength = 0.0;  ///< kg/m: self-weight under Mechanism::gravity (large deflection only)
 
   double length() const { return (stageEnd - groundEnd).norm(); }
   /// n3 of Eq. (3): unit axis from ground into the stage.
@@ -49,6 +50,12 @@ struct Mechanism {
   std::vector<Constraint> constraints;
   /// Where stage rotations and translations are reported (the paper's X'Y'Z' origin).
   Vec3 referencePoint = Vec3::Zero();
+  /// Gravity (m/s^2) for the self-weight of the legs and the stage's weight. The linear
+  /// model ignores it, as the paper's analysis does; the large-deflection model measures
+  /// motions from the robot sagging under it. Zero (the default): no weight.
+  Vec3 gravity = Vec3::Zero();
+  double stageMass = 0.0;                   ///< kg
+  Vec3 stageCentreOfMass = Vec3::Zero();    ///< at rest
 
   /// A length that sizes the mechanism, used to make tolerances unit-independent.
   double lengthScale() const;

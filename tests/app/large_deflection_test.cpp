@@ -165,3 +165,31 @@ TEST_CASE("animate --model large: solved poses, both models in the plot", "[larg
   // Frames differ between the models at 9.3 psi: the legs are drawn as solved.
   CHECK(factstudio("diff " + tmp.file("a/frame-0003.png") + " " + tmp.file("b/frame-0003.png")).exitCode == 1);
 }
+
+TEST_CASE("Gravity: the legs' and the stage's weight in the large model, motions measured from the sag", "[large]") {
+  testing::TempDir tmp;
+  std::string scene = testing::slurp(source("scenes/fig10-tca-robot.yaml"));
+  scene.replace(scene.find("silicone: {E: 316 kPa, G: 117.55 kPa}"), std::string("silicone: {E: 316 kPa, G: 117.55 kPa}").size(),
+                "silicone: {E: 316 kPa, G: 117.55 kPa, density: 1070 kg/m^3}");
+  scene.replace(scene.find("stage:\n"), std::string("stage:\n").size(), "gravity: [0, 0, -1 g0]\nstage:\n  mass: 20 g\n");
+  const Run r = factstudio("analyze " + tmp.write("heavy.yaml", scene) + " --json");
+  REQUIRE(r.exitCode == 0);
+  const Json j = Json::parse(r.out);
+  checkFinite(j);
+  CHECK(j["model"]["gravity"][2].get<double>() == Approx(-9.80665 / 0.0254).epsilon(1e-12));  // in/s^2
+  const Json& g = motionNamed(j, "leg1 at 9.3 psi")["large"];
+  REQUIRE(g.contains("sag"));
+  CHECK(g["sag"]["reference_displacement"][2].get<double>() < -1e-3);  // the robot sinks under its weight
+  // The calibration still matches the FEA rotation, measured from the sagging robot.
+  CHECK(g["dtheta"].get<double>() == Approx(0.3693).margin(1e-6));
+  // The linear model knows no gravity: its motions are the same as without.
+  const Json plain = Json::parse(factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --json").out);
+  CHECK(motionNamed(j, "leg1 at 9.3 psi")["twist"] == motionNamed(plain, "leg1 at 9.3 psi")["twist"]);
+
+  // Densities and masses must say their unit.
+  std::string bare = scene;
+  bare.replace(bare.find("density: 1070 kg/m^3"), std::string("density: 1070 kg/m^3").size(), "density: 1070");
+  const Run b = factstudio("analyze " + tmp.write("bare.yaml", bare));
+  CHECK(b.exitCode == 2);
+  CHECK_THAT(b.err, Contains("materials.silicone.density") && Contains("needs a unit"));
+}

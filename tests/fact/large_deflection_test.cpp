@@ -190,3 +190,29 @@ TEST_CASE("Solves are deterministic") {
   CHECK(a.equilibrium().stage.rotation() == b.equilibrium().stage.rotation());
   CHECK(a.equilibrium().stage.translation() == b.equilibrium().stage.translation());
 }
+
+TEST_CASE("Self-weight and stage weight: small loads match beam theory and K_TW") {
+  // A horizontal cantilever under its own weight q: tip deflection q L^4 / 8 EI.
+  const double L = 0.3, EI = 2.0, q = 1e-3 * EI / (L * L * L);
+  RobotRods rods;
+  rods.rods.push_back(Rod::between(Vec3::Zero(), Vec3(L, 0, 0), BeamSection{EI, EI, EI / 1.3, 1e9 * EI / (L * L)}, 48));
+  rods.lengthScale = L;
+  rods.forceScale = EI / (L * L);
+  LargeDeflectionSolver solver(rods);
+  RobotLoading w = RobotLoading::none(1);
+  w.weightPerLength[0] = Vec3(0, 0, -q);
+  REQUIRE(solver.solve(w).converged);
+  const double tip = solver.equilibrium().stage.applyToPoint(Vec3(L, 0, 0)).z();
+  CHECK(-tip == Approx(q * L * L * L * L / (8 * EI)).epsilon(1e-3));
+
+  // The Fig. 10 stage's weight through its centre of mass: the linear limit is K_TW^-1 W.
+  Mechanism m = testing::fig10Robot();
+  m.gravity = Vec3(0, 0, -9.80665);
+  m.stageMass = 1e-4;  // kg: small, so that the linear limit holds
+  m.stageCentreOfMass = Vec3(0.4, 0.2, 4.9) * kInch;  // off the symmetric centre, so a wrong point would show
+  const Analysis a = analyze(m);
+  LargeDeflectionSolver robot(robotRods(m));
+  REQUIRE(robot.solve(gravityLoading(m)).converged);
+  const Twist expected = *a.stiffness.solve(Wrench::forceAlongLine(m.stageCentreOfMass, Vec3(0, 0, -1)) * (m.stageMass * 9.80665));
+  CHECK(relativeDifference(log(robot.equilibrium().stage), expected, a.lengthScale) < 1e-3);
+}
