@@ -8,10 +8,12 @@
 #include <sys/wait.h>
 
 #include "support/cli_runner.h"
+#include "support/report_json.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Json = nlohmann::json;
+using testing::motionNamed;
 
 namespace {
 
@@ -19,12 +21,6 @@ using testing::factstudio;
 using testing::Run;
 using testing::source;
 
-const Json& motionNamed(const Json& report, const std::string& name) {
-  for (const Json& m : report["motions"])
-    if (m["name"] == name) return m;
-  FAIL("no motion named " << name);
-  throw;
-}
 
 constexpr double kPrinted4 = 0.5e-4 + 1e-12;
 

@@ -7,22 +7,17 @@
 #include <filesystem>
 
 #include "support/cli_runner.h"
+#include "support/report_json.h"
 #include "support/temp_dir.h"
 
 using Catch::Matchers::Contains;
 using Json = nlohmann::json;
+using testing::motionNamed;
 using testing::factstudio;
 using testing::Run;
 using testing::source;
 
 namespace {
-
-const Json& motionNamed(const Json& report, const std::string& name) {
-  for (const Json& m : report["motions"])
-    if (m["name"] == name) return m;
-  FAIL("no motion named " << name);
-  throw;
-}
 
 // Every number in the document is finite (a NaN would be written as null, silently).
 void checkFinite(const Json& j, const std::string& where = "") {

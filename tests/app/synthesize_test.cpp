@@ -7,21 +7,14 @@
 
 #include "render/png.h"
 #include "support/cli_runner.h"
+#include "support/report_json.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Json = nlohmann::json;
+using testing::motionNamed;
 using testing::factstudio;
 using testing::Run;
-
-namespace {
-const Json& motionNamed(const Json& report, const std::string& name) {
-  for (const Json& m : report["motions"])
-    if (m["name"] == name) return m;
-  FAIL("no motion named " << name);
-  throw;
-}
-}  // namespace
 
 TEST_CASE("factstudio synthesize: Example 1 in mm writes two wires whose analysis holds both motions, and a five-panel figure", "[cli][synthesis][paper]") {
   testing::TempDir tmp;
