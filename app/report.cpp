@@ -113,6 +113,7 @@ Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& sc
     for (const fact::RodNode& n : leg.nodes) line.push_back(vec(n.position / L));
     legs.push_back(Json{{"name", scene.mechanism.constraints[i].name},
                         {"model", lm.idealActuator[i] ? "ideal actuator" : "rod"},
+                        {"shape_solved", leg.shapeSolved},
                         {"ground_reaction", leg.groundReaction ? wrenchJson(*leg.groundReaction, u) : Json()},
                         {"centre_line", line}});
   }

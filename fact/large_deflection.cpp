@@ -234,7 +234,8 @@ RobotSolveReport LargeDeflectionSolver::solve(const RobotLoading& target) {
       continue;
     }
     state_ = before;
-    if (nw.singular && reached == 0.0 && loading_.follower.vector().isZero(0.0) && state_.stage.isApprox(RigidTransform(), 0.0)) {
+    // Singular where the solve starts, before any step: the stage is free there.
+    if (nw.singular && nw.iterations == 0 && reached == 0.0) {
       report.message = "the rods that are not ideal actuators leave the stage free in some direction, so these loads have no equilibrium "
                        "(Eq. (10)'s ideal actuators add no stiffness; model the driven legs as rods)";
       break;
@@ -255,37 +256,116 @@ RobotSolveReport LargeDeflectionSolver::solve(const RobotLoading& target) {
   return report;
 }
 
-// Shapes and reactions at the current equilibrium. An ideal actuator leg is bent into the
-// clamped-clamped shape that meets the stage (a small Newton solve of its own).
+namespace {
+
+// An ideal actuator leg as drawn: the rod clamped at its base that meets the stage in
+// position and orientation, with the length the actuator feeds it, so that it carries no
+// axial force of its own. Unknowns: the base force across the rod (along d1, d2), the base
+// moment, and the length; Newton with backtracking, moved along the stage's motion in as
+// many steps as it needs.
+bool bendToMeet(Rod& rod, const RigidTransform& pose, Vec3& n0, Vec3& m0, double L, double tol) {
+  const Vec3 d1 = rod.frame.col(0), d2 = rod.frame.col(1);
+  const double l0 = rod.length;
+  const Twist motion = log(pose);
+  using Vec6u = Eigen::Matrix<double, 6, 1>;
+  const auto unpack = [&](const Vec6u& x, Rod& r, Vec3& n, Vec3& m) {
+    n = x[0] * d1 + x[1] * d2;
+    m = x.segment<3>(2);
+    r.length = x[5];
+  };
+  for (int steps = 1; steps <= 64; steps *= 2) {
+    Vec6u x;
+    x << 0, 0, 0, 0, 0, l0;
+    bool ok = true;
+    for (int k = 1; k <= steps && ok; ++k) {
+      const RigidTransform X = exp(motion * (double(k) / steps));
+      Rod base = rod;
+      base.length = l0;
+      const Vec3 attach = X.applyToPoint(base.tipAtRest());
+      const Mat3 target = X.rotation() * rod.frame;
+      const auto residual = [&](const Vec6u& at) {
+        Rod r = rod;
+        Vec3 n, m;
+        unpack(at, r, n, m);
+        const RodNode tip = integrateRod(r, RodActuation{}, n, m);
+        Vec6 res;
+        res << (tip.position - attach) / L, frameError(tip.frame, target);
+        return res;
+      };
+      ok = false;
+      for (int it = 0; it < 40; ++it) {
+        Rod r = rod;
+        Vec3 n, m;
+        unpack(x, r, n, m);
+        const RodTipJacobian tj = integrateRodWithJacobian(r, RodActuation{}, n, m);
+        Vec6 res;
+        res << (tj.tip.position - attach) / L, frameError(tj.tip.frame, target);
+        const double norm = res.lpNorm<Eigen::Infinity>();
+        if (!std::isfinite(norm)) break;
+        if (norm < tol) {
+          ok = true;
+          break;
+        }
+        // Columns: d1 and d2 components of the base force, the base moment, the length.
+        Eigen::Matrix<double, 12, 6> d;
+        d.col(0) = tj.d.leftCols<3>() * d1;
+        d.col(1) = tj.d.leftCols<3>() * d2;
+        d.middleCols<3>(2) = tj.d.rightCols<3>();
+        Mat6 J;
+        J.topRows<3>() = d.topRows<3>() / L;
+        J.bottomRows<3>() = 0.5 * traceMinus(tj.tip.frame * target.transpose()) * d.middleRows<3>(3);
+        const double h = 1e-7 * x[5];
+        Vec6u xh = x;
+        xh[5] += h;
+        J.col(5) = (residual(xh) - res) / h;
+        const Vec6u dx = J.partialPivLu().solve(-res);
+        if (!dx.allFinite()) break;
+        bool better = false;
+        for (double alpha = 1.0; alpha > 1e-4 && !better; alpha *= 0.5) {
+          const Vec6u trial = x + alpha * dx;
+          if (!(trial[5] > 0.05 * l0)) continue;
+          const Vec6 rr = residual(trial);
+          if (rr.allFinite() && rr.lpNorm<Eigen::Infinity>() < norm) x = trial, better = true;
+        }
+        if (!better) {
+          ok = norm < 1e3 * tol;
+          break;
+        }
+      }
+    }
+    if (ok) {
+      unpack(x, rod, n0, m0);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+// Shapes and reactions at the current equilibrium.
 void LargeDeflectionSolver::finishLegs() {
   state_.legs.assign(robot_.rods.size(), LegEquilibrium{});
-  const Mat3& Rs = state_.stage.rotation();
-  const Vec3& ts = state_.stage.translation();
   for (std::size_t i = 0; i < robot_.rods.size(); ++i) {
-    const Rod rod = loadedRod(robot_.rods[i], loading_, i);
-    const RodActuation a = i < loading_.actuation.size() ? loading_.actuation[i] : RodActuation{};
+    Rod rod = loadedRod(robot_.rods[i], loading_, i);
     LegEquilibrium& leg = state_.legs[i];
     if (robot_.idealActuator[i]) {
-      Vec3& n0 = state_.baseForce[i];
-      Vec3& m0 = state_.baseMoment[i];
-      const Vec3 attach = Rs * rod.tipAtRest() + ts;
-      const Mat3 target = Rs * rod.frame;
-      for (int it = 0; it < 30; ++it) {
-        const RodTipJacobian tj = integrateRodWithJacobian(rod, RodActuation{}, n0, m0);
-        Vec6 r;
-        r << (tj.tip.position - attach) / robot_.lengthScale, frameError(tj.tip.frame, target);
-        if (!r.allFinite() || r.lpNorm<Eigen::Infinity>() < options_.tolerance) break;
-        Mat6 Jm;
-        Jm.topRows<3>() = tj.d.topRows<3>() / robot_.lengthScale;
-        Jm.bottomRows<3>() = 0.5 * traceMinus(tj.tip.frame * target.transpose()) * tj.d.middleRows<3>(3);
-        const Vec6 dx = Jm.partialPivLu().solve(-r);
-        if (!dx.allFinite()) break;
-        n0 += dx.head<3>();
-        m0 += dx.tail<3>();
+      Vec3 n0, m0;
+      if (bendToMeet(rod, state_.stage, n0, m0, robot_.lengthScale, options_.tolerance)) {
+        integrateRod(rod, RodActuation{}, n0, m0, &leg.nodes);
+        continue;
       }
-      integrateRod(rod, RodActuation{}, n0, m0, &leg.nodes);
+      // No shape found (a leg folded beyond what this solve follows): drawn straight from
+      // its base to where the stage holds its end, and flagged.
+      leg.shapeSolved = false;
+      const Vec3 tip = state_.stage.applyToPoint(rod.tipAtRest());
+      for (int k = 0; k <= rod.segments; ++k) {
+        const double t = double(k) / std::max(1, rod.segments);
+        leg.nodes.push_back(RodNode{t * rod.length, rod.base + t * (tip - rod.base), rod.frame, Vec3::Zero(), Vec3::Zero()});
+      }
       continue;
     }
+    const RodActuation a = i < loading_.actuation.size() ? loading_.actuation[i] : RodActuation{};
     integrateRod(rod, a, state_.baseForce[i], state_.baseMoment[i], &leg.nodes);
     // The ground holds the rod with -n(0), -m(0) about the base.
     const Vec3 f = -state_.baseForce[i];

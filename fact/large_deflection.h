@@ -60,6 +60,9 @@ struct LegEquilibrium {
   /// The wrench the ground exerts on the leg, about the world origin. Empty for an ideal
   /// actuator leg, whose load the stage equilibrium does not see through the rod.
   std::optional<Wrench> groundReaction;
+  /// False when an ideal actuator leg's shape could not be solved: `nodes` is then the
+  /// straight line from its base to its attachment.
+  bool shapeSolved = true;
 };
 
 struct RobotEquilibrium {
