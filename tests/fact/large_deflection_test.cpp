@@ -216,3 +216,24 @@ TEST_CASE("Self-weight and stage weight: small loads match beam theory and K_TW"
   const Twist expected = *a.stiffness.solve(Wrench::forceAlongLine(m.stageCentreOfMass, Vec3(0, 0, -1)) * (m.stageMass * 9.80665));
   CHECK(relativeDifference(log(robot.equilibrium().stage), expected, a.lengthScale) < 1e-3);
 }
+
+TEST_CASE("An ideal actuator leg is drawn as the rod that meets the stage, fed to the length it needs") {
+  // Fig. 5(a): wire 1 driven at 0.3 rad; the stage lifts its end by about 10 mm.
+  const Mechanism m = testing::threeWires();
+  RobotRods rods = robotRods(m);
+  rods.idealActuator[0] = true;
+  LargeDeflectionSolver solver(rods);
+  const double f = *loadForRotation(analyze(m).afs.loads[0], 0.3);
+  REQUIRE(solver.solve(scaledLoading(unitAxial(m, rods), f)).converged);
+  const RobotEquilibrium& e = solver.equilibrium();
+  const LegEquilibrium& leg = e.legs[0];
+  REQUIRE(leg.shapeSolved);
+  CHECK_FALSE(leg.groundReaction);  // its load is the actuator's, not the rod's
+  const Constraint& c = m.constraints[0];
+  CHECK((leg.nodes.front().position - c.groundEnd).norm() < 1e-15);
+  CHECK((leg.nodes.back().position - e.stage.applyToPoint(c.stageEnd)).norm() < 1e-9 * c.length());
+  CHECK((leg.nodes.back().frame - e.stage.rotation() * rods.rods[0].frame).norm() < 1e-9);
+  // Fed, not stretched: no axial force where the actuator feeds it, and longer than at rest.
+  CHECK(std::abs(leg.nodes.front().force.dot(leg.nodes.front().frame.col(2))) < 1e-12 * f);
+  CHECK(leg.nodes.back().s > c.length() * 1.05);
+}
