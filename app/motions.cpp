@@ -151,20 +151,34 @@ bool LargeDeflectionModel::legIsRod(std::size_t i) const {
   return scene_.mechanism.constraints[i].kind == fact::ConstraintKind::Tca;
 }
 
-std::string LargeDeflectionModel::description() const {
+std::string LargeDeflectionModel::describe(const ModelOptions& options) {
   return fmt::format("large deflection: every leg a Kirchhoff rod (extensible, unshearable, large rotations; RK4 shooting with {} steps per rod), "
                      "solved with the rigid stage by Newton's method and load continuation",
-                     options_.segments);
+                     options.segments);
+}
+
+LargeDeflectionModel::Setup LargeDeflectionModel::setupFor(const std::vector<Term>& terms) {
+  Setup s;
+  s.idealActuator.assign(rods_.rods.size(), false);
+  for (const Term& t : terms) s.idealActuator[t.constraint] = !legIsRod(t.constraint);
+  s.rods = rods_;
+  s.rods.idealActuator = s.idealActuator;
+  auto it = solvers_->byLegs.find(s.idealActuator);
+  if (it == solvers_->byLegs.end()) it = solvers_->byLegs.emplace(s.idealActuator, fact::LargeDeflectionSolver(s.rods)).first;
+  s.solver = &it->second;
+  return s;
+}
+
+fact::RobotLoading LargeDeflectionModel::loadingOf(const std::vector<Term>& terms, const fact::RobotRods& rods) const {
+  fact::RobotLoading loading = fact::RobotLoading::none(rods.rods.size());
+  for (const Term& t : terms) fact::addLoad(loading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
+  return loading;
 }
 
 LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool warm) {
-  std::vector<bool> ideal(rods_.rods.size(), false);
-  for (const Term& t : terms) ideal[t.constraint] = !legIsRod(t.constraint);
-  fact::RobotRods rods = rods_;
-  rods.idealActuator = ideal;
-  auto it = solvers_->byLegs.find(ideal);
-  if (it == solvers_->byLegs.end()) it = solvers_->byLegs.emplace(ideal, fact::LargeDeflectionSolver(rods)).first;
-  fact::LargeDeflectionSolver& solver = it->second;
+  const Setup setup = setupFor(terms);
+  const std::vector<bool>& ideal = setup.idealActuator;
+  fact::LargeDeflectionSolver& solver = *setup.solver;
   // Gravity: motions are measured from the robot sagging under its own weight, as an
   // experiment measures them from the unpressurised robot.
   const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
@@ -177,8 +191,7 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
     warm = false;
   }
   if (!warm) solver.reset();
-  fact::RobotLoading loading = fact::RobotLoading::none(rods.rods.size());
-  for (const Term& t : terms) fact::addLoad(loading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
+  fact::RobotLoading loading = loadingOf(terms, setup.rods);
   if (heavy) loading = fact::sumOf(weight, loading);
   fact::RobotSolveReport r = solver.solve(loading);
   if (heavy && !solvers_->sagReport[ideal].converged) {
@@ -223,17 +236,11 @@ LargeMotion LargeDeflectionModel::matchRotation(const std::vector<Term>& unit, d
   for (Term& t : scaled) t.magnitude *= guess;
   LargeMotion first = solve(scaled);
   if (!first.converged) return first;
-  std::vector<bool> ideal(rods_.rods.size(), false);
-  for (const Term& t : unit) ideal[t.constraint] = !legIsRod(t.constraint);
-  fact::LargeDeflectionSolver& solver = solvers_->byLegs.at(ideal);
-  fact::RobotRods rods = rods_;
-  rods.idealActuator = ideal;
-  fact::RobotLoading unitLoading = fact::RobotLoading::none(rods.rods.size());
-  for (const Term& t : unit) fact::addLoad(unitLoading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
-  const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
+  const Setup setup = setupFor(unit);  // the solver `first` left at its equilibrium
+  const bool heavy = first.sag.has_value();
   const fact::RobotLoading weight = fact::gravityLoading(scene_.mechanism);
-  const fact::RotationMatch m = fact::matchRotation(solver, unitLoading, dtheta, guess, heavy ? &weight : nullptr,
-                                                    heavy ? solvers_->sag.at(ideal) : fact::RigidTransform());
+  const fact::RotationMatch m = fact::matchRotation(*setup.solver, loadingOf(unit, setup.rods), dtheta, guess, heavy ? &weight : nullptr,
+                                                    heavy ? *first.sag : fact::RigidTransform());
   magnitude = m.magnitude;
   // Re-solve from rest at the matched load, so the result does not depend on the path.
   scaled = unit;

@@ -120,10 +120,19 @@ class LargeDeflectionModel {
   std::vector<Term> chamberTerms(std::size_t i, const std::array<double, 3>& pressures);
   /// The calibration of TCA `i` as this model reads it.
   const fact::PressureCalibration& calibrationFor(std::size_t i);
-  std::string description() const;
+  /// What the model is, for reports.
+  static std::string describe(const ModelOptions& options);
 
  private:
   struct Solvers;
+  /// The legs these terms drive, as this model takes them, and the solver for that set.
+  struct Setup {
+    std::vector<bool> idealActuator;
+    fact::RobotRods rods;
+    fact::LargeDeflectionSolver* solver = nullptr;
+  };
+  Setup setupFor(const std::vector<Term>& terms);
+  fact::RobotLoading loadingOf(const std::vector<Term>& terms, const fact::RobotRods& rods) const;
   const Scene& scene_;
   const fact::Analysis& analysis_;
   ModelOptions options_;

@@ -246,8 +246,7 @@ Json analysisJson(const Scene& scene, const fact::Analysis& a, const SceneMotion
   for (const Motion& motion : sm.motions) motions.push_back(motionJson(motion, sm, scene, a.lengthScale));
   r["motions"] = motions;
   if (sm.options.model == MotionModel::Large) {
-    const LargeDeflectionModel model(scene, a, sm.options);
-    r["model"] = Json{{"name", "large"}, {"description", model.description()},
+    r["model"] = Json{{"name", "large"}, {"description", LargeDeflectionModel::describe(sm.options)},
                       {"gravity", vec(mech.gravity / u.metresPerLength)}, {"gravity_unit", u.label(Dimension::Acceleration)},
                       {"active_legs", sm.options.activeLegs == ActiveLegModel::Rod ? "rod" : sm.options.activeLegs == ActiveLegModel::Actuator ? "actuator" : "auto"},
                       {"segments_per_rod", sm.options.segments}};
@@ -550,7 +549,7 @@ Json largeLoadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twi
     loads.push_back(e);
   }
   const double L = u.metresPerLength;
-  Json j{{"model", model.description()},
+  Json j{{"model", LargeDeflectionModel::describe(scene.model)},
          {"loads", loads},
          {"pressure_unit", u.label(Dimension::Pressure)},
          {"converged", ts.motion.converged},
