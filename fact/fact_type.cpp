@@ -216,17 +216,33 @@ FactType classify(const FreedomSpace& space) {
   ft.geometry.translationDirections = columns(canonicalBasis(Dt));
   ft.geometry.rotationDirections = columns(canonicalBasis(Omega));
 
-  // Where the fixed-pitch axes meet: a point P with [e; G e] = rotation about a line
-  // through P (modulo translations) for every such direction e.
+  // Where the axes meet: a point P with [e; G e] = a screw about a line through P (modulo
+  // translations) for every fixed-pitch direction e, and for every rotation direction
+  // along a translation (screws of every pitch about one axis: the translation removes the
+  // pitch, not the axis). The latter fix the point across the translation, which the
+  // former cannot see (two intersecting wires: the sphere's centre, not its projection).
   if (rPerp > 0) {
     const Mat3 Pperp = Mat3::Identity() - Dt * Dt.transpose();
-    Eigen::MatrixXd M(3 * rPerp, 3);
-    Eigen::VectorXd rhs(3 * rPerp);
-    for (int k = 0; k < rPerp; ++k) {
-      const Vec3 e = pitchDirs.col(k);
-      const double p = pitchesNorm[static_cast<std::size_t>(k)];
-      M.middleRows(3 * k, 3) = -Pperp * skew(e);  // P x e = -[e]x P
-      rhs.segment(3 * k, 3) = G * e - p * Pperp * e;
+    std::vector<std::pair<Vec3, double>> axes;  // direction, pitch
+    for (int k = 0; k < rPerp; ++k) axes.emplace_back(pitchDirs.col(k), pitchesNorm[static_cast<std::size_t>(k)]);
+    if (f > 0) {
+      // The free-pitch directions: Omega's complement of E, kept where a translation runs along them.
+      const Eigen::MatrixXd rest = Omega - E * (E.transpose() * Omega);
+      Eigen::JacobiSVD<Eigen::MatrixXd> svdRest(rest, Eigen::ComputeThinU);
+      const int nf = rankOf(svdRest.singularValues());
+      for (int k = 0; k < nf; ++k) {
+        const Vec3 e = svdRest.matrixU().col(k);
+        if ((Pperp * e).norm() < kTol) axes.emplace_back(e, 0.0);
+      }
+    }
+    const auto rows = static_cast<Eigen::Index>(3 * axes.size());
+    Eigen::MatrixXd M(rows, 3);
+    Eigen::VectorXd rhs(rows);
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const auto [e, p] = axes[k];
+      const auto at = static_cast<Eigen::Index>(3 * k);
+      M.middleRows(at, 3) = -Pperp * skew(e);  // P x e = -[e]x P
+      rhs.segment(at, 3) = G * e - p * Pperp * e;
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svdM(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const Vec3 P = svdM.solve(rhs);
@@ -234,10 +250,12 @@ FactType classify(const FreedomSpace& space) {
   }
   if (r == 1) ft.geometry.lineDirection = canonicalSign(Omega.col(0));
   if (r == 2) ft.geometry.planeNormal = canonicalSign(Omega.col(0).cross(Omega.col(1)).normalized());
-  if (r == 1 && t == 1 && f == 0) {
+  if ((r == 1 && t == 1 && f == 0) || (r == 2 && t == 1 && f == 1 && rPerp == 1)) {
     // The plane of parallel rotation lines holds the line direction and the direction the
-    // perpendicular translation shifts the lines in, so its normal is the translation.
+    // perpendicular translation shifts the lines in, so its normal is the translation. With
+    // a second, free-pitch rotation direction, the parallel lines are the fixed-pitch ones.
     ft.geometry.planeNormal = canonicalSign(Dt.col(0));
+    if (r == 2) ft.geometry.lineDirection = canonicalSign(pitchDirs.col(0).normalized());
   }
   // Lines that fill a box (parallel lines in every position) pass through no special point.
   if (t >= 2 && rPerp <= 1) ft.geometry.point.reset();

@@ -160,7 +160,13 @@ void addSpace(Figure& fig, const std::string& label, const fact::FreedomSpace& s
     drewRotations = true;
   } else if (lines && r == 2 && g.point && g.planeNormal) {
     const fact::Mat3 frame = fact::frameAroundAxis(*g.planeNormal);
-    if (t == 1) {
+    if (t == 1 && g.lineDirection) {
+      // Parallel lines filling the plane, and (screws of every pitch) the axis along the
+      // translation through the point.
+      const Vec3 d = *g.lineDirection, across = d.cross(*g.planeNormal).normalized();
+      for (int k = -2; k <= 2; ++k) addLine(fig, label + " rotation line", *g.point + across * (k * span / 2), d, box, s.line, style::kRotation);
+      if (type.parallelTranslations > 0) addLine(fig, label + " rotation line", *g.point, *g.planeNormal, box, s.line, style::kRotation);
+    } else if (t == 1) {
       // Every line of the plane: a grid of two parallel families and the two diagonals.
       for (int k = -1; k <= 1; ++k) {
         addLine(fig, label + " rotation line", *g.point + frame.col(1) * (k * span), frame.col(0), box, s.line, style::kRotation);
