@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -57,8 +59,9 @@ fact::Twist parseTwist(const std::string& text, const app::UnitSystem& u) {
       x.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw app::UnitError("--twist: \"" + item + "\" is not a number");
+      throw app::UnitError("--twist: \"" + (item.size() > 40 ? item.substr(0, 40) + "..." : item) + "\" is not a number");
     }
+    if (!std::isfinite(x.back())) throw app::UnitError("--twist: \"" + item + "\" is not a finite number");
   }
   if (x.size() != 6) throw app::UnitError("--twist: expected six numbers \"w1 w2 w3 v1 v2 v3\" (rad and " + u.length + "), got " + std::to_string(x.size()));
   return fact::Twist(fact::Vec3(x[0], x[1], x[2]), fact::Vec3(x[3], x[4], x[5]) * u.metresPerLength);
@@ -87,11 +90,12 @@ app::Scene loadSceneWithModel(const std::string& path, const app::ModelOverride&
   return scene;
 }
 
+// The report on stdout, whole or not at all: its numbers are checked before anything is
+// written, and a write that fails (a full disk, a closed pipe) is an error, not a success.
 void print(const app::Json& j, bool json, const std::string& text) {
-  if (json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << text;
+  const std::string checked = app::jsonText(j);  // every number checked before anything is written
+  std::cout << (json ? checked + "\n" : text) << std::flush;
+  if (!std::cout) throw std::runtime_error("could not write the report to standard output (" + std::string(std::strerror(errno)) + ")");
 }
 
 }  // namespace
@@ -310,7 +314,7 @@ int main(int argc, char** argv) {
         // published or opened from file:// as it is.
         const std::string sceneCopy = "scenes/" + std::filesystem::path(scene.path).filename().string();
         std::filesystem::copy_file(scene.path, std::filesystem::path(outDir) / sceneCopy, std::filesystem::copy_options::overwrite_existing);
-        app::writeFileAtomically((std::filesystem::path(outDir) / (stem + "-analysis.json")).string(), report.dump(2) + "\n");
+        app::writeFileAtomically((std::filesystem::path(outDir) / (stem + "-analysis.json")).string(), app::jsonText(report) + "\n");
         app::writeFileAtomically((std::filesystem::path(outDir) / (stem + "-analysis.txt")).string(), app::analysisText(report));
         sec.links = {{"scene file", sceneCopy}, {"analysis (JSON)", stem + "-analysis.json"}, {"analysis (text)", stem + "-analysis.txt"}};
         for (const app::ViewSpec& view : app::viewsOf(scene)) {
@@ -516,6 +520,13 @@ int main(int argc, char** argv) {
     const app::UnitSystem units = app::UnitSystem::make(lengthUnit, "N");
     const fact::StagePoints before = app::readStagePoints(beforePath, units);
     const fact::StagePoints after = app::readStagePoints(afterPath, units);
+    for (const auto& [pts, path] : {std::pair{&before, &beforePath}, std::pair{&after, &afterPath}}) {
+      try {
+        fact::frameFromPoints(*pts);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(*path + ": " + e.what());  // which of the two files
+      }
+    }
     std::optional<fact::Plane> plane;
     if (!planeText.empty()) plane = app::parsePlane(planeText, units);
     const fact::Vec3 reference = referenceText.empty() ? fact::Vec3::Zero() : parsePoint(referenceText, units);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "fact/point_twist.h"
 #include "fact/screw.h"
@@ -92,6 +93,13 @@ fact::PressureCalibration resolveCalibration(const Scene& scene, const fact::Ana
   return makeCalibration(spec, f);
 }
 
+std::pair<double, double> chamberForceRange(const fact::PressureCalibration& cal, std::optional<double> maxPressure) {
+  const double pmax = maxPressure ? std::min(*maxPressure, cal.maxPressure()) : cal.maxPressure();
+  // A chamber carries a third of the TCA's force; below the table's first pressure the
+  // calibration says nothing, so no force is asked of it there.
+  return {cal.force(cal.minPressure()) / 3.0, cal.force(std::max(pmax, cal.minPressure())) / 3.0};
+}
+
 ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure) {
   const UnitSystem& u = scene.units;
   const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
@@ -107,9 +115,7 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
   for (Eigen::Index k = 0; k < n; ++k) {
     const auto& cal = cals[a.afs.loads[static_cast<std::size_t>(k)].constraint];
     if (!cal) continue;
-    const double pmax = maxPressure ? std::min(*maxPressure, cal->maxPressure()) : cal->maxPressure();
-    lo[k] = 0.0;
-    hi[k] = cal->force(std::max(pmax, cal->minPressure())) / 3.0;  // a chamber carries a third of the TCA's force
+    std::tie(lo[k], hi[k]) = chamberForceRange(*cal, maxPressure);
   }
   ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), Json::array()};
   const fact::BoundedLoadSolution& s = out.solution;
@@ -370,9 +376,7 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
         for (Eigen::Index k = 0; k < n; ++k) {
           const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
           if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
-          const fact::PressureCalibration& cal = large->calibrationFor(i);
-          lo[k] = 0.0;
-          hi[k] = cal.force(cal.maxPressure()) / 3.0;
+          std::tie(lo[k], hi[k]) = chamberForceRange(large->calibrationFor(i));
         }
         const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, lo, hi);
         Json chambers = Json::array();
@@ -382,7 +386,8 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
                  {"force", u.fromSi(ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
           if (std::isfinite(hi[static_cast<Eigen::Index>(k)])) {
             const fact::PressureCalibration& cal = large->calibrationFor(ts.terms[k].constraint);
-            e["pressure"] = u.fromSi(cal.pressure(3.0 * std::clamp(ts.terms[k].magnitude, 0.0, hi[static_cast<Eigen::Index>(k)])), Dimension::Pressure);
+            e["pressure"] = u.fromSi(cal.pressure(3.0 * std::clamp(ts.terms[k].magnitude, lo[static_cast<Eigen::Index>(k)], hi[static_cast<Eigen::Index>(k)])),
+                                     Dimension::Pressure);
           }
           chambers.push_back(e);
         }

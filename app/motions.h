@@ -72,6 +72,10 @@ std::optional<fact::Twist> axialTwistPerForce(const Scene& scene, const fact::An
 /// Throws SceneError with the calibration's line for a table that is not monotonic.
 fact::PressureCalibration resolveCalibration(const Scene& scene, const fact::Analysis& a, const std::string& name);
 
+/// The force one chamber can carry under `cal`: from the table's lowest pressure (0 for a
+/// table that starts at 0) up to its force at `maxPressure` (default: the top of the table).
+std::pair<double, double> chamberForceRange(const fact::PressureCalibration& cal, std::optional<double> maxPressure = std::nullopt);
+
 /// Chamber pressures for a desired twist, bounded: each chamber pushes between 0 and its
 /// force at `maxPressure` (default: the top of its calibration). `loads` lists, per AFS
 /// column, the constraint, load, force and (for chambers) pressure, in scene units.

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <tuple>
 
 #include "app/unit_json.h"
 #include "fact/screw.h"
@@ -531,10 +532,7 @@ Json largeLoadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twi
   for (Eigen::Index k = 0; pressures && k < n; ++k) {
     const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
     if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
-    const fact::PressureCalibration& cal = model.calibrationFor(i);
-    const double pmax = maxPressure ? std::min(*maxPressure, cal.maxPressure()) : cal.maxPressure();
-    lo[k] = 0.0;
-    hi[k] = cal.force(std::max(pmax, cal.minPressure())) / 3.0;
+    std::tie(lo[k], hi[k]) = chamberForceRange(model.calibrationFor(i), maxPressure);
   }
   const LargeDeflectionModel::TwistSolve ts = model.solveForTwist(desired, lo, hi);
   Json loads = Json::array();
@@ -544,7 +542,8 @@ Json largeLoadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twi
     Json e{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)}, {"magnitude", u.fromSi(ts.terms[k].magnitude, dim)},
            {"unit", u.label(dim)}, {"leg_model", model.legIsRod(ts.terms[k].constraint) ? "rod" : "ideal actuator"}};
     if (std::isfinite(hi[static_cast<Eigen::Index>(k)]))
-      e["pressure"] = u.fromSi(model.calibrationFor(ts.terms[k].constraint).pressure(3.0 * std::clamp(ts.terms[k].magnitude, 0.0, hi[static_cast<Eigen::Index>(k)])),
+      e["pressure"] = u.fromSi(model.calibrationFor(ts.terms[k].constraint)
+                                   .pressure(3.0 * std::clamp(ts.terms[k].magnitude, lo[static_cast<Eigen::Index>(k)], hi[static_cast<Eigen::Index>(k)])),
                                Dimension::Pressure);
     loads.push_back(e);
   }
@@ -610,6 +609,22 @@ std::string pointsTwistText(const Json& r) {
                        fmtVec(m["at_reference"]["translation"], 5), L);
   }
   return out;
+}
+
+namespace {
+void requireFinite(const Json& j, const std::string& where) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw std::logic_error("internal error: the report holds a non-finite number at " + (where.empty() ? std::string("its top") : where) + "; please report this");
+  if (j.is_object())
+    for (const auto& [k, v] : j.items()) requireFinite(v, where.empty() ? k : where + "." + k);
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) requireFinite(j[i], where + "[" + std::to_string(i) + "]");
+}
+}  // namespace
+
+std::string jsonText(const Json& report) {
+  requireFinite(report, "");
+  return report.dump(2, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace app

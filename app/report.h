@@ -44,4 +44,9 @@ std::string pointsTwistText(const Json& report);
 
 Json unitsJson(const UnitSystem& u);
 
+/// A report as text (two-space indent). Text that is not UTF-8 (a file name in another
+/// encoding) is written with U+FFFD for its bad bytes. A non-finite number is a bug, never
+/// something to print: throws std::logic_error naming where it is.
+std::string jsonText(const Json& report);
+
 }  // namespace app

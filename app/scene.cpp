@@ -136,7 +136,8 @@ MotionModel modelName(const Reader& rd, const YAML::Node& n, const std::string& 
 }
 }  // namespace
 
-Scene parseScene(const std::string& text, const std::string& path) {
+namespace {
+Scene readScene(const std::string& text, const std::string& path) {
   Reader rd(path);
   const YAML::Node root = detail::parseYaml(text, path, "scene file");
   rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection", "gravity"});
@@ -167,14 +168,16 @@ Scene parseScene(const std::string& text, const std::string& path) {
   std::map<std::string, Material> materials;
   if (const YAML::Node ms = root["materials"]) {
     if (!ms.IsMap()) rd.fail(ms, "materials", "expected a mapping of material names to {E, G} or {E, nu}");
+    rd.uniqueKeys(ms, "materials");
     for (const auto& kv : ms) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = rd.key(kv.first, "materials");
       const std::string field = "materials." + name;
       const YAML::Node m = kv.second;
       rd.expectMap(m, field, {"E", "G", "nu", "density"});
       Material mat;
       mat.E = rd.quantity(rd.require(m, "E", field), field + ".E", Dimension::Pressure, U);
-      if (!(mat.E > 0)) rd.fail(m["E"], field + ".E", "Young's modulus must be positive");
+      // A modulus below 1 Pa is no solid (and 1e-300 Pa would underflow the stiffness).
+      if (!(mat.E >= 1.0)) rd.fail(m["E"], field + ".E", "Young's modulus must be at least 1 Pa");
       if (m["G"] && m["nu"]) rd.fail(m, field, "give either G or nu, not both");
       if (m["G"]) {
         mat.G = rd.quantity(m["G"], field + ".G", Dimension::Pressure, U);
@@ -185,7 +188,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       } else {
         rd.fail(m, field + ".G", "missing required field (give the shear modulus G, or Poisson's ratio nu)");
       }
-      if (!(mat.G > 0)) rd.fail(m["G"], field + ".G", "shear modulus must be positive");
+      if (!(mat.G >= 1.0)) rd.fail(m["G"] ? m["G"] : m["nu"], field + ".G", "the shear modulus must be at least 1 Pa");
       if (m["density"]) {
         mat.density = rd.quantity(m["density"], field + ".density", Dimension::Density, U);
         if (!(mat.density >= 0)) rd.fail(m["density"], field + ".density", "a density cannot be negative");
@@ -211,9 +214,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
   std::set<std::string> calibrationNames;
   if (const YAML::Node cals = root["calibrations"]) {
     if (!cals.IsMap()) rd.fail(cals, "calibrations", "expected a mapping of calibration names to {points, outside}");
+    rd.uniqueKeys(cals, "calibrations");
     for (const auto& kv : cals) {
       CalibrationSpec cal;
-      cal.name = kv.first.as<std::string>();
+      cal.name = rd.key(kv.first, "calibrations");
       const std::string field = "calibrations." + cal.name;
       const YAML::Node c = kv.second;
       rd.expectMap(c, field, {"points", "outside"});
@@ -300,7 +304,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     k.groundEnd = rd.vec3(rd.require(c, "from", field), field + ".from", Dimension::Length, U);
     k.stageEnd = rd.vec3(rd.require(c, "to", field), field + ".to", Dimension::Length, U);
     const double d = rd.quantity(rd.require(c, "diameter", field), field + ".diameter", Dimension::Length, U);
-    if (!(d > 0)) rd.fail(c["diameter"], field + ".diameter", "the diameter must be positive");
+    if (!(d >= 1e-9)) rd.fail(c["diameter"], field + ".diameter", "the diameter must be at least 1 nm");
     const std::string mat = rd.string(rd.require(c, "material", field), field + ".material");
     const auto m = materials.find(mat);
     if (m == materials.end()) rd.fail(c["material"], field + ".material", "unknown material '" + mat + "' (define it under materials:)");
@@ -607,6 +611,17 @@ Scene parseScene(const std::string& text, const std::string& path) {
     }
   }
   return s;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& path) {
+  try {
+    return readScene(text, path);
+  } catch (const YAML::Exception& e) {
+    // Whatever yaml-cpp still objects to is the file's, at its line: never an internal error.
+    throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);
+  }
 }
 
 Scene loadScene(const std::string& path) { return parseScene(detail::readTextFile(path, "scene file"), path); }

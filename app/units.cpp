@@ -1,5 +1,7 @@
 #include "app/units.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -123,36 +125,68 @@ std::string UnitSystem::label(Dimension dim) const {
   return "";
 }
 
+namespace {
+
+// The text of a value as errors quote it: a 10-million-digit number is not echoed whole.
+std::string quoted(const std::string& text) { return "\"" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "\""; }
+
+// The largest magnitude (SI) a quantity of each kind may have: far beyond any robot this
+// tool is for, and far inside what its arithmetic holds (a leg end at 1e200 m would
+// overflow the stiffness, l^3).
+double physicalLimit(Dimension dim) {
+  switch (dim) {
+    case Dimension::Length: return 1e4;         // m
+    case Dimension::Force: return 1e9;          // N
+    case Dimension::Pressure: return 1e13;      // Pa
+    case Dimension::Angle: return 1e4;          // rad
+    case Dimension::Moment: return 1e10;        // N m
+    case Dimension::Number: return 1e12;
+    case Dimension::Acceleration: return 1e6;   // m/s^2
+    case Dimension::Density: return 1e5;        // kg/m^3
+    case Dimension::Mass: return 1e9;           // kg
+  }
+  return 1e12;
+}
+
+double checked(double si, Dimension dim, const std::string& text) {
+  const double limit = physicalLimit(dim);
+  if (!(std::abs(si) <= limit))
+    throw UnitError(fmt::format("the {} {} lies outside the range this tool accepts (magnitude up to {:g} in SI units)", dimensionName(dim), quoted(text), limit));
+  return si;
+}
+
+}  // namespace
+
 double parseQuantity(const std::string& text, Dimension dim, const UnitSystem& units) {
   const char* begin = text.c_str();
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(begin, &end);
-  if (end == begin) throw UnitError("expected a " + dimensionName(dim) + ", got \"" + text + "\" (not a number)");
+  if (end == begin) throw UnitError("expected a " + dimensionName(dim) + ", got " + quoted(text) + " (not a number)");
   if (errno == ERANGE || !std::isfinite(value))
-    throw UnitError("the " + dimensionName(dim) + " \"" + text + "\" is out of range");
+    throw UnitError("the " + dimensionName(dim) + " " + quoted(text) + " is out of range");
   std::string unit(end);
   const auto first = unit.find_first_not_of(" \t");
   unit = first == std::string::npos ? "" : unit.substr(first, unit.find_last_not_of(" \t") - first + 1);
   if (unit.empty() && (dim == Dimension::Density || dim == Dimension::Mass))
-    throw UnitError("the " + dimensionName(dim) + " \"" + text + "\" needs a unit (one of: " + acceptedUnits(dim) + ")");
-  if (unit.empty()) return units.toSi(value, dim);
-  if (dim == Dimension::Number) throw UnitError("expected a plain number without a unit, got \"" + text + "\"");
+    throw UnitError("the " + dimensionName(dim) + " " + quoted(text) + " needs a unit (one of: " + acceptedUnits(dim) + ")");
+  if (unit.empty()) return checked(units.toSi(value, dim), dim, text);
+  if (dim == Dimension::Number) throw UnitError("expected a plain number without a unit, got " + quoted(text) + "");
 
   if (dim == Dimension::Moment) {
     const auto star = unit.find('*');
     if (star != std::string::npos) {
       const UnitDef* f = findUnit(unit.substr(0, star));
       const UnitDef* l = findUnit(unit.substr(star + 1));
-      if (f && l && f->dim == Dimension::Force && l->dim == Dimension::Length) return value * f->si * l->si;
+      if (f && l && f->dim == Dimension::Force && l->dim == Dimension::Length) return checked(value * f->si * l->si, dim, text);
     }
   }
   const UnitDef* u = findUnit(unit);
-  if (!u) throw UnitError("unknown unit '" + unit + "' in \"" + text + "\" (a " + dimensionName(dim) + " accepts: " + acceptedUnits(dim) + ")");
+  if (!u) throw UnitError("unknown unit '" + unit.substr(0, 40) + "' in " + quoted(text) + " (a " + dimensionName(dim) + " accepts: " + acceptedUnits(dim) + ")");
   if (u->dim != dim)
-    throw UnitError("expected a " + dimensionName(dim) + ", but '" + unit + "' in \"" + text + "\" is a " +
+    throw UnitError("expected a " + dimensionName(dim) + ", but '" + unit.substr(0, 40) + "' in " + quoted(text) + " is a " +
                     dimensionName(u->dim) + " unit (a " + dimensionName(dim) + " accepts: " + acceptedUnits(dim) + ")");
-  return value * u->si;
+  return checked(value * u->si, dim, text);
 }
 
 }  // namespace app

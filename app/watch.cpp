@@ -173,7 +173,7 @@ class Loop {
     section_.title = scene.name;
     section_.description = scene.description;
     section_.analysis = report;
-    writeFileAtomically(out("analysis.json"), report.dump(2) + "\n");
+    writeFileAtomically(out("analysis.json"), jsonText(report) + "\n");
     writeFileAtomically(out("analysis.txt"), analysisText(report));
     section_.links = {{"scene file", fs::relative(fs::absolute(o_.scenePath), fs::absolute(o_.outDir)).string()},
                       {"analysis (JSON)", "analysis.json"},

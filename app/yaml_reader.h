@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -27,11 +28,26 @@ class Reader {
     throw SceneError(at(n), field, msg);
   }
 
-  // Checks that `map` is a mapping holding only `allowed` keys.
+  // A mapping's key: plain text (a complex key such as `? {k: v}` is an error at its line).
+  std::string key(const YAML::Node& k, const std::string& field) const {
+    if (!k.IsScalar()) fail(k, field, "a key must be plain text");
+    return k.Scalar();
+  }
+
+  // Keys of a mapping, each once: a repeated key is an error (YAML says keys are unique;
+  // silently keeping one of two values would hide a typo).
+  void uniqueKeys(const YAML::Node& map, const std::string& field) const {
+    std::set<std::string> seen;
+    for (const auto& kv : map)
+      if (!seen.insert(key(kv.first, field)).second) fail(kv.first, join(field, kv.first.Scalar()), "this key appears twice");
+  }
+
+  // Checks that `map` is a mapping holding only `allowed` keys, each once.
   void expectMap(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, field, "expected a mapping of keys to values");
+    uniqueKeys(map, field);
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.Scalar();
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -97,11 +113,30 @@ inline std::string readTextFile(const std::string& path, const std::string& what
 
 /// The YAML document in `text`; syntax errors and an empty document become SceneErrors at
 /// their line.
+/// Where the first byte that is not UTF-8 lies in `text` (line and column, 1-based), if any.
+inline std::optional<std::pair<int, int>> firstNonUtf8(const std::string& text) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > text.size()) return std::make_pair(line, column);
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return std::make_pair(line, column);
+    if (c == '\n') ++line, column = 1;
+    else ++column;
+    i += n;
+  }
+  return std::nullopt;
+}
+
 inline YAML::Node parseYaml(const std::string& text, const std::string& path, const std::string& what) {
+  // Reports and pages are UTF-8: refuse other encodings here, where the line is known.
+  if (const auto bad = firstNonUtf8(text))
+    throw SceneError({path, bad->first, bad->second}, "", "the " + what + " is not UTF-8 text (save it as UTF-8)");
   YAML::Node root;
   try {
     root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw SceneError({path, 1, 1}, "", "the " + what + " is empty");

@@ -1,0 +1,92 @@
+// Bad input and hostile output, as a new user meets them: each case once made factstudio
+// print NaN, exit 3 for the user's mistake, or report a lost write as success. Every user
+// mistake is exit 2 with where it came from; a report that cannot be written whole is exit 3.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <string>
+#include <sys/wait.h>
+
+#include "support/cli_runner.h"
+#include "support/temp_dir.h"
+
+using Catch::Matchers::Contains;
+using testing::factstudio;
+using testing::Run;
+using testing::source;
+
+namespace {
+
+// The Fig. 3 scene with `from` replaced by `to` (once).
+std::string fig3With(const std::string& from, const std::string& to) {
+  std::string s = testing::slurp(source("scenes/fig3-three-wires.yaml"));
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+void rejected(const Run& r, const std::string& expected) {
+  INFO(r.err);
+  CHECK(r.exitCode == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Contains(expected));
+}
+
+}  // namespace
+
+TEST_CASE("Numbers that are not finite or not physical are refused where they are read", "[robust]") {
+  testing::TempDir tmp;
+  rejected(factstudio("loads " + source("scenes/fig3-three-wires.yaml") + " --twist \"nan 0 0 0 0 1\""), "--twist: \"nan\" is not a finite number");
+  rejected(factstudio("loads " + source("scenes/fig3-three-wires.yaml") + " --twist \"0 0 inf 0 0 1\""), "not a finite number");
+  // A modulus of 1e-300 Pa once gave NaN and infinite twists with exit 0.
+  rejected(factstudio("analyze " + tmp.write("soft.yaml", fig3With("E: 68 GPa", "E: 1e-300 Pa"))), "soft.yaml:8:13: materials.wire.E: Young's modulus must be at least 1 Pa");
+  // A leg end at 1e200 was accepted, and the robot silently lost a DOF.
+  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("from: [25, 0, 0]", "from: [1e200, 0, 0]"))), "far.yaml:12:26: constraints[0].from[0]");
+  // A ten-million-digit number: a short message, not a 10 MB one.
+  const Run huge = factstudio("analyze " + tmp.write("digits.yaml", fig3With("diameter: 1,", "diameter: " + std::string(10'000'000, '9') + ",")));
+  CHECK(huge.exitCode == 2);
+  CHECK(huge.err.size() < 1000);
+  CHECK_THAT(huge.err, Contains("digits.yaml:12:") && Contains("constraints[0].diameter"));
+}
+
+TEST_CASE("User mistakes in the YAML are exit 2 with file:line, never an internal error", "[robust]") {
+  testing::TempDir tmp;
+  // A complex key once gave "yaml-cpp: bad conversion" and exit 3.
+  rejected(factstudio("analyze " + tmp.write("complex.yaml", "? {k: v}\n: 1\n" + testing::slurp(source("scenes/fig3-three-wires.yaml")))),
+           "complex.yaml:1:3: a key must be plain text");
+  // Latin-1 bytes in a name once killed the JSON writer (exit 3) and watch.
+  rejected(factstudio("analyze " + tmp.write("latin1.yaml", fig3With("name: Three parallel wires", "name: Caf\xe9 wires")) + " --json"),
+           "latin1.yaml:5:10: the scene file is not UTF-8 text");
+  // Keys are unique: a second `name:` is a typo to point at, not a value to drop.
+  rejected(factstudio("analyze " + tmp.write("twice.yaml", "name: first\n" + testing::slurp(source("scenes/fig3-three-wires.yaml")))), "twice.yaml:");
+  CHECK_THAT(factstudio("analyze " + tmp.file("twice.yaml")).err, Contains("name: this key appears twice"));
+}
+
+TEST_CASE("A calibration table that starts above 0 psi is used within its range", "[robust][tca]") {
+  // Once exit 3: "force 0 N lies outside the calibration table".
+  testing::TempDir tmp;
+  std::string s = testing::slurp(source("scenes/fig9-tca-hexapod.yaml"));
+  const std::string zero = "      - {pressure: 0 psi, force: 0}\n";
+  REQUIRE(s.find(zero) != std::string::npos);
+  s.replace(s.find(zero), zero.size(), "      - {pressure: 1 psi, force: 0.00002 lbf, blocked_force: 0.003 lbf}\n");
+  const Run r = factstudio("analyze " + tmp.write("from1psi.yaml", s) + " --json");
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.err, !Contains("outside the calibration"));
+}
+
+TEST_CASE("points-twist names the file whose points are collinear", "[robust]") {
+  testing::TempDir tmp;
+  const std::string line = tmp.write("line.csv", "0,0,0\n1,0,0\n2,0,0\n");
+  rejected(factstudio("points-twist --before " + source("tests/data/table3-0psi.csv") + " --after " + line), line + ": the three stage points are collinear");
+}
+
+TEST_CASE("A report that cannot be written whole is an error, not a success", "[robust]") {
+  testing::TempDir tmp;
+  for (const std::string flag : {" --json", ""}) {
+    const std::string cmd = std::string(FACTSTUDIO_BIN) + " analyze " + source("scenes/fig3-three-wires.yaml") + flag + " >/dev/full 2>" + tmp.file("err");
+    const int status = std::system(cmd.c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 3);
+    CHECK_THAT(testing::slurp(tmp.file("err")), Contains("could not write the report to standard output"));
+  }
+}
