@@ -1,5 +1,7 @@
 #include "app/gallery.h"
 
+#include "render/output_file.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -315,19 +317,6 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
   return h.str();
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path);
-    }
-  }
-  std::filesystem::rename(tmp, path);
-}
+void writeFileAtomically(const std::string& path, const std::string& text) { render::writeFileAtomically(path, text); }
 
 }  // namespace app

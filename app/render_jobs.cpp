@@ -1,5 +1,7 @@
 #include "app/render_jobs.h"
 
+#include "render/output_file.h"
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -102,9 +104,7 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   // The plot beside the animation: OUT-plot.svg, or plot.svg inside a folder of frames.
   const std::filesystem::path out(written);
   const std::filesystem::path plot = std::filesystem::is_directory(out) ? out / "plot.svg" : out.parent_path() / (out.stem().string() + "-plot.svg");
-  const std::string tmp = plot.string() + ".tmp";
-  std::ofstream(tmp) << sweepPlotSvg(scene, sweep);
-  std::filesystem::rename(tmp, plot);
+  render::writeFileAtomically(plot.string(), sweepPlotSvg(scene, sweep));
   if (!ro.quiet) std::cerr << "wrote " << written << " and " << plot.string() << "\n";
   return {written, plot.string(), sweep.stopped};
 }

@@ -81,10 +81,12 @@ class Loop {
     std::optional<std::vector<Stamp>> seen;
     while (!stop_) {
       const std::vector<Stamp> now = stampsOf(files_);
+      std::error_code ec;
+      if (!fs::exists(o_.outDir, ec)) seen.reset();  // the output folder was removed: draw it all again
       if (!seen || now != *seen) {
         seen = now;
         baseline_ = now;
-        pass();
+        passSurviving();
         ++passes;
         // The pass may have learnt of new mesh files: watch them from their present state,
         // unless the scene changed again while drawing. One snapshot for both the test and
@@ -147,6 +149,18 @@ class Loop {
         if (fs::exists(out("turntable-" + tt.name + ext)))
           items.push_back({"turntable-" + tt.name + ext, tt.name, fmt::format("The camera orbits the view once in {} frames.", tt.frames), GalleryItem::Kind::Animation});
     section_.items = items;
+  }
+
+  // A pass never ends the loop: the output folder is made again if it was removed, and
+  // whatever still goes wrong (a full disk, say) is said, and the next save tries again.
+  void passSurviving() {
+    try {
+      std::error_code ec;
+      fs::create_directories(o_.outDir, ec);
+      pass();
+    } catch (const std::exception& e) {
+      std::cerr << "factstudio watch: " << e.what() << "\n";
+    }
   }
 
   void pass() {

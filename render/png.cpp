@@ -1,5 +1,7 @@
 #include "render/png.h"
 
+#include "render/output_file.h"
+
 #include <png.h>
 
 #include <cstdio>
@@ -10,47 +12,23 @@
 namespace render {
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
-
 void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, const std::string& path) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(tmp.c_str(), "wb"));
-    if (!file) throw ImageError(path + ": cannot write (does the folder exist?)");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info || setjmp(png_jmpbuf(png))) {
-      png_destroy_write_struct(&png, &info);
-      file.reset();
-      std::remove(tmp.c_str());
-      throw ImageError(path + ": PNG encoding failed");
-    }
-    png_init_io(png, file.get());
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-                 channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    png_write_info(png, info);
-    for (int y = 0; y < height; ++y)
-      png_write_row(png, const_cast<png_bytep>(rgba + static_cast<std::size_t>(y) * width * channels));
-    png_write_end(png, nullptr);
+  OutputFile out(path);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(file.get()) != 0) {
-      file.reset();
-      std::remove(tmp.c_str());
-      throw ImageError(path + ": write failed (disk full?)");
-    }
+    throw ImageError(path + ": PNG encoding failed");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw ImageError(path + ": cannot move the finished image into place: " + ec.message());
-  }
+  png_init_io(png, out.stream());
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgba + static_cast<std::size_t>(y) * width * channels));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  out.commit();  // checks the writes reached the file (a full disk), then renames
 }
 
 }  // namespace

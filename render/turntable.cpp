@@ -1,8 +1,14 @@
 #include "render/turntable.h"
 
+#include "render/output_file.h"
+
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
+#include <vector>
+#include <cstring>
+#include <cerrno>
 #include <unistd.h>
 
 #include "render/png.h"
@@ -28,9 +34,19 @@ std::string writeFrames(int frames, const std::function<Image(int)>& frame, cons
   if (!video && !ext.empty()) throw ImageError(output + ": unknown output (use .mp4, .gif, or a folder for PNG frames)");
   const bool encode = video && ffmpegAvailable();
   fs::path folder = video ? fs::path(output).replace_extension("") : fs::path(output);
-  if (encode) folder = fs::path(output).parent_path() / (".frames." + std::to_string(::getpid()));
   if (video && !encode && note) note("ffmpeg is not installed: writing PNG frames to " + folder.string() + " instead of " + output);
-  fs::create_directories(folder);
+  if (encode) {
+    // The frames go to a fresh private folder beside the video (mkdtemp: a name no one
+    // can plant a link at), encoded, then removed.
+    checkReplaceable(output);
+    std::string pattern = (fs::path(output).parent_path() / ("." + fs::path(output).filename().string() + ".frames.XXXXXX")).string();
+    std::vector<char> buf(pattern.begin(), pattern.end());
+    buf.push_back('\0');
+    if (!::mkdtemp(buf.data())) throw ImageError(output + ": cannot write here (" + std::string(std::strerror(errno)) + ")");
+    folder = buf.data();
+  } else {
+    fs::create_directories(folder);
+  }
   try {
     for (int k = 0; k < frames; ++k) {
       char name[32];

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "render/output_file.h"
 #include "render/png.h"
 
 namespace render {
@@ -21,7 +22,6 @@ bool ffmpegAvailable() { return std::system("command -v ffmpeg >/dev/null 2>&1")
 void encodeVideo(const std::string& pattern, double fps, const std::string& output) {
   const std::filesystem::path out(output);
   const std::string ext = out.extension().string();
-  const std::string tmp = (out.parent_path() / (out.stem().string() + ".tmp." + std::to_string(::getpid()) + ext)).string();
   std::string filters;
   if (ext == ".gif")
     filters = " -vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'";
@@ -29,18 +29,13 @@ void encodeVideo(const std::string& pattern, double fps, const std::string& outp
     filters = " -c:v libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'";
   else
     throw ImageError(output + ": unknown video format (use .mp4 or .gif, or a folder for PNG frames)");
+  // ffmpeg writes into our exclusive temporary (it picks the format by the suffix).
+  OutputFile file(output, ext);
+  file.closeStream();
   const std::string cmd = "ffmpeg -nostdin -y -loglevel error -framerate " + std::to_string(fps) + " -i " + quoted(pattern) + filters + " " +
-                          quoted(tmp) + " </dev/null";
-  if (std::system(cmd.c_str()) != 0) {
-    std::filesystem::remove(tmp);
-    throw ImageError(output + ": ffmpeg could not encode the frames");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, out, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw ImageError(output + ": cannot move the finished video into place: " + ec.message());
-  }
+                          quoted(file.temporaryPath()) + " </dev/null";
+  if (std::system(cmd.c_str()) != 0) throw ImageError(output + ": ffmpeg could not encode the frames");
+  file.commit();
 }
 
 }  // namespace render

@@ -3,9 +3,14 @@
 // mistake is exit 2 with where it came from; a report that cannot be written whole is exit 3.
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
-#include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "support/cli_runner.h"
 #include "support/temp_dir.h"
@@ -89,4 +94,43 @@ TEST_CASE("A report that cannot be written whole is an error, not a success", "[
     CHECK(WEXITSTATUS(status) == 3);
     CHECK_THAT(testing::slurp(tmp.file("err")), Contains("could not write the report to standard output"));
   }
+}
+
+TEST_CASE("Output files are all there or not there, and never written through what stands at the target", "[robust][output]") {
+  testing::TempDir tmp;
+  const std::string scene = source("scenes/fig3-three-wires.yaml");
+  const std::string args = " --size 32x24 --spp 1 -q -o ";
+  namespace fs = std::filesystem;
+  // A FIFO or a device at the target is refused and left as it is (once replaced by a file).
+  const std::string fifo = tmp.file("pipe.png");
+  REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
+  rejected(factstudio("render " + scene + args + fifo), "will not replace it: it is a FIFO");
+  CHECK(fs::is_fifo(fifo));
+  rejected(factstudio("render " + scene + args + "/dev/null"), "it is a device");
+  fs::create_directory(tmp.file("folder.png"));
+  rejected(factstudio("render " + scene + args + tmp.file("folder.png")), "it is a folder");
+  // A symbolic link at the target is replaced by the image; what it pointed to is left alone.
+  const std::string victim = tmp.write("victim.txt", "keep me\n"), link = tmp.file("link.png");
+  fs::create_symlink(victim, link);
+  REQUIRE(factstudio("render " + scene + args + link).exitCode == 0);
+  CHECK(testing::slurp(victim) == "keep me\n");
+  CHECK_FALSE(fs::is_symlink(link));
+  CHECK(fs::is_regular_file(link));
+  // A temporary left by a killed run long ago is cleaned up by the next write; nothing else is left beside the target.
+  const std::string stale = tmp.file(".out.png.ABCDEF.part");
+  std::ofstream(stale) << "half an image";
+  fs::last_write_time(stale, fs::file_time_type::clock::now() - std::chrono::hours(1));
+  REQUIRE(factstudio("render " + scene + args + tmp.file("out.png")).exitCode == 0);
+  CHECK_FALSE(fs::exists(stale));
+  for (const auto& e : fs::directory_iterator(tmp.file("")))
+    CHECK(e.path().filename().string().find(".part") == std::string::npos);
+}
+
+TEST_CASE("A render killed part way leaves nothing at its target", "[robust][output]") {
+  testing::TempDir tmp;
+  const std::string out = tmp.file("big.png");
+  const std::string cmd = std::string(FACTSTUDIO_BIN) + " render " + source("scenes/fig3-three-wires.yaml") + " --size 1600x1200 --spp 64 -q -o " + out +
+                          " >/dev/null 2>&1 & pid=$!; sleep 0.5; kill -9 $pid; wait $pid 2>/dev/null; true";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK_FALSE(std::filesystem::exists(out));
 }

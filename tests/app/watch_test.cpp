@@ -200,3 +200,18 @@ TEST_CASE("watchScene: no save is lost, however soon after a pass it lands", "[w
   CHECK(started);
   CHECK(redrawn == 15);
 }
+
+TEST_CASE("factstudio watch: a removed output folder is made again, and the loop lives on", "[cli][watch][robust]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
+  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--no-ray", "--no-animations", "--preview-size", "64x48", "--interval", "50", "-q"}, log);
+  REQUIRE(watch.started());
+  const std::string analysis = out + "/analysis.json";
+  REQUIRE(waitFor([&] { return wire1X(analysis) == 25.0; }));
+  // Once watch died here (exit 3) on its next write.
+  std::filesystem::remove_all(out);
+  REQUIRE(waitFor([&] { return wire1X(analysis) == 25.0 && std::filesystem::exists(out + "/preview.png"); }));
+  CHECK(watch.alive());
+  CHECK(watch.interrupt(10.0) == 0);
+}
