@@ -4,10 +4,23 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 namespace geometry {
+
+MeshLimits meshLimits() {
+  MeshLimits l;
+  if (const char* mb = std::getenv("FACTSTUDIO_MESH_MAX_MB")) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(mb, &end, 10);
+    if (end != mb && *end == '\0' && v > 0 && v < (1ull << 40)) l.maxBytes = v << 20;
+  }
+  return l;
+}
 
 std::pair<std::string, std::string> splitMeshSpec(const std::string& spec) {
   const auto hash = spec.rfind('#');
@@ -17,9 +30,46 @@ std::pair<std::string, std::string> splitMeshSpec(const std::string& spec) {
 
 namespace {
 
+// A PLY header declares its element counts; a file too short to hold them is truncated
+// (assimp would read past its end). Binary bodies need at least a byte per property.
+void checkPlyHeader(const std::string& file, std::uintmax_t size) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line, format;
+  std::getline(in, line);
+  if (line.rfind("ply", 0) != 0) return;  // not PLY: assimp decides
+  unsigned long long needed = 0, count = 0;
+  int properties = 0;
+  const auto close = [&] { needed += count * static_cast<unsigned long long>(std::max(properties, 1)); };
+  while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") words >> format;
+    if (word == "element") {
+      close();
+      std::string name;
+      words >> name >> count;
+      properties = 0;
+      if (!words) throw MeshImportError(file + ": a PLY element line without a count: \"" + line.substr(0, 60) + "\"");
+    }
+    if (word == "property") ++properties;
+  }
+  close();
+  if (format.rfind("binary", 0) == 0 && needed > size)
+    throw MeshImportError(file + ": the PLY header declares more elements than the file holds (it is truncated)");
+}
+
 const aiScene* load(Assimp::Importer& importer, const std::string& file) {
-  if (!std::filesystem::exists(file)) throw MeshImportError(file + ": no such mesh file");
-  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw MeshImportError(file + ": no such mesh file");
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw MeshImportError(file + ": cannot read the mesh (" + ec.message() + ")");
+  if (size > meshLimits().maxBytes)
+    throw MeshImportError(file + ": the mesh file is " + std::to_string(size >> 20) + " MiB, over the limit of " + std::to_string(meshLimits().maxBytes >> 20) +
+                          " MiB (FACTSTUDIO_MESH_MAX_MB raises it)");
+  checkPlyHeader(file, size);
+  // ValidateDataStructure rejects scenes whose indices or counts do not hold together.
+  const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw MeshImportError(file + ": cannot read the mesh (" + std::string(importer.GetErrorString()) + ")");
   return scene;
@@ -73,13 +123,21 @@ TriangleMesh importMesh(const std::string& spec, double scale) {
       const aiMesh* mesh = scene->mMeshes[n->mMeshes[k]];
       if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
       const auto base = static_cast<std::uint32_t>(out.positions.size());
+      if (out.positions.size() + mesh->mNumVertices > meshLimits().maxVertices)
+        throw MeshImportError(file + ": the mesh has more than " + std::to_string(meshLimits().maxVertices) + " vertices, over the limit");
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiVector3D p = m * mesh->mVertices[v];
-        out.positions.emplace_back(float(p.x * scale), float(p.y * scale), float(p.z * scale));
+        const Eigen::Vector3f q(float(p.x * scale), float(p.y * scale), float(p.z * scale));
+        if (!q.allFinite()) throw MeshImportError(file + ": vertex " + std::to_string(v + 1) + " is not a finite point");
+        out.positions.push_back(q);
       }
       for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
         const aiFace& face = mesh->mFaces[f];
-        if (face.mNumIndices == 3) out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+        if (face.mNumIndices != 3) continue;
+        for (unsigned c = 0; c < 3; ++c)
+          if (face.mIndices[c] >= mesh->mNumVertices)
+            throw MeshImportError(file + ": face " + std::to_string(f + 1) + " names vertex " + std::to_string(face.mIndices[c]) + " of " + std::to_string(mesh->mNumVertices));
+        out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
       }
     }
     for (unsigned i = 0; i < n->mNumChildren; ++i) walk(n->mChildren[i], m);

@@ -16,6 +16,14 @@ class MeshImportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// What a mesh file may hold before import refuses it: a mesh for a robot's part, not a
+/// city. The byte limit is 512 MiB unless FACTSTUDIO_MESH_MAX_MB says otherwise.
+struct MeshLimits {
+  unsigned long long maxBytes = 512ull << 20;
+  unsigned long long maxVertices = 20'000'000;
+};
+MeshLimits meshLimits();
+
 /// Splits "file#node" into the file and the node name (empty when there is no '#').
 std::pair<std::string, std::string> splitMeshSpec(const std::string& spec);
 

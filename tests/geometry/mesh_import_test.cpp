@@ -2,6 +2,7 @@
 // missing files.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -131,4 +132,33 @@ TEST_CASE("importMesh: missing and corrupt files are clear errors", "[mesh][impo
   const std::string garbage = tmp.write("noise.obj", "this is not an OBJ file\n@@@@\n");
   CHECK_THROWS_AS(geometry::importMesh(garbage), geometry::MeshImportError);
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), 0.0), Contains("scale must be positive"));
+}
+
+TEST_CASE("importMesh: broken PLY files are errors that name the file, never a crash", "[mesh][import][robust]") {
+  testing::TempDir tmp;
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  // Each once crashed `render` (a face index past the vertices, or below zero; a truncated binary body).
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("range.ply", header + "3 0 1 99\n"), 1.0), Contains("range.ply") && Contains("out of range"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("negative.ply", header + "3 0 1 -5\n"), 1.0), Contains("negative.ply") && Contains("out of range"));
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 30\nproperty float x\nproperty float y\nproperty float z\n"
+                       "element face 10\nproperty list uchar int vertex_indices\nend_header\n";
+  binary += std::string(60, '\0');  // five of the thirty vertices
+  CHECK_THROWS_AS(geometry::importMesh(tmp.write("short.ply", binary), 1.0), geometry::MeshImportError);
+  // A header that promises a hundred million vertices in a few bytes: refused before anything is allocated.
+  std::string huge = "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  huge += std::string(16, '\0');
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("huge.ply", huge), 1.0), Contains("huge.ply") && Contains("truncated"));
+}
+
+TEST_CASE("importMesh: files over the size limit are refused, and the limit can be raised", "[mesh][import][robust]") {
+  testing::TempDir tmp;
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  obj += "# " + std::string(3u << 20, 'x') + "\n";  // 3 MiB of comment
+  const std::string path = tmp.write("big.obj", obj);
+  ::setenv("FACTSTUDIO_MESH_MAX_MB", "1", 1);
+  CHECK_THROWS_WITH(geometry::importMesh(path, 1.0), Contains("big.obj") && Contains("over the limit of 1 MiB"));
+  ::setenv("FACTSTUDIO_MESH_MAX_MB", "8", 1);
+  CHECK(geometry::importMesh(path, 1.0).triangles.size() == 1);
+  ::unsetenv("FACTSTUDIO_MESH_MAX_MB");
 }
