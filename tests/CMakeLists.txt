@@ -41,7 +41,8 @@ fact_test_suite(app_tests LIBS fact::app SOURCES
   app/gallery_test.cpp
   app/watch_test.cpp
   app/large_deflection_test.cpp
-  app/robustness_test.cpp)
+  app/robustness_test.cpp
+  app/mutation_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
