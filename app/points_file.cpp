@@ -8,8 +8,15 @@
 namespace app {
 
 fact::StagePoints readStagePoints(const std::string& path, const UnitSystem& units) {
-  std::ifstream in(path);
-  if (!in) throw SceneError({path, 0, 0}, "", "cannot open the points file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw SceneError({path, 0, 0}, "", "cannot open the points file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return parseStagePoints(text.str(), path, units);
+}
+
+fact::StagePoints parseStagePoints(const std::string& content, const std::string& path, const UnitSystem& units) {
+  std::istringstream in(content);
   fact::StagePoints pts;
   std::size_t count = 0;
   std::string text;

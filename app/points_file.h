@@ -11,5 +11,7 @@ namespace app {
 
 /// Reads three points, in `units` (converted to SI). Throws SceneError naming file and line.
 fact::StagePoints readStagePoints(const std::string& path, const UnitSystem& units);
+/// The same from the file's text; `path` only labels errors.
+fact::StagePoints parseStagePoints(const std::string& text, const std::string& path, const UnitSystem& units);
 
 }  // namespace app

@@ -47,3 +47,4 @@ target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests factstudio)
+add_subdirectory(fuzz)

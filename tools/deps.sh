@@ -20,9 +20,18 @@ FACT_PACKAGES=(
   chromium               # tests: the HTML gallery and watch page in a real browser
 )
 
+# Only tools/fuzz.sh needs these: clang with libFuzzer and the sanitizer runtimes.
+FACT_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+
+# Installs the missing packages of FACT_PACKAGES, and of any other lists named as arguments.
 fact_install_missing() {
   local missing=()
-  for p in "${FACT_PACKAGES[@]}"; do
+  local wanted=("${FACT_PACKAGES[@]}")
+  for list in "$@"; do
+    local -n extra="$list"
+    wanted+=("${extra[@]}")
+  done
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0

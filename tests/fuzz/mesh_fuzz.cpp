@@ -1,0 +1,24 @@
+// Fuzz harness: mesh import (assimp and the checks around it) for every format a scene
+// may name. The first byte picks the format; the rest is the file.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "fuzz_input.h"
+#include "geometry/mesh_import.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1 || size > 256 * 1024) return 0;
+  static const char* kFormats[] = {".stl", ".obj", ".ply", ".gltf", ".glb"};
+  const std::string path = "/tmp/fact-fuzz-mesh-" + std::to_string(::getpid()) + kFormats[data[0] % 5];
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(data + 1, 1, size - 1, f);
+    std::fclose(f);
+  }
+  fuzzing::run<geometry::MeshImportError>([&] { geometry::importMesh(path, 1.0); });
+  std::remove(path.c_str());
+  return 0;
+}

@@ -1,0 +1,38 @@
+# Three parallel wire flexures (Figs. 3, 4 and 5): the paper's planar-motion stage.
+# The paper gives E = 68 GPa and G = 25 GPa; its dimensions are only in Fig. 4, so this
+# scene chooses its own: wires 50 mm long and 1 mm in diameter, standing vertically on a
+# circle of radius 25 mm at 0, 120 and 240 deg (an equilateral layout, as drawn).
+name: Three parallel wires (Figs. 3-5)
+units: {length: mm, force: N}
+materials:
+  wire: {E: 68 GPa, G: 25 GPa}
+stage:
+  reference_point: [0, 0, 50]
+constraints:
+  - {name: wire1, from: [1e200, 0, 0], to: [25, 0, 50], diameter: 1, material: wire}
+  - {name: wire2, from: [-12.5, 21.650635, 0], to: [-12.5, 21.650635, 50], diameter: 1, material: wire}
+  - {name: wire3, from: [-12.5, -21.650635, 0], to: [-12.5, -21.650635, 50], diameter: 1, material: wire}
+actuation:
+  - {name: wire1 pulls with 1 N (Fig. 5a), constraint: wire1, force: 1 N}
+views:
+  # Fig. 3(b): the freedom space (box of parallel rotation lines, disk of translations).
+  - name: fig3b-freedom-space
+    camera: {position: [125, -195, 120], look_at: [0, 0, 25], fov: 30 deg}
+    extent: {min: [-45, -45, -15], max: [45, 45, 65]}
+    show: [mechanism, freedom_space]
+  # Fig. 3(c): the wires lie in the constraint space (blue constraint lines).
+  - name: fig3c-constraints
+    camera: {position: [125, -195, 120], look_at: [0, 0, 25], fov: 30 deg}
+    extent: {min: [-45, -45, -15], max: [45, 45, 65]}
+    show: [mechanism, constraint_space]
+  # Fig. 5(a): wire (1) pulls; the stage turns about a line half way down wires (2), (3).
+  - name: fig5a-wire1
+    camera: {position: [125, -195, 120], look_at: [0, 0, 25], fov: 30 deg}
+    extent: {min: [-45, -45, -15], max: [45, 45, 65]}
+    show: [mechanism]
+    motions: [wire1 pulls with 1 N (Fig. 5a)]
+  # Fig. 5(b): the AFS, a plane of rotation lines half way down and the perpendicular arrow.
+  - name: fig5b-afs
+    camera: {position: [125, -195, 120], look_at: [0, 0, 25], fov: 30 deg}
+    extent: {min: [-45, -45, -15], max: [45, 45, 65]}
+    show: [mechanism, afs]

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Fuzzes FACT Studio's readers of user files: builds the libFuzzer harnesses in
+# tests/fuzz with clang (AddressSanitizer + UndefinedBehaviorSanitizer) in build-fuzz/, and
+# runs each for SECONDS (default 60): scene files, stage-point CSVs, quantities and
+# calibrations, and mesh files. Seed corpora come from scenes/, tests/data/ and
+# tests/fuzz/{seeds,regressions}. A finding is left in build-fuzz/findings/NAME/; add it to
+# tests/fuzz/regressions/NAME/ once fixed, and every build replays it (ctest). Exit 1 on
+# any finding.
+#   tools/fuzz.sh [SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+source tools/deps.sh
+fact_install_missing FACT_FUZZ_PACKAGES
+flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DFACT_FUZZ=ON -DFACT_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene fuzz_points fuzz_units fuzz_mesh
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+found=0
+for h in scene points units mesh; do
+  corpus="build-fuzz/corpus/$h" findings="build-fuzz/findings/$h"
+  mkdir -p "$corpus" "$findings"
+  case $h in
+    scene) cp scenes/*.yaml "$corpus"/ ;;
+    points) cp tests/data/*.csv "$corpus"/ ;;
+  esac
+  seeds=(tests/fuzz/regressions/$h)
+  [ -d tests/fuzz/seeds/$h ] && seeds+=(tests/fuzz/seeds/$h)
+  extra=()
+  [ $h = scene ] && extra+=(-dict=tests/fuzz/scene.dict)
+  echo "fuzz $h: ${seconds} s" >&2
+  if ! ./build-fuzz/tests/fuzz/fuzz_$h "$corpus" "${seeds[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$findings/" -print_final_stats=1 2> "build-fuzz/fuzz-$h.log"; then
+    found=1
+    echo "fuzz $h: FINDING (see build-fuzz/fuzz-$h.log and $findings/)" >&2
+  fi
+  grep -E "stat::number_of_executed_units|cov:" "build-fuzz/fuzz-$h.log" | tail -2 >&2 || true
+done
+exit $found
