@@ -7,6 +7,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <system_error>
+#include <exception>
 
 #include "render/ray_tracer.h"
 
@@ -228,10 +230,30 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
     totalRays += rays;
   };
   const int threads = s.threads > 0 ? s.threads : std::max(1u, std::thread::hardware_concurrency());
+  // Workers share the tiles; an exception in any of them (a progress callback's, say) is
+  // carried out of the render, and every thread is joined whatever happens.
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  const auto guarded = [&] {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+      cancelled = true;
+    }
+  };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(guarded);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had (a busy machine): render with those there are
+    }
+  }
+  guarded();
   for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   if (cancelled) throw RenderCancelled();
   impl_->check("rendering");
   if (stats) {

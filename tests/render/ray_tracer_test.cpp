@@ -117,3 +117,20 @@ TEST_CASE("RayTracer: a render stops between tiles once it is cancelled, and a l
   plain.cancelled = [] { return false; };
   CHECK(tracer.render(camera(), plain).toSrgb8() == full);
 }
+
+TEST_CASE("RayTracer: an error in a worker thread comes out of the render, not std::terminate", "[render][robust]") {
+  // Once "terminate called without an active exception" when a thread could not go on.
+  const render::RayTracer tracer(smallFigure());
+  render::RenderSettings s;
+  s.width = 64;
+  s.height = 48;
+  s.samplesPerPixel = 1;
+  s.threads = 4;
+  int calls = 0;
+  const render::Progress failing = [&](double) {
+    if (++calls == 3) throw std::runtime_error("progress sink closed");
+  };
+  CHECK_THROWS_WITH(tracer.render(camera(), s, failing), "progress sink closed");
+  // And the tracer is still usable afterwards.
+  CHECK(tracer.render(camera(), s).width() == 64);
+}
