@@ -59,6 +59,40 @@ void checkPlyHeader(const std::string& file, std::uintmax_t size) {
     throw MeshImportError(file + ": the PLY header declares more elements than the file holds (it is truncated)");
 }
 
+// glTF buffers declare their byteLength, which the importer allocates before reading: a
+// few corrupt bytes could ask for gigabytes. A GLB's header and chunks must fit the file,
+// and no buffer may be larger than the file and the files beside it could hold.
+void checkGltf(const std::string& file, std::uintmax_t size) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  if (ext != ".glb" && ext != ".gltf") return;
+  std::ifstream in(file, std::ios::binary);
+  std::string head(std::min<std::uintmax_t>(size, 1u << 20), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (ext == ".glb" && head.size() >= 12 && head.compare(0, 4, "glTF") == 0) {
+    const auto u32 = [&](std::size_t at) {
+      return at + 4 <= head.size() ? std::uint32_t(std::uint8_t(head[at])) | std::uint32_t(std::uint8_t(head[at + 1])) << 8 |
+                                         std::uint32_t(std::uint8_t(head[at + 2])) << 16 | std::uint32_t(std::uint8_t(head[at + 3])) << 24
+                                   : 0u;
+    };
+    if (u32(8) > size) throw MeshImportError(file + ": the GLB header declares " + std::to_string(u32(8)) + " bytes, but the file has " + std::to_string(size));
+    if (head.size() >= 20 && 20ull + u32(12) > size) throw MeshImportError(file + ": the GLB's JSON chunk runs past the end of the file");
+  }
+  // The largest amount of data a buffer could really have: this file and its neighbours.
+  std::uintmax_t available = size;
+  std::error_code ec;
+  const auto dir = std::filesystem::path(file).parent_path();
+  for (std::filesystem::directory_iterator it(dir.empty() ? "." : dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec)) available += it->file_size(ec);
+  for (std::size_t at = head.find("\"byteLength\""); at != std::string::npos; at = head.find("\"byteLength\"", at + 1)) {
+    const std::size_t colon = head.find(':', at);
+    if (colon == std::string::npos) break;
+    const double declared = std::strtod(head.c_str() + colon + 1, nullptr);
+    if (declared > static_cast<double>(available))
+      throw MeshImportError(file + ": a glTF buffer declares " + std::to_string(static_cast<unsigned long long>(declared)) + " bytes, more than its files hold");
+  }
+}
+
 const aiScene* load(Assimp::Importer& importer, const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw MeshImportError(file + ": no such mesh file");
@@ -68,6 +102,7 @@ const aiScene* load(Assimp::Importer& importer, const std::string& file) {
     throw MeshImportError(file + ": the mesh file is " + std::to_string(size >> 20) + " MiB, over the limit of " + std::to_string(meshLimits().maxBytes >> 20) +
                           " MiB (FACTSTUDIO_MESH_MAX_MB raises it)");
   checkPlyHeader(file, size);
+  checkGltf(file, size);
   // ValidateDataStructure rejects scenes whose indices or counts do not hold together.
   const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))

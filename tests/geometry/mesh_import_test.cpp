@@ -162,3 +162,22 @@ TEST_CASE("importMesh: files over the size limit are refused, and the limit can 
   CHECK(geometry::importMesh(path, 1.0).triangles.size() == 1);
   ::unsetenv("FACTSTUDIO_MESH_MAX_MB");
 }
+
+TEST_CASE("importMesh: a small GLB that declares a huge buffer is refused before it is allocated", "[mesh][import][robust]") {
+  // Once 70 s and 2 GB of memory before assimp rejected such a file.
+  testing::TempDir tmp;
+  std::string bytes = glb();
+  const std::string honest = R"("byteLength":44})";
+  const auto at = bytes.find(honest);
+  REQUIRE(at != std::string::npos);
+  bytes.replace(at, honest.size(), R"("byteLength":4000000000})");  // same length padded below
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("greedy.glb", bytes), 1.0), Contains("greedy.glb") && Contains("more than its files hold"));
+  // A header that claims more bytes than the file has.
+  std::string longer = glb();
+  longer[8] = '\xff';
+  longer[9] = '\xff';
+  longer[10] = '\xff';
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("liar.glb", longer), 1.0), Contains("liar.glb") && Contains("GLB header declares"));
+  // The honest file still imports.
+  CHECK(geometry::importMesh(tmp.write("fine.glb", glb()), 1.0).triangles.size() == 2);
+}
