@@ -50,13 +50,13 @@ void checkPlyHeader(const std::string& file, std::uintmax_t size) {
       std::string name;
       words >> name >> count;
       properties = 0;
-      if (!words) throw MeshImportError(file + ": a PLY element line without a count: \"" + line.substr(0, 60) + "\"");
+      if (!words) throw MeshImportError(file + ": cannot read the mesh (a PLY element line without a count: \"" + line.substr(0, 60) + "\")");
     }
     if (word == "property") ++properties;
   }
   close();
   if (format.rfind("binary", 0) == 0 && needed > size)
-    throw MeshImportError(file + ": the PLY header declares more elements than the file holds (it is truncated)");
+    throw MeshImportError(file + ": cannot read the mesh (the PLY header declares more elements than the file holds: it is truncated)");
 }
 
 // glTF buffers declare their byteLength, which the importer allocates before reading: a
@@ -75,8 +75,8 @@ void checkGltf(const std::string& file, std::uintmax_t size) {
                                          std::uint32_t(std::uint8_t(head[at + 2])) << 16 | std::uint32_t(std::uint8_t(head[at + 3])) << 24
                                    : 0u;
     };
-    if (u32(8) > size) throw MeshImportError(file + ": the GLB header declares " + std::to_string(u32(8)) + " bytes, but the file has " + std::to_string(size));
-    if (head.size() >= 20 && 20ull + u32(12) > size) throw MeshImportError(file + ": the GLB's JSON chunk runs past the end of the file");
+    if (u32(8) > size) throw MeshImportError(file + ": cannot read the mesh (the GLB header declares " + std::to_string(u32(8)) + " bytes, but the file has " + std::to_string(size) + ")");
+    if (head.size() >= 20 && 20ull + u32(12) > size) throw MeshImportError(file + ": cannot read the mesh (the GLB's JSON chunk runs past the end of the file)");
   }
   // The largest amount of data a buffer could really have: this file and its neighbours.
   std::uintmax_t available = size;
@@ -89,7 +89,8 @@ void checkGltf(const std::string& file, std::uintmax_t size) {
     if (colon == std::string::npos) break;
     const double declared = std::strtod(head.c_str() + colon + 1, nullptr);
     if (declared > static_cast<double>(available))
-      throw MeshImportError(file + ": a glTF buffer declares " + std::to_string(static_cast<unsigned long long>(declared)) + " bytes, more than its files hold");
+      throw MeshImportError(file + ": cannot read the mesh (a glTF buffer declares " + std::to_string(static_cast<unsigned long long>(declared)) +
+                            " bytes, more than its files hold)");
   }
 }
 
