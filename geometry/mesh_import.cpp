@@ -139,7 +139,8 @@ std::vector<std::string> meshNodeNames(const std::string& file) {
 }
 
 TriangleMesh importMesh(const std::string& spec, double scale) {
-  const auto [file, nodeName] = splitMeshSpec(spec);
+  const auto split = splitMeshSpec(spec);
+  const std::string file = split.first, nodeName = split.second;  // named: the lambdas below use them
   if (!(scale > 0.0)) throw MeshImportError(file + ": the mesh scale must be positive");
   Assimp::Importer importer;
   const aiScene* scene = load(importer, file);
