@@ -266,8 +266,11 @@ Json analysisJson(const Scene& scene, const fact::Analysis& a, const SceneMotion
     }
     K.push_back(row);
   }
+  const double cond = fact::conditionNumber(a.stiffness, a.lengthScale);
   r["stiffness"] = Json{{"K_TW", K},
-                        {"units", fmt::format("rows [f ({0}) x3; tau ({1}) x3], columns [w (rad) x3; v ({2}) x3]", u.force, u.label(Dimension::Moment), u.length)}};
+                        {"units", fmt::format("rows [f ({0}) x3; tau ({1}) x3], columns [w (rad) x3; v ({2}) x3]", u.force, u.label(Dimension::Moment), u.length)},
+                        {"condition_number", std::isfinite(cond) ? Json(cond) : Json("infinite")},
+                        {"ill_conditioned", !(cond <= fact::kIllConditioned)}};
   return r;
 }
 
@@ -432,6 +435,11 @@ std::string analysisText(const Json& r) {
   }
   line("");
   line("Stiffness K_TW (" + r["stiffness"]["units"].get<std::string>() + ")");
+  if (r["stiffness"].contains("ill_conditioned") && r["stiffness"]["ill_conditioned"].get<bool>())
+    line(fmt::format("  ! K_TW is ill-conditioned (condition number {}, past {:g}): the stage is far stiffer in some directions than in others, "
+                     "and the motions above may have lost most of their digits",
+                     r["stiffness"]["condition_number"].is_number() ? fmt::format("{:.3g}", r["stiffness"]["condition_number"].get<double>()) : "infinite",
+                     fact::kIllConditioned));
   for (const Json& row : r["stiffness"]["K_TW"]) {
     std::string s = " ";
     for (const Json& x : row) s += fmt::format(" {:>12.5g}", x.get<double>());

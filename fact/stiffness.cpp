@@ -1,6 +1,8 @@
 #include "fact/stiffness.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <limits>
 #include <cmath>
 
 namespace fact {
@@ -30,6 +32,21 @@ std::optional<Twist> Stiffness::solve(const Wrench& w) const {
   rhs << w.moment(), w.force();
   llt.solveInPlace(rhs);
   return Twist(rhs);
+}
+
+double conditionNumber(const Stiffness& K, double s) {
+  // [Delta] K is symmetric (the energy's Hessian in [w; v]). In [w; v / s] every entry is
+  // an energy, so its eigenvalues compare the stage's directions whatever the units.
+  Mat6 M;
+  M << K.matrix().bottomRows<3>(), K.matrix().topRows<3>();
+  Vec6 d;
+  d << Vec3::Ones(), Vec3::Constant(s);
+  const Mat6 scaledM = d.asDiagonal() * M * d.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(0.5 * (scaledM + scaledM.transpose()), Eigen::EigenvaluesOnly);
+  const Vec6 ev = eig.eigenvalues().cwiseAbs();
+  const double hi = ev.maxCoeff(), lo = ev.minCoeff();
+  if (!(hi > 0.0) || !std::isfinite(hi)) return std::numeric_limits<double>::infinity();
+  return lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
 Mat6 wireCompliance(double l, const BeamSection& s) {

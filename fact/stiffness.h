@@ -44,6 +44,13 @@ class Stiffness {
   Mat6 K_;
 };
 
+/// The condition number of K in scaled coordinates (twists [w; v / s], s = `lengthScale`,
+/// where the elastic energy's Hessian has one unit throughout): the ratio of the stiffest to the softest direction of the stage, the
+/// same in any units. Infinite for a stage free in some direction. Past about 1e12 the
+/// solves lose most of their digits.
+double conditionNumber(const Stiffness& K, double lengthScale);
+inline constexpr double kIllConditioned = 1e12;
+
 /// Eq. (2)-(5) with the compliance inverted, K = N Delta S^-1 N^-1 (see the reference
 /// notes: S maps a local [moment; force] to a local [rotation; translation]). The beam is
 /// clamped at `groundEnd`; `stageEnd` is where it attaches to the stage (the paper's L)

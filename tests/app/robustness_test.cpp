@@ -134,3 +134,19 @@ TEST_CASE("A render killed part way leaves nothing at its target", "[robust][out
   REQUIRE(std::system(cmd.c_str()) == 0);
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("An ill-conditioned stiffness is reported as such", "[robust]") {
+  testing::TempDir tmp;
+  // Fig. 3 with wires 1e5 times thinner (10 nm): axial stiffness over bending 1e10 times larger.
+  std::string s = testing::slurp(source("scenes/fig3-three-wires.yaml"));
+  for (std::size_t at = s.find("diameter: 1,"); at != std::string::npos; at = s.find("diameter: 1,", at)) s.replace(at, 12, "diameter: 0.00001,");
+  // Without its actuation and views, whose solves so thin a robot rightly refuses.
+  s.erase(s.find("actuation:"));
+  const Run text = factstudio("analyze " + tmp.write("thin.yaml", s));
+  CHECK(text.exitCode == 0);
+  CHECK_THAT(text.out, Contains("K_TW is ill-conditioned"));
+  const Run plain = factstudio("analyze " + source("scenes/fig3-three-wires.yaml"));
+  CHECK_THAT(plain.out, !Contains("ill-conditioned"));
+  const Run json = factstudio("analyze " + tmp.file("thin.yaml") + " --json");
+  CHECK_THAT(json.out, Contains("\"ill_conditioned\": true"));
+}

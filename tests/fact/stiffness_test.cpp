@@ -96,3 +96,20 @@ TEST_CASE("systemStiffness: Eq. (9) sums the constraints, and zero-length legs a
 TEST_CASE("Stiffness::solve: a singular stiffness gives no twist instead of NaN", "[stiffness]") {
   CHECK_FALSE(Stiffness().solve(Wrench(Vec3(1, 0, 0), Vec3::Zero())));
 }
+
+TEST_CASE("conditionNumber: independent of the length unit, and infinite for a free stage", "[stiffness]") {
+  const fact::Mechanism mm = testing::threeWires(25.0, 50.0, 1.0), m = testing::threeWires(0.025, 0.05, 1e-3);
+  // The same wires in mm (with moduli rescaled to N/mm^2) and in m.
+  fact::Mechanism mmScaled = mm;
+  for (auto& c : mmScaled.constraints) c.section = fact::BeamSection::roundRod(1.0, 68e9 * 1e-6, 25e9 * 1e-6);
+  const double a = fact::conditionNumber(fact::systemStiffness(m), m.lengthScale());
+  const double b = fact::conditionNumber(fact::systemStiffness(mmScaled), mmScaled.lengthScale());
+  CHECK(a == Approx(b).epsilon(1e-9));
+  CHECK(a > 1e3);  // axial over bending stiffness, about (l / d)^2 here
+  CHECK(a < fact::kIllConditioned);
+  // One wire alone leaves the stage free to move in five ways: infinitely ill-conditioned.
+  fact::Mechanism one = m;
+  one.constraints.resize(1);
+  one.constraints[0].section.EI1 = one.constraints[0].section.EI2 = one.constraints[0].section.GJ = 1e-300;
+  CHECK(fact::conditionNumber(fact::systemStiffness(one), one.lengthScale()) > 1e100);
+}
