@@ -161,7 +161,8 @@ FactType classify(const FreedomSpace& space) {
   }
   ft.dof = n;
 
-  const Mat3X A = Q.topRows(3), B = Q.bottomRows(3);
+  // (A 6 x 0 basis has no data to take rows of: a 0-DOF space keeps empty blocks.)
+  const Mat3X A = n > 0 ? Mat3X(Q.topRows(3)) : Mat3X(3, 0), B = n > 0 ? Mat3X(Q.bottomRows(3)) : Mat3X(3, 0);
   int r = 0, t = 0, rPerp = 0, fpar = 0;
   Mat3X Omega(3, 0), Dt(3, 0), E(3, 0);
   Mat3 G = Mat3::Zero();

@@ -40,7 +40,12 @@ void checkPlyHeader(const std::string& file, std::uintmax_t size) {
   unsigned long long needed = 0, count = 0;
   int properties = 0;
   const auto close = [&] { needed += count * static_cast<unsigned long long>(std::max(properties, 1)); };
-  while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+  bool ended = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("end_header", 0) == 0) {
+      ended = true;
+      break;
+    }
     std::istringstream words(line);
     std::string word;
     words >> word;
@@ -55,6 +60,8 @@ void checkPlyHeader(const std::string& file, std::uintmax_t size) {
     if (word == "property") ++properties;
   }
   close();
+  // Without its end the header runs into the body, where assimp's reader once spun.
+  if (!ended) throw MeshImportError(file + ": cannot read the mesh (the PLY header has no end_header line)");
   if (format.rfind("binary", 0) == 0 && needed > size)
     throw MeshImportError(file + ": cannot read the mesh (the PLY header declares more elements than the file holds: it is truncated)");
 }

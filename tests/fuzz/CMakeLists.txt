@@ -20,4 +20,5 @@ foreach(h scene points units mesh)
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h})
   endif()
   add_test(NAME "fuzz regressions: ${h}" COMMAND replay_${h} ${inputs})
+  set_tests_properties("fuzz regressions: ${h}" PROPERTIES TIMEOUT 60)  # a hang is a finding too
 endforeach()
