@@ -111,8 +111,10 @@ const aiScene* load(Assimp::Importer& importer, const std::string& file) {
                           " MiB (FACTSTUDIO_MESH_MAX_MB raises it)");
   checkPlyHeader(file, size);
   checkGltf(file, size);
-  // ValidateDataStructure rejects scenes whose indices or counts do not hold together.
-  const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  // ValidateDataStructure rejects scenes whose indices or counts do not hold together. No
+  // other post-processing: assimp's triangulation asserts (aborts the process) on faces a
+  // broken file leaves inconsistent, so polygons are fanned into triangles here instead.
+  const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw MeshImportError(file + ": cannot read the mesh (" + std::string(importer.GetErrorString()) + ")");
   return scene;
@@ -165,7 +167,7 @@ TriangleMesh importMesh(const std::string& spec, double scale) {
     const aiMatrix4x4 m = parent * n->mTransformation;
     for (unsigned k = 0; k < n->mNumMeshes; ++k) {
       const aiMesh* mesh = scene->mMeshes[n->mMeshes[k]];
-      if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+      if (!(mesh->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON))) continue;
       const auto base = static_cast<std::uint32_t>(out.positions.size());
       if (out.positions.size() + mesh->mNumVertices > meshLimits().maxVertices)
         throw MeshImportError(file + ": the mesh has more than " + std::to_string(meshLimits().maxVertices) + " vertices, over the limit");
@@ -177,11 +179,13 @@ TriangleMesh importMesh(const std::string& spec, double scale) {
       }
       for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
         const aiFace& face = mesh->mFaces[f];
-        if (face.mNumIndices != 3) continue;
-        for (unsigned c = 0; c < 3; ++c)
+        if (face.mNumIndices < 3 || !face.mIndices) continue;  // points and lines draw nothing
+        for (unsigned c = 0; c < face.mNumIndices; ++c)
           if (face.mIndices[c] >= mesh->mNumVertices)
             throw MeshImportError(file + ": face " + std::to_string(f + 1) + " names vertex " + std::to_string(face.mIndices[c]) + " of " + std::to_string(mesh->mNumVertices));
-        out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+        // A fan from the first corner (the faces of CAD exports are convex).
+        for (unsigned c = 1; c + 1 < face.mNumIndices; ++c)
+          out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[c], base + face.mIndices[c + 1]});
       }
     }
     for (unsigned i = 0; i < n->mNumChildren; ++i) walk(n->mChildren[i], m);

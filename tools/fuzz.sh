@@ -12,9 +12,8 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 source tools/deps.sh
 fact_install_missing FACT_FUZZ_PACKAGES
-flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DFACT_FUZZ=ON -DFACT_BUILD_BENCH=OFF \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+source tools/sanitizer-build.sh
+fact_sanitizer_configure
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene fuzz_points fuzz_units fuzz_mesh
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 found=0
