@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "fuzz_input.h"
@@ -13,7 +14,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1 || size > 256 * 1024) return 0;
   static const char* kFormats[] = {".stl", ".obj", ".ply", ".gltf", ".glb"};
-  const std::string path = "/tmp/fact-fuzz-mesh-" + std::to_string(::getpid()) + kFormats[data[0] % 5];
+  static const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string path = dir + "/fact-fuzz-mesh-" + std::to_string(::getpid()) + kFormats[data[0] % 5];
   if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
     std::fwrite(data + 1, 1, size - 1, f);
     std::fclose(f);
