@@ -29,15 +29,21 @@ render::Camera camera() {
 
 render::Png toPng(const render::Image& img) { return {img.width(), img.height(), img.toSrgb8()}; }
 
+// The tests' small image: 64 x 48 pixels at `spp` samples, on `threads` threads (0: all).
+render::RenderSettings smallImage(int spp, int threads = 0) {
+  render::RenderSettings s;
+  s.width = 64;
+  s.height = 48;
+  s.samplesPerPixel = spp;
+  s.threads = threads;
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("RayTracer: one thread and two threads give identical images", "[render][determinism]") {
   const render::RayTracer tracer(smallFigure());
-  render::RenderSettings s;
-  s.width = 64;
-  s.height = 48;
-  s.samplesPerPixel = 4;
-  s.threads = 1;
+  render::RenderSettings s = smallImage(4, 1);
   const auto one = tracer.render(camera(), s).toSrgb8();
   s.threads = 2;
   const auto two = tracer.render(camera(), s).toSrgb8();
@@ -48,10 +54,7 @@ TEST_CASE("RayTracer: one thread and two threads give identical images", "[rende
 
 TEST_CASE("RayTracer: the image shows the scene on a white background", "[render]") {
   const render::RayTracer tracer(smallFigure());
-  render::RenderSettings s;
-  s.width = 64;
-  s.height = 48;
-  s.samplesPerPixel = 1;
+  const render::RenderSettings s = smallImage(1);
   const render::Image img = tracer.render(camera(), s);
   CHECK_THAT(img.at(0, 0).r, WithinAbs(1.0, 1e-6));  // a corner ray misses everything
   const fact::Vec3 rodTop = camera().project(Vec3(0, 0, 0.7), s.width, s.height);
@@ -60,10 +63,7 @@ TEST_CASE("RayTracer: the image shows the scene on a white background", "[render
 }
 
 TEST_CASE("RayTracer: changing one colour is caught by the image comparison, with a heat map", "[render][golden]") {
-  render::RenderSettings s;
-  s.width = 64;
-  s.height = 48;
-  s.samplesPerPixel = 4;
+  const render::RenderSettings s = smallImage(4);
   const render::Png a = toPng(render::RayTracer(smallFigure()).render(camera(), s));
   const render::Png b = toPng(render::RayTracer(smallFigure(geometry::style::kScrew)).render(camera(), s));
   const render::DiffStats d = render::compare(a, b);
@@ -121,11 +121,7 @@ TEST_CASE("RayTracer: a render stops between tiles once it is cancelled, and a l
 TEST_CASE("RayTracer: an error in a worker thread comes out of the render, not std::terminate", "[render][robust]") {
   // Once "terminate called without an active exception" when a thread could not go on.
   const render::RayTracer tracer(smallFigure());
-  render::RenderSettings s;
-  s.width = 64;
-  s.height = 48;
-  s.samplesPerPixel = 1;
-  s.threads = 4;
+  const render::RenderSettings s = smallImage(1, 4);
   int calls = 0;
   const render::Progress failing = [&](double) {
     if (++calls == 3) throw std::runtime_error("progress sink closed");
