@@ -10,6 +10,9 @@
 #include <functional>
 #include <sstream>
 
+#include "geometry/isolated_import.h"
+#include "geometry/mesh_file_checks.h"
+
 namespace geometry {
 
 MeshLimits meshLimits() {
@@ -18,6 +21,11 @@ MeshLimits meshLimits() {
     char* end = nullptr;
     const unsigned long long v = std::strtoull(mb, &end, 10);
     if (end != mb && *end == '\0' && v > 0 && v < (1ull << 40)) l.maxBytes = v << 20;
+  }
+  if (const char* s = std::getenv("FACTSTUDIO_MESH_TIMEOUT_S")) {
+    char* end = nullptr;
+    const double v = std::strtod(s, &end);
+    if (end != s && *end == '\0' && v >= 0 && v < 1e6) l.seconds = v;
   }
   return l;
 }
@@ -30,77 +38,6 @@ std::pair<std::string, std::string> splitMeshSpec(const std::string& spec) {
 
 namespace {
 
-// A PLY header declares its element counts; a file too short to hold them is truncated
-// (assimp would read past its end). Binary bodies need at least a byte per property.
-void checkPlyHeader(const std::string& file, std::uintmax_t size) {
-  std::ifstream in(file, std::ios::binary);
-  std::string line, format;
-  std::getline(in, line);
-  if (line.rfind("ply", 0) != 0) return;  // not PLY: assimp decides
-  unsigned long long needed = 0, count = 0;
-  int properties = 0;
-  const auto close = [&] { needed += count * static_cast<unsigned long long>(std::max(properties, 1)); };
-  bool ended = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("end_header", 0) == 0) {
-      ended = true;
-      break;
-    }
-    std::istringstream words(line);
-    std::string word;
-    words >> word;
-    if (word == "format") words >> format;
-    if (word == "element") {
-      close();
-      std::string name;
-      words >> name >> count;
-      properties = 0;
-      if (!words) throw MeshImportError(file + ": cannot read the mesh (a PLY element line without a count: \"" + line.substr(0, 60) + "\")");
-    }
-    if (word == "property") ++properties;
-  }
-  close();
-  // Without its end the header runs into the body, where assimp's reader once spun.
-  if (!ended) throw MeshImportError(file + ": cannot read the mesh (the PLY header has no end_header line)");
-  if (format.rfind("binary", 0) == 0 && needed > size)
-    throw MeshImportError(file + ": cannot read the mesh (the PLY header declares more elements than the file holds: it is truncated)");
-}
-
-// glTF buffers declare their byteLength, which the importer allocates before reading: a
-// few corrupt bytes could ask for gigabytes. A GLB's header and chunks must fit the file,
-// and no buffer may be larger than the file and the files beside it could hold.
-void checkGltf(const std::string& file, std::uintmax_t size) {
-  const std::string ext = std::filesystem::path(file).extension().string();
-  if (ext != ".glb" && ext != ".gltf") return;
-  std::ifstream in(file, std::ios::binary);
-  std::string head(std::min<std::uintmax_t>(size, 1u << 20), '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (ext == ".glb" && head.size() >= 12 && head.compare(0, 4, "glTF") == 0) {
-    const auto u32 = [&](std::size_t at) {
-      return at + 4 <= head.size() ? std::uint32_t(std::uint8_t(head[at])) | std::uint32_t(std::uint8_t(head[at + 1])) << 8 |
-                                         std::uint32_t(std::uint8_t(head[at + 2])) << 16 | std::uint32_t(std::uint8_t(head[at + 3])) << 24
-                                   : 0u;
-    };
-    if (u32(8) > size) throw MeshImportError(file + ": cannot read the mesh (the GLB header declares " + std::to_string(u32(8)) + " bytes, but the file has " + std::to_string(size) + ")");
-    if (head.size() >= 20 && 20ull + u32(12) > size) throw MeshImportError(file + ": cannot read the mesh (the GLB's JSON chunk runs past the end of the file)");
-  }
-  // The largest amount of data a buffer could really have: this file and its neighbours.
-  std::uintmax_t available = size;
-  std::error_code ec;
-  const auto dir = std::filesystem::path(file).parent_path();
-  for (std::filesystem::directory_iterator it(dir.empty() ? "." : dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file(ec)) available += it->file_size(ec);
-  for (std::size_t at = head.find("\"byteLength\""); at != std::string::npos; at = head.find("\"byteLength\"", at + 1)) {
-    const std::size_t colon = head.find(':', at);
-    if (colon == std::string::npos) break;
-    const double declared = std::strtod(head.c_str() + colon + 1, nullptr);
-    if (declared > static_cast<double>(available))
-      throw MeshImportError(file + ": cannot read the mesh (a glTF buffer declares " + std::to_string(static_cast<unsigned long long>(declared)) +
-                            " bytes, more than its files hold)");
-  }
-}
-
 const aiScene* load(Assimp::Importer& importer, const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw MeshImportError(file + ": no such mesh file");
@@ -109,8 +46,8 @@ const aiScene* load(Assimp::Importer& importer, const std::string& file) {
   if (size > meshLimits().maxBytes)
     throw MeshImportError(file + ": the mesh file is " + std::to_string(size >> 20) + " MiB, over the limit of " + std::to_string(meshLimits().maxBytes >> 20) +
                           " MiB (FACTSTUDIO_MESH_MAX_MB raises it)");
-  checkPlyHeader(file, size);
-  checkGltf(file, size);
+  checkPlyFile(file, size, meshLimits().maxVertices);
+  checkGltfFile(file, size);
   // ValidateDataStructure rejects scenes whose indices or counts do not hold together. No
   // other post-processing: assimp's triangulation asserts (aborts the process) on faces a
   // broken file leaves inconsistent, so polygons are fanned into triangles here instead.
@@ -147,10 +84,11 @@ std::vector<std::string> meshNodeNames(const std::string& file) {
   return names;
 }
 
-TriangleMesh importMesh(const std::string& spec, double scale) {
+namespace {
+
+TriangleMesh importInProcess(const std::string& spec, double scale) {
   const auto split = splitMeshSpec(spec);
   const std::string file = split.first, nodeName = split.second;  // named: the lambdas below use them
-  if (!(scale > 0.0)) throw MeshImportError(file + ": the mesh scale must be positive");
   Assimp::Importer importer;
   const aiScene* scene = load(importer, file);
   const aiNode* root = scene->mRootNode;
@@ -193,6 +131,17 @@ TriangleMesh importMesh(const std::string& spec, double scale) {
   walk(root, root->mParent ? globalTransform(root->mParent) : aiMatrix4x4());
   if (out.triangles.empty()) throw MeshImportError(spec + ": the mesh has no triangles");
   return out;
+}
+
+}  // namespace
+
+TriangleMesh importMesh(const std::string& spec, double scale) {
+  if (!(scale > 0.0)) throw MeshImportError(splitMeshSpec(spec).first + ": the mesh scale must be positive");
+  const MeshLimits limits = meshLimits();
+  if (limits.seconds == 0.0) return importInProcess(spec, scale);
+  // assimp cannot be interrupted: a file it spins on, or that makes it allocate without
+  // end, is fenced by running it in a child process with a deadline and a memory cap.
+  return importIsolated([&] { return importInProcess(spec, scale); }, splitMeshSpec(spec).first, {limits.seconds, limits.memoryBytes});
 }
 
 }  // namespace geometry

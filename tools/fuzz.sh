@@ -5,7 +5,8 @@
 # calibrations, and mesh files. Seed corpora come from scenes/, tests/data/ and
 # tests/fuzz/{seeds,regressions}. A finding is left in build-fuzz/findings/NAME/; add it to
 # tests/fuzz/regressions/NAME/ once fixed, and every build replays it (ctest). Exit 1 on
-# any finding.
+# any finding. FACT_FUZZ_SEED fixes libFuzzer's random seed (CI uses 1, so a run is
+# repeatable up to how far it gets in the time).
 #   tools/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +29,7 @@ for h in scene points units mesh; do
   [ -d tests/fuzz/seeds/$h ] && seeds+=(tests/fuzz/seeds/$h)
   extra=()
   [ $h = scene ] && extra+=(-dict=tests/fuzz/scene.dict)
+  [ -n "${FACT_FUZZ_SEED:-}" ] && extra+=(-seed="$FACT_FUZZ_SEED")
   echo "fuzz $h: ${seconds} s" >&2
   if ! ./build-fuzz/tests/fuzz/fuzz_$h "$corpus" "${seeds[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix="$findings/" -print_final_stats=1 2> "build-fuzz/fuzz-$h.log"; then

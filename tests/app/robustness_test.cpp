@@ -150,3 +150,19 @@ TEST_CASE("An ill-conditioned stiffness is reported as such", "[robust]") {
   const Run json = factstudio("analyze " + tmp.file("thin.yaml") + " --json");
   CHECK_THAT(json.out, Contains("\"ill_conditioned\": true"));
 }
+
+TEST_CASE("A render that cannot start its threads renders on the threads it has", "[robust][threads]") {
+  // Once "terminate called without an active exception". A stack limit of 100 GB makes every
+  // new thread's stack unobtainable, so no worker starts: the main thread renders alone, and
+  // the image is the one four threads make.
+  testing::TempDir tmp;
+  const std::string scene = source("scenes/fig3-three-wires.yaml"), alone = tmp.file("alone.png"), four = tmp.file("four.png");
+  const std::string args = " --size 96x72 --spp 2 --threads 4 -q -o ";
+  const std::string starved = "ulimit -s 100000000 && " + std::string(FACTSTUDIO_BIN) + " render " + scene + args + alone;
+  const int status = std::system(("bash -c '" + starved + "' 2>" + tmp.file("err.txt")).c_str());
+  INFO(testing::slurp(tmp.file("err.txt")));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  REQUIRE(factstudio("render " + scene + args + four).exitCode == 0);
+  CHECK(testing::slurp(alone) == testing::slurp(four));
+}

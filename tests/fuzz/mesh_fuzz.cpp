@@ -5,11 +5,20 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "fuzz_input.h"
 #include "geometry/mesh_import.h"
+
+// Under libFuzzer the importer runs in this process (FACTSTUDIO_MESH_TIMEOUT_S=0): the
+// coverage of a child process would be lost. The replay of kept inputs, which does not call
+// this, goes through the child process as factstudio does.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  ::setenv("FACTSTUDIO_MESH_TIMEOUT_S", "0", 1);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1 || size > 256 * 1024) return 0;

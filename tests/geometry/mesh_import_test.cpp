@@ -145,10 +145,13 @@ TEST_CASE("importMesh: broken PLY files are errors that name the file, never a c
                        "element face 10\nproperty list uchar int vertex_indices\nend_header\n";
   binary += std::string(60, '\0');  // five of the thirty vertices
   CHECK_THROWS_AS(geometry::importMesh(tmp.write("short.ply", binary), 1.0), geometry::MeshImportError);
-  // A header that promises a hundred million vertices in a few bytes: refused before anything is allocated.
-  std::string huge = "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  // A header that promises ten million vertices in a few bytes: refused before anything is allocated.
+  std::string huge = "ply\nformat binary_little_endian 1.0\nelement vertex 10000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   huge += std::string(16, '\0');
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("huge.ply", huge), 1.0), Contains("huge.ply") && Contains("truncated"));
+  // Past the vertex limit, whatever the file holds.
+  huge.replace(huge.find("10000000"), 8, "30000000");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("huger.ply", huge), 1.0), Contains("huger.ply") && Contains("30000000 vertices, over the limit of 20000000"));
 }
 
 TEST_CASE("importMesh: files over the size limit are refused, and the limit can be raised", "[mesh][import][robust]") {
@@ -180,4 +183,35 @@ TEST_CASE("importMesh: a small GLB that declares a huge buffer is refused before
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("liar.glb", longer), 1.0), Contains("liar.glb") && Contains("GLB header declares"));
   // The honest file still imports.
   CHECK(geometry::importMesh(tmp.write("fine.glb", glb()), 1.0).triangles.size() == 2);
+}
+
+TEST_CASE("importMesh: a PLY header must be PLY throughout", "[mesh][import][robust]") {
+  testing::TempDir tmp;
+  const std::string vertices = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string good = "ply\nformat ascii 1.0\n" + vertices + faces;
+  CHECK(geometry::importMesh(tmp.write("good.ply", good), 1.0).triangles.size() == 1);
+  // Comments, object information and Windows line ends are PLY too.
+  std::string crlf = "ply\r\nformat ascii 1.0\r\ncomment from CAD\r\nobj_info any text\r\n" + vertices + faces;
+  CHECK(geometry::importMesh(tmp.write("crlf.ply", crlf), 1.0).triangles.size() == 1);
+  // An unknown property type once made assimp spin past 10 s (the fuzzer's input is kept in
+  // tests/fuzz/regressions/mesh/); a misspelt coordinate was read as zeros, exit 0.
+  std::string unknownType = good;
+  unknownType.replace(unknownType.find("float x"), 7, "f<amfloat x");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("type.ply", unknownType), 1.0), Contains("type.ply") && Contains("line 4") && Contains("TYPE one of"));
+  std::string misspelt = good;
+  misspelt.replace(misspelt.find("float y"), 7, "float yy");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("misspelt.ply", misspelt), 1.0), Contains("misspelt.ply") && Contains("no 'y' property"));
+  std::string keyword = good;
+  keyword.replace(keyword.find("property float z"), 8, "py");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("keyword.ply", keyword), 1.0), Contains("keyword.ply") && Contains("not a PLY header keyword"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("format.ply", "ply\nformat utf8 1.0\n" + vertices + faces), 1.0), Contains("format.ply") && Contains("the format is"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("magic.ply", "\x02ply\nformat ascii 1.0\n" + vertices + faces), 1.0), Contains("magic.ply") && Contains("starts with the line"));
+  std::string count = good;
+  count.replace(count.find("vertex 3"), 8, "vertex 3x");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("count.ply", count), 1.0), Contains("count.ply") && Contains("element NAME COUNT"));
+  // An ASCII body too short for its counts.
+  std::string many = good;
+  many.replace(many.find("vertex 3"), 8, "vertex 3000");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("many.ply", many), 1.0), Contains("many.ply") && Contains("truncated"));
 }
