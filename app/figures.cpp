@@ -8,7 +8,7 @@
 #include "app/motions.h"
 #include "geometry/mesh_import.h"
 #include "render/rasterizer.h"
-#include "render/text.h"
+#include "render/annotation.h"
 
 namespace app {
 
@@ -128,12 +128,50 @@ render::Camera cameraFor(const Scene& scene, const ViewSpec& view) {
   return cam;
 }
 
+render::Camera framedCamera(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, int width, int height, bool orbit) {
+  const render::Camera rough = cameraFor(scene, view);
+  if (view.crop) return rough;  // the scene's author chose this very framing
+  const double margin = 0.04;
+  std::vector<fact::Vec3> points = figure.drawnPoints();
+  if (!orbit) {
+    // The drawing as large as it can be: on the whole image when it leaves the key's
+    // corner free, else beside the key or below it.
+    const auto [kw, kh] = render::keySize(figure.legend, render::Font(), width, height);
+    const double gap = 0.02;
+    const std::vector<render::ImageRegion> regions = {{0, 0, 1, 1}, {double(kw) / width + gap, 0, 1, 1}, {0, double(kh) / height + gap, 1, 1}};
+    render::Camera best = rough;
+    double bestArea = -1;
+    for (const render::ImageRegion& region : regions) {
+      if (region.x0 > 0.6 || region.y0 > 0.6) continue;
+      const render::Camera c = render::fitCamera(rough, points, width, height, margin, region);
+      double x0 = width, y0 = height, x1 = 0, y1 = 0;
+      bool clear = true;
+      for (const fact::Vec3& p : points) {
+        const fact::Vec3 q = c.project(p, width, height);
+        x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+        if (q.x() < kw + gap * width && q.y() < kh + gap * height) clear = false;
+      }
+      const double area = (x1 - x0) * (y1 - y0);
+      if ((clear || kw == 0) && area > bestArea) bestArea = area, best = c;
+    }
+    return best;
+  }
+  // Turning the camera about the target is turning the figure the other way: fit every turn.
+  const std::size_t n = points.size();
+  for (int k = 1; k < 12; ++k) {
+    const Eigen::AngleAxisd turn(2.0 * M_PI * k / 12.0, rough.up.normalized());
+    for (std::size_t i = 0; i < n; ++i) points.push_back(rough.target + turn * (points[i] - rough.target));
+  }
+  return render::fitCamera(rough, points, width, height, margin, {}, rough.target);
+}
+
 render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
-                           const render::Progress& progress) {
+                           const render::Progress& progress, render::Annotations* annotations) {
   const geometry::Figure figure = figureFor(scene, a, view);
-  const render::Camera camera = cameraFor(scene, view);
+  const render::Camera camera = framedCamera(scene, view, figure, settings.width, settings.height);
   render::Image img = raster ? render::Rasterizer(figure).render(camera, settings) : render::RayTracer(figure).render(camera, settings, progress);
-  render::annotate(img, figure, camera, render::Font());
+  const render::Annotations placed = render::annotate(img, figure, camera, render::Font());
+  if (annotations) *annotations = placed;
   return img;
 }
 

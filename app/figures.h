@@ -11,6 +11,7 @@
 #include "geometry/figure.h"
 #include "render/camera.h"
 #include "render/image.h"
+#include "render/annotation.h"
 #include "render/ray_tracer.h"
 
 namespace app {
@@ -35,10 +36,16 @@ struct FrameState {
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);
 /// The view's camera, or one that frames the extent box from the front-left and above.
 render::Camera cameraFor(const Scene& scene, const ViewSpec& view);
+/// The camera a view is drawn with: cameraFor's, moved along and across its line of sight
+/// so that everything `figure` draws fits a width x height image with a margin and room
+/// for the key (a view with `crop: true` keeps its camera as given).
+/// With `orbit`, it fits every turn of a turntable about the rough camera's target.
+render::Camera framedCamera(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, int width, int height, bool orbit = false);
 
 /// One view drawn and labelled: ray-traced, or rasterized with OSMesa when `raster`.
+/// `annotations` receives where its labels and key went.
 render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
-                           const render::Progress& progress = {});
+                           const render::Progress& progress = {}, render::Annotations* annotations = nullptr);
 
 /// Images side by side on white, each with its caption underneath (a figure panel).
 render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions);

@@ -12,7 +12,7 @@
 #include "app/figures.h"
 #include "render/png.h"
 #include "render/rasterizer.h"
-#include "render/text.h"
+#include "render/annotation.h"
 #include "render/turntable.h"
 
 namespace app {
@@ -75,9 +75,7 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   const render::RenderSettings rs = settingsFor(view, ro);
   const auto [p0, p1] = parseSweep(sweepText, scene.units);
   const PressureSweep sweep = sweepPressures(scene, a, actuation, p0, p1, frames);
-  const render::Camera camera = cameraFor(scene, view);
-  const render::Font font;
-  const auto frame = [&](int k) {
+  const auto figureOf = [&](int k) {
     FrameState state;
     const AnimationFrame& af = sweep.frames[static_cast<std::size_t>(k)];
     state.stageMotion = af.twist;
@@ -89,12 +87,20 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
       for (const fact::LegEquilibrium& leg : af.large->equilibrium.legs) state.legShapes.push_back(leg.nodes);
     }
     state.legHeat.assign(scene.mechanism.constraints.size(), 0.0);
-    state.legHeat[sweep.constraint] = sweep.frames[static_cast<std::size_t>(k)].pressure / sweep.maxPressure;
+    state.legHeat[sweep.constraint] = af.pressure / sweep.maxPressure;
     state.chamberHeat.assign(scene.mechanism.constraints.size(), std::nullopt);
     std::array<double, 3> heat{};
-    for (std::size_t c = 0; c < 3; ++c) heat[c] = sweep.frames[static_cast<std::size_t>(k)].chamberPressures[c] / sweep.maxPressure;
+    for (std::size_t c = 0; c < 3; ++c) heat[c] = af.chamberPressures[c] / sweep.maxPressure;
     state.chamberHeat[sweep.constraint] = heat;
-    const geometry::Figure figure = figureFor(scene, a, view, &state);
+    return figureFor(scene, a, view, &state);
+  };
+  // One camera for the whole sweep, framing its first and its last pose.
+  geometry::Figure ends = figureOf(0);
+  for (geometry::Part& p : figureOf(static_cast<int>(sweep.frames.size()) - 1).parts) ends.parts.push_back(std::move(p));
+  const render::Camera camera = framedCamera(scene, view, ends, rs.width, rs.height);
+  const render::Font font;
+  const auto frame = [&](int k) {
+    const geometry::Figure figure = figureOf(k);
     render::Image img = ro.renderer == "raster" ? render::Rasterizer(figure).render(camera, rs) : render::RayTracer(figure).render(camera, rs);
     render::annotate(img, figure, camera, font);
     return img;
@@ -112,9 +118,14 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
 std::string renderSceneTurntable(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, int frames, const RenderOptions& ro,
                                  const std::string& outPath) {
   const render::RenderSettings rs = settingsFor(view, ro);
-  const render::RayTracer tracer(figureFor(scene, a, view));  // built once for every frame
-  const std::string written = render::renderTurntable(tracer, cameraFor(scene, view), rs, frames, outPath, progressPrinter("turntable " + view.name, ro.quiet),
-                                                      [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
+  const geometry::Figure figure = figureFor(scene, a, view);
+  const render::RayTracer tracer(figure);  // built once for every frame
+  const render::Font font;
+  // Every frame keeps its key and labels, placed for what that frame shows.
+  const auto annotateFrame = [&](render::Image& image, const render::Camera& camera) { render::annotate(image, figure, camera, font); };
+  const std::string written =
+      render::renderTurntable(tracer, framedCamera(scene, view, figure, rs.width, rs.height, true), rs, frames, outPath,
+                              progressPrinter("turntable " + view.name, ro.quiet), [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; }, annotateFrame);
   if (!ro.quiet) std::cerr << "wrote " << written << "\n";
   return written;
 }

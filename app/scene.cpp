@@ -489,7 +489,7 @@ Scene readScene(const std::string& text, const std::string& path) {
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const YAML::Node v = vs[i];
       const std::string field = Reader::index("views", i);
-      rd.expectMap(v, field, {"name", "camera", "extent", "show", "motions", "exaggeration", "size", "cutaway", "markers", "labels", "model"});
+      rd.expectMap(v, field, {"name", "camera", "extent", "show", "motions", "exaggeration", "size", "cutaway", "crop", "markers", "labels", "model"});
       ViewSpec view;
       view.where = rd.at(v);
       if (v["model"]) view.model = modelName(rd, v["model"], field + ".model");
@@ -546,6 +546,7 @@ Scene readScene(const std::string& text, const std::string& path) {
         }
       }
       if (v["cutaway"]) view.cutaway = rd.boolean(v["cutaway"], field + ".cutaway");
+      if (v["crop"]) view.crop = rd.boolean(v["crop"], field + ".crop");
       if (const YAML::Node mk = v["markers"]) {
         if (!mk.IsSequence()) rd.fail(mk, field + ".markers", "expected a list of points [[x, y, z], ...]");
         for (std::size_t k = 0; k < mk.size(); ++k) view.markers.push_back(rd.vec3(mk[k], Reader::index(field + ".markers", k), Dimension::Length, U));

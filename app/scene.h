@@ -129,6 +129,7 @@ struct ViewSpec {
   fact::Vec3 extentMin = fact::Vec3::Zero(), extentMax = fact::Vec3::Zero();  ///< SI
   bool mechanism = true, freedomSpace = false, constraintSpace = false, afs = false;
   bool cutaway = false;  ///< cut TCAs open to show their chambers
+  bool crop = false;     ///< the camera as given, even where the drawing runs off the image
   std::vector<std::string> motions;  ///< names of actuation entries or measured motions to draw
   double exaggeration = 1.0;
   std::optional<MotionModel> model;  ///< the view's own model (empty: the scene's)

@@ -17,7 +17,16 @@ using fact::Vec3;
 
 Appearance style::measured(int k, int n) {
   const float t = n > 1 ? static_cast<float>(k) / static_cast<float>(n - 1) : 0.0f;
-  return Appearance{0.02f + 0.35f * t, 0.30f + 0.45f * t, 0.05f + 0.30f * t, 1.0f};
+  // Blue-greens, dark to light: never the screws' green.
+  return Appearance{0.0f + 0.30f * t, 0.30f + 0.40f * t, 0.28f + 0.37f * t, 1.0f};
+}
+
+std::vector<Vec3> Figure::drawnPoints() const {
+  std::vector<Vec3> points;
+  for (const Part& p : parts)
+    for (const Point3& q : p.mesh.positions) points.push_back(q.cast<double>());
+  for (const Label& l : labels) points.push_back(l.anchor);
+  return points;
 }
 
 void Figure::add(const std::string& name, TriangleMesh mesh, const Appearance& look) {
@@ -232,26 +241,35 @@ bool anyPart(const Figure& f, const std::string& piece) {
   return std::any_of(f.parts.begin(), f.parts.end(), [&](const Part& p) { return p.name.find(piece) != std::string::npos; });
 }
 
+// The colour a motion's axis is drawn in: a shade of green for a measured one, else its
+// kind's (rotation red, translation black, screw green).
+Appearance motionLook(const ShownMotion& m, int measuredIndex, int measuredCount, double scale) {
+  if (m.measured) return style::measured(measuredIndex, measuredCount);
+  const fact::ScrewParameters sp = fact::decompose(m.twist, scale, 1e-6);
+  if (sp.kind == fact::ScrewParameters::Kind::Translation) return style::kTranslation;
+  if (sp.isScrew() && std::abs(sp.pitch) > 1e-9 * scale) return style::kScrew;
+  return style::kRotation;
+}
+
 // The colour key: one entry per kind of part the figure shows.
 void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scale) {
-  if (anyPart(fig, "rotation line") || anyPart(fig, "twist")) fig.legend.push_back({"rotation lines", style::kRotation});
-  if (anyPart(fig, "translation")) fig.legend.push_back({"translations", style::kTranslation});
-  if (anyPart(fig, "(stripes)")) fig.legend.push_back({"screw lines", style::kScrew});
-  if (anyPart(fig, "constraint line")) fig.legend.push_back({"constraint lines", style::kConstraint});
-  if (anyPart(fig, "AFS plane")) fig.legend.push_back({"AFS plane", Appearance{0.95f, 0.72f, 0.70f}});
+  // The spaces' lines and arrows (the motions' axes are keyed by their marks below).
+  const auto spaceShows = [&](const Appearance& look, const std::string& piece) {
+    return std::any_of(fig.parts.begin(), fig.parts.end(), [&](const Part& p) {
+      const bool space = p.name.rfind("PFS ", 0) == 0 || p.name.rfind("AFS ", 0) == 0;
+      return space && p.name.find(piece) != std::string::npos && p.look.r == look.r && p.look.g == look.g && p.look.b == look.b;
+    });
+  };
+  if (spaceShows(style::kRotation, "")) fig.legend.push_back({"rotation lines", style::kRotation, Swatch::kSolid, ""});
+  if (spaceShows(style::kTranslation, "")) fig.legend.push_back({"translations", style::kTranslation, Swatch::kSolid, ""});
+  if (spaceShows(style::kScrewStripe, "(stripes)")) fig.legend.push_back({"screw lines", style::kScrew, Swatch::kStriped, ""});
+  if (anyPart(fig, "constraint line")) fig.legend.push_back({"constraint lines", style::kConstraint, Swatch::kSolid, ""});
+  if (anyPart(fig, "AFS plane")) fig.legend.push_back({"AFS plane", style::kAfsPlane, Swatch::kPlane, ""});
   int measured = 0, count = 0;
   for (const ShownMotion& m : motions) count += m.measured;
   for (std::size_t k = 0; k < motions.size(); ++k) {
-    // The key shows each motion in the colour its axis is drawn in.
-    Appearance look = style::kRotation;
-    if (motions[k].measured) {
-      look = style::measured(measured++, count);
-    } else {
-      const fact::ScrewParameters sp = fact::decompose(motions[k].twist, scale, 1e-6);
-      if (sp.kind == fact::ScrewParameters::Kind::Translation) look = style::kTranslation;
-      else if (sp.isScrew() && std::abs(sp.pitch) > 1e-9 * scale) look = style::kScrew;
-    }
-    fig.legend.push_back({subscripted("T", k + 1) + ": " + motions[k].name, look});
+    const Appearance look = motionLook(motions[k], motions[k].measured ? measured++ : 0, count, scale);
+    fig.legend.push_back({motions[k].name, look, Swatch::kMark, subscripted("T", k + 1)});
   }
 }
 
@@ -389,10 +407,7 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
       pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(best));
     }
   }
-  if (o.freedomSpace) {
-    addSpace(fig, "PFS", a.pfs, a.pfsType, extent, s, false);
-    fig.labels.push_back({"PFS: " + a.pfsType.name, extent.upper - 0.08 * extent.size(), style::kRotation});
-  }
+  if (o.freedomSpace) addSpace(fig, "PFS", a.pfs, a.pfsType, extent, s, false);
   if (o.afs) {
     addSpace(fig, "AFS", a.afs.span, a.afsType, extent, s, true);
     const Vec3 at = a.afsType.geometry.point ? Vec3(*a.afsType.geometry.point) : extent.center();
@@ -405,10 +420,11 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
     const ShownMotion& mo = o.motions[k];
     const Appearance look = mo.measured ? style::measured(measuredIndex++, measuredCount) : style::kRotation;
     addTwist(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);
+    const Appearance labelLook = motionLook(mo, measuredIndex - (mo.measured ? 1 : 0), measuredCount, scale);
     const fact::ScrewParameters sp = fact::decompose(mo.twist, scale);
     Vec3 lo, hi;
     if (sp.isScrew() && clipLine(sp.point, sp.direction, extent, lo, hi))
-      fig.labels.push_back({subscripted("T", k + 1), hi - Vec3(0, 0, 0.02 * extent.size().z() * double(k)), look});
+      fig.labels.push_back({subscripted("T", k + 1), hi, labelLook});  // the layout keeps labels of one point apart
     if (!stage.empty() && mo.ghost) {
       // The stage moved by the motion (exponential map), exaggerated for small motions.
       const fact::RigidTransform X = fact::exp(mo.twist * o.exaggeration);
@@ -430,6 +446,8 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   for (std::size_t k = 0; k < o.markers.size(); ++k) fig.add("marker " + std::to_string(k + 1), sphere(o.markers[k], 2.5 * s.line, 16), style::kTranslation);
   for (const Label& l : o.labels) fig.labels.push_back(l);
   addLegend(fig, o.motions, scale);
+  // The PFS's type names the whole drawing of it: a heading of the key, not a label at a point.
+  if (o.freedomSpace) fig.legend.insert(fig.legend.begin(), LegendEntry{"PFS: " + a.pfsType.name, style::kRotation, Swatch::kNone, ""});
   return fig;
 }
 

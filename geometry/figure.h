@@ -1,7 +1,7 @@
 #pragma once
 // A figure: the mechanism and its spaces as tagged triangle meshes, drawn in the paper's
 // colour conventions (rotation lines red, translations black, screws green, constraint
-// lines blue, the AFS plane translucent red, measured twists in shades of green).
+// lines blue, the AFS plane translucent red, measured twists in shades of blue-green).
 
 #include <array>
 #include <optional>
@@ -46,10 +46,17 @@ struct Label {
   Appearance look;
 };
 
+/// How a key entry shows what it stands for: a filled square, a striped one (a screw's
+/// axis is drawn striped), a translucent outlined square (a plane), the label that marks
+/// the item in the figure (T₁ in its colour), or no swatch (a heading such as the PFS type).
+enum class Swatch { kSolid, kStriped, kPlane, kMark, kNone };
+
 /// One line of the colour key.
 struct LegendEntry {
   std::string text;
   Appearance look;
+  Swatch swatch = Swatch::kSolid;
+  std::string mark;  ///< kMark: the label drawn as the swatch
 };
 
 struct Part {
@@ -64,6 +71,8 @@ struct Figure {
   std::vector<LegendEntry> legend;
   ExtentBox extent;
   void add(const std::string& name, TriangleMesh mesh, const Appearance& look);
+  /// What a camera must keep in view: every vertex of every part and every label's anchor.
+  std::vector<fact::Vec3> drawnPoints() const;
 };
 
 /// A motion to show: the stage moved by `twist` (scaled by `exaggeration`) and its axis.

@@ -1,6 +1,9 @@
 #pragma once
 // Pinhole and orthographic cameras.
 
+#include <optional>
+#include <vector>
+
 #include "fact/types.h"
 
 namespace render {
@@ -23,5 +26,19 @@ struct Camera {
   /// Where a point lands in the image, in pixels (for labels and projection checks).
   fact::Vec3 project(const fact::Vec3& p, int width, int height) const;
 };
+
+/// A part of an image, in fractions of its width and height from the top-left corner.
+struct ImageRegion {
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+};
+
+/// `rough` moved along and across its line of sight (direction, up and field of view
+/// kept) so that every point lands inside `region` of a width x height image with `margin`
+/// (a fraction of the image's size) free on each side, as large as it can be. An
+/// orthographic camera keeps its direction and gets the view height that fits. With
+/// `centre`, the camera keeps looking at it (a turntable orbits about it), only its distance
+/// is chosen, and the region is the whole image.
+Camera fitCamera(const Camera& rough, const std::vector<fact::Vec3>& points, int width, int height, double margin, const ImageRegion& region = {},
+                 const std::optional<fact::Vec3>& centre = std::nullopt);
 
 }  // namespace render

@@ -93,28 +93,4 @@ void Font::draw(Image& image, const std::string& text, int x, int y, int size, c
   }
 }
 
-void annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font) {
-  const int size = std::max(10, image.height() / 32);
-  for (const geometry::Label& l : figure.labels) {
-    const fact::Vec3 p = camera.project(l.anchor, image.width(), image.height());
-    if (p.z() <= 0) continue;  // behind the camera
-    // Keep the whole label inside the image.
-    const int w = font.width(l.text, size);
-    const int x = std::clamp(int(std::lround(p.x())) + size / 3, 2, std::max(2, image.width() - w - 2));
-    const int y = std::clamp(int(std::lround(p.y())) - size / 3, size, std::max(size, image.height() - 2));
-    font.draw(image, l.text, x, y, size, Rgba{l.look.r, l.look.g, l.look.b, 1});
-  }
-  // Colour key: a swatch and a caption per kind of part shown.
-  int y = size + size / 2;
-  for (const geometry::LegendEntry& e : figure.legend) {
-    for (int dy = -size * 2 / 3; dy <= 0; ++dy)
-      for (int dx = 0; dx < size; ++dx) {
-        const int px = size / 2 + dx, py = y + dy;
-        if (px < image.width() && py >= 0 && py < image.height()) image.at(px, py) = Rgba{e.look.r, e.look.g, e.look.b, 1};
-      }
-    font.draw(image, e.text, size / 2 + size + size / 2, y, size, Rgba{0.02f, 0.02f, 0.02f, 1});
-    y += size + size / 3;
-  }
-}
-
 }  // namespace render

@@ -5,8 +5,6 @@
 #include <memory>
 #include <string>
 
-#include "geometry/figure.h"
-#include "render/camera.h"
 #include "render/image.h"
 
 namespace render {
@@ -31,9 +29,5 @@ class Font {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// Draws the figure's labels at their anchors' image positions and a colour key in the
-/// top-left corner (one entry per kind of part the figure shows).
-void annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font);
 
 }  // namespace render

@@ -65,10 +65,16 @@ std::string writeFrames(int frames, const std::function<Image(int)>& frame, cons
 }
 
 std::string renderTurntable(const RayTracer& tracer, const Camera& base, const RenderSettings& settings, int frames, const std::string& output,
-                            const Progress& progress, const std::function<void(const std::string&)>& note) {
+                            const Progress& progress, const std::function<void(const std::string&)>& note,
+                            const std::function<void(Image&, const Camera&)>& overlay) {
   settings.validate();
-  return writeFrames(
-      frames, [&](int k) { return tracer.render(orbitCamera(base, k, frames), settings); }, output, settings.transparentBackground, progress, note);
+  const auto frame = [&](int k) {
+    const Camera camera = orbitCamera(base, k, frames);
+    Image image = tracer.render(camera, settings);
+    if (overlay) overlay(image, camera);
+    return image;
+  };
+  return writeFrames(frames, frame, output, settings.transparentBackground, progress, note);
 }
 
 }  // namespace render

@@ -21,8 +21,9 @@ std::string writeFrames(int frames, const std::function<Image(int)>& frame, cons
 /// Renders `frames` frames to `output`: a folder of PNG frames (frame-0000.png...), or an
 /// .mp4/.gif encoded with ffmpeg. Without ffmpeg a video request falls back to a folder of
 /// frames beside it (OUTPUT without its extension), and says so through `note`.
-/// Returns the path written.
+/// Returns the path written. `overlay`, when given, draws on each frame (its key and labels).
 std::string renderTurntable(const RayTracer& tracer, const Camera& base, const RenderSettings& settings, int frames,
-                            const std::string& output, const Progress& progress, const std::function<void(const std::string&)>& note);
+                            const std::string& output, const Progress& progress, const std::function<void(const std::string&)>& note,
+                            const std::function<void(Image&, const Camera&)>& overlay = {});
 
 }  // namespace render

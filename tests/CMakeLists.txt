@@ -39,6 +39,7 @@ fact_test_suite(app_tests LIBS fact::app SOURCES
   app/animate_test.cpp
   app/synthesize_test.cpp
   app/gallery_test.cpp
+  app/figure_layout_test.cpp
   app/watch_test.cpp
   app/large_deflection_test.cpp
   app/robustness_test.cpp

@@ -1,0 +1,59 @@
+#pragma once
+// The text a figure carries, laid out on its image: a label beside each thing it names
+// (T₁ by its axis, W₁ by its constraint line, "AFS" on the plane) and a colour key. Labels
+// never touch each other, the key or the image's edge; a label pushed away from what it
+// names gets a leader line, and one that finds no place is listed in the key instead.
+// Text scales with the image, so a thumbnail's key stays legible.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/figure.h"
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/text.h"  // Font
+
+namespace render {
+
+/// A rectangle of pixels, [x0, x1) x [y0, y1).
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PixelBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+  /// Inside a width x height image with `margin` pixels to spare on every side.
+  bool inside(int width, int height, int margin) const { return x0 >= margin && y0 >= margin && x1 <= width - margin && y1 <= height - margin; }
+  /// Pixels from (x, y) to the nearest point of the box (0 inside it).
+  double distanceTo(double x, double y) const;
+};
+
+struct PlacedLabel {
+  std::string text;
+  PixelBox box;
+  double anchorX = 0, anchorY = 0;  ///< where what it names lands in the image
+  bool leader = false;               ///< drawn with a line back to its anchor
+  geometry::Appearance look;
+};
+
+/// What annotate() drew, for tests and for whoever places more on the image.
+struct Annotations {
+  int textSize = 0;                 ///< pixels
+  double maxLabelDistance = 0;      ///< no label is farther (pixels) from its anchor
+  int margin = 0;                   ///< pixels kept free at the image's edge
+  PixelBox key;                     ///< empty (x0 == x1) when there is no key
+  std::vector<PlacedLabel> labels;
+  std::vector<std::string> listed;  ///< labels that found no place, listed in the key
+};
+
+/// The text size for an image: about a 26th of its smaller side, never under 11 px.
+int textSizeFor(int width, int height);
+
+/// The size in pixels (width, height) of the key annotate() draws for `legend` on a
+/// width x height image, so that a camera can leave room for it.
+std::pair<int, int> keySize(const std::vector<geometry::LegendEntry>& legend, const Font& font, int width, int height);
+
+/// Lays out and draws the figure's labels and key on `image` (rendered through `camera`).
+/// Places avoid the drawing where they can: a label's place is chosen among many around
+/// its anchor for the least ink under it, and the key takes the emptiest corner.
+Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font);
+
+}  // namespace render

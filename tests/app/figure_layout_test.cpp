@@ -1,0 +1,114 @@
+// Every shipped view's text, as annotate() placed it: labels and key clear of each other
+// and of the image's edge, each label near what it names; and the drawing itself clear of
+// the edge (the camera frames it), unless a view asks for a crop. Checked at the views'
+// size and at a thumbnail's, on the OSMesa preview (the layout reads the image it draws on,
+// and the invariants hold whichever renderer made it).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "app/figures.h"
+#include "app/scene.h"
+#include "fact/analysis.h"
+#include "render/rasterizer.h"
+#include "support/cli_runner.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string describe(const render::PixelBox& b) {
+  return "[" + std::to_string(b.x0) + ", " + std::to_string(b.y0) + ") - [" + std::to_string(b.x1) + ", " + std::to_string(b.y1) + ")";
+}
+
+void checkLayout(const render::Annotations& an, int width, int height) {
+  std::vector<std::pair<std::string, render::PixelBox>> boxes;
+  if (an.key.x1 > an.key.x0) boxes.push_back({"the key", an.key});
+  for (const render::PlacedLabel& l : an.labels) {
+    boxes.push_back({"label " + l.text, l.box});
+    INFO("label " << l.text << " at " << describe(l.box) << ", anchor (" << l.anchorX << ", " << l.anchorY << ")");
+    CHECK(l.box.distanceTo(l.anchorX, l.anchorY) <= an.maxLabelDistance);
+  }
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    INFO(boxes[i].first << " at " << describe(boxes[i].second));
+    CHECK(boxes[i].second.inside(width, height, an.margin));
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      INFO("and " << boxes[j].first << " at " << describe(boxes[j].second));
+      CHECK_FALSE(boxes[i].second.overlaps(boxes[j].second));
+    }
+  }
+}
+
+// Pixels of the outermost ring of the image that are not background.
+int inkOnBorder(const render::Image& img) {
+  int ink = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      if (x > 0 && y > 0 && x < img.width() - 1 && y < img.height() - 1) continue;
+      const render::Rgba& p = img.at(x, y);
+      if (p.a > 0.01f && std::min({p.r, p.g, p.b}) < 0.97f) ++ink;
+    }
+  return ink;
+}
+
+}  // namespace
+
+TEST_CASE("Every shipped view: labels and key overlap nothing, stay inside, sit by what they name; nothing drawn touches the edge", "[figures][layout]") {
+  int views = 0, labels = 0;
+  for (const auto& entry : fs::directory_iterator(testing::source("scenes"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const app::Scene scene = app::loadScene(entry.path().string());
+    const fact::Analysis a = fact::analyze(scene.mechanism);
+    for (const app::ViewSpec& view : app::viewsOf(scene)) {
+      for (const auto& [w, h] : {std::pair{960, 720}, std::pair{320, 240}}) {
+        INFO(entry.path().filename().string() << " view " << view.name << " at " << w << "x" << h);
+        render::RenderSettings rs;
+        rs.width = w, rs.height = h;
+        render::Annotations an;
+        const render::Image img = app::renderFigure(scene, a, view, rs, true, {}, &an);
+        checkLayout(an, w, h);
+        CHECK(an.listed.empty());  // every shipped label finds its place
+        if (!view.crop) CHECK(inkOnBorder(img) == 0);
+        labels += static_cast<int>(an.labels.size());
+      }
+      ++views;
+    }
+    // Turntables keep their key and labels: frame 0 is laid out by the same rules.
+    for (const auto& t : scene.turntables) {
+      const app::ViewSpec view = app::findView(scene, t.view);
+      INFO(entry.path().filename().string() << " turntable " << t.name);
+      const geometry::Figure figure = app::figureFor(scene, a, view);
+      render::RenderSettings rs;
+      rs.width = 480, rs.height = 360;
+      const render::Camera camera = app::framedCamera(scene, view, figure, rs.width, rs.height, true);
+      render::Image img = render::Rasterizer(figure).render(camera, rs);
+      const render::Annotations an = render::annotate(img, figure, camera, render::Font());
+      CHECK(an.key.x1 > an.key.x0);
+      checkLayout(an, rs.width, rs.height);
+    }
+  }
+  CHECK(views >= 15);
+  CHECK(labels >= 20);
+}
+
+TEST_CASE("annotate: labels of one point spread apart with leaders; a label with no room is listed in the key", "[figures][layout]") {
+  geometry::Figure figure;
+  figure.add("stage", geometry::cylinder({0, 0, 0}, {0, 0, 0.01}, 0.05, 16), geometry::style::kStage);
+  for (int k = 1; k <= 12; ++k) figure.labels.push_back({"T" + std::to_string(k), {0.02, 0.0, 0.01}, geometry::style::kRotation});
+  figure.labels.push_back({"far away", {50.0, 0.0, 0.0}, geometry::style::kRotation});
+  figure.legend.push_back({"rotation lines", geometry::style::kRotation, geometry::Swatch::kSolid, ""});
+  render::Camera camera;
+  camera.eye = {0, -0.4, 0.2};
+  camera.target = {0, 0, 0};
+  render::Image img(480, 360);
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) img.at(x, y) = {1, 1, 1, 1};
+  const render::Annotations an = render::annotate(img, figure, camera, render::Font());
+  REQUIRE(an.labels.size() == 12);
+  checkLayout(an, img.width(), img.height());
+  int leaders = 0;
+  for (const auto& l : an.labels) leaders += l.leader;
+  CHECK(leaders >= 1);  // twelve labels cannot all sit right at one point
+  REQUIRE(an.listed.size() == 1);
+  CHECK(an.listed[0] == "far away");
+}
