@@ -93,105 +93,84 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
 
 namespace {
 
-// One panel of the sweep plot: curves against pressure, and measured points.
-struct PlotCurve {
-  std::vector<std::pair<double, double>> points;
-  std::string colour, label;
-  bool dashed = false, dots = false;  ///< dots: measured points, no line
+// The sweep's curves: the stage's rotation, and the reference point's translation along X'
+// and Z' (Table 2's rows); the components show where the two models part, which a length
+// would hide. Linear FACT, the large-deflection model (read like the measurements, by the
+// paper's three-point script on the same points), and the measured motions.
+struct SweepData {
+  struct Row {
+    std::string source;  // linear, large, measured
+    double pressure, rotation, x, z;  // the scene's units
+  };
+  std::vector<Row> rows;
 };
 
-std::string plotPanel(const std::vector<PlotCurve>& curves, const std::string& title, const std::string& xLabel, int top, int W, int H) {
-  const int pad = 56, right = 110;  // room on the right for the curves' end labels
-  double xmax = 0, ymin = 0, ymax = 0;
-  for (const PlotCurve& c : curves)
-    for (const auto& [x, y] : c.points) xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
-  xmax = xmax > 0 ? xmax : 1;
-  const double span = ymax - ymin > 0 ? ymax - ymin : 1;
-  ymax += 0.08 * span * (ymax > 0);
-  ymin -= 0.08 * span * (ymin < 0);
-  if (!(ymax > ymin)) ymax = ymin + 1;
-  const auto X = [&](double x) { return pad + (W - pad - right) * x / xmax; };
-  const auto Y = [&](double y) { return top + H - pad - (H - 2 * pad) * (y - ymin) / (ymax - ymin); };
-  std::string svg;
-  svg += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"black\"/>\n", pad, Y(0), W - right, Y(0));
-  svg += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\"/>\n", pad, top + pad, pad, top + H - pad);
-  // Ticks at round numbers: 1, 2 or 5 times a power of ten, about four to an axis.
-  const auto niceStep = [](double range) {
-    const double raw = range / 4, mag = std::pow(10.0, std::floor(std::log10(raw))), r = raw / mag;
-    return (r < 1.5 ? 1.0 : r < 3.5 ? 2.0 : r < 7.5 ? 5.0 : 10.0) * mag;
-  };
-  const double xs = niceStep(xmax), ys = niceStep(ymax - ymin);
-  for (double x = 0; x <= xmax * (1 + 1e-9); x += xs) {
-    svg += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"black\"/>\n", X(x), top + H - pad, top + H - pad + 4);
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:g}</text>\n", X(x), top + H - pad + 18, x);
-  }
-  for (double y = std::ceil(ymin / ys - 1e-9) * ys; y <= ymax * (1 + 1e-9) + 1e-12 * ys; y += ys) {
-    const double shown = std::abs(y) < 1e-9 * ys ? 0.0 : y;
-    svg += fmt::format("<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#dddddd\"/>\n", pad, Y(y), W - right);
-    svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", pad - 6, Y(y) + 4, shown);
-  }
-  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", (W - right + pad) / 2, top + H - 14, xLabel);
-  svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", pad, top + pad - 14, title);
-  for (const PlotCurve& c : curves) {
-    if (c.points.empty()) continue;
-    if (c.dots) {
-      for (const auto& [x, y] : c.points) svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"{}\"/>\n", X(x), Y(y), c.colour);
-      continue;
-    }
-    std::string path;
-    for (const auto& [x, y] : c.points) path += fmt::format("{}{:.1f},{:.1f}", path.empty() ? "M" : " L", X(x), Y(y));
-    svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + c.colour + "\" stroke-width=\"2\"" + (c.dashed ? " stroke-dasharray=\"7 4\"" : "") + "/>\n";
-    if (!c.label.empty())
-      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"{}\">{}</text>\n", X(c.points.back().first) + 6, Y(c.points.back().second) + 4, c.colour, c.label);
-  }
-  return svg;
-}
-
-}  // namespace
-
-std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep) {
+SweepData sweepData(const Scene& scene, const PressureSweep& sweep) {
   const UnitSystem& u = scene.units;
   const fact::Vec3 ref = scene.mechanism.referencePoint;
   const double L = u.metresPerLength;
-  const char* kLinear = "#c0100c";
-  const char* kLarge = "#1f4fbf";
-  const char* kMeasured = "#2e8b3e";
-  // Rotation, and the reference point's translation along X' and Z' (Table 2's rows): the
-  // components show where the two models part, which a length would hide.
-  PlotCurve rotLinear{{}, kLinear, "", false, false}, rotLarge{{}, kLarge, "", true, false}, rotMeasured{{}, kMeasured, "", false, true};
-  std::array<PlotCurve, 2> trLinear{PlotCurve{{}, kLinear, "X' linear", false, false}, PlotCurve{{}, kLinear, "Z' linear", false, false}};
-  std::array<PlotCurve, 2> trLarge{PlotCurve{{}, kLarge, "X' large", true, false}, PlotCurve{{}, kLarge, "Z' large", true, false}};
-  PlotCurve trMeasured{{}, kMeasured, "", false, true};
-  const int axes[2] = {0, 2};
-  for (const AnimationFrame& f : sweep.frames) {
-    const double p = u.fromSi(f.pressure, Dimension::Pressure);
-    rotLinear.points.emplace_back(p, f.twist.angular().norm());
-    for (int k = 0; k < 2; ++k) trLinear[static_cast<std::size_t>(k)].points.emplace_back(p, f.twist.displacementAt(ref)[axes[k]] / L);
-    if (!f.large) continue;
-    // Read as the measurements are: the paper's three-point script on the same points.
-    rotLarge.points.emplace_back(p, f.large->threePoint.angular().norm());
-    for (int k = 0; k < 2; ++k) trLarge[static_cast<std::size_t>(k)].points.emplace_back(p, f.large->threePoint.displacementAt(ref)[axes[k]] / L);
-  }
-  for (const MeasuredMotion& m : scene.measured) {
-    if (!m.pressure) continue;
-    const fact::Twist t = fact::displacementTwist(m.before, m.after);
-    const double p = u.fromSi(*m.pressure, Dimension::Pressure);
-    rotMeasured.points.emplace_back(p, t.angular().norm());
-    for (int k = 0; k < 2; ++k) trMeasured.points.emplace_back(p, t.displacementAt(ref)[axes[k]] / L);
-  }
-  const bool large = !rotLarge.points.empty();
-  const int W = 760, H = 300;
-  std::string svg = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"12\">\n", W, 2 * H + 24);
-  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  SweepData d;
+  const auto add = [&](const std::string& source, double pressure, const fact::Twist& t) {
+    const fact::Vec3 at = t.displacementAt(ref);
+    d.rows.push_back({source, u.fromSi(pressure, Dimension::Pressure), t.angular().norm(), at.x() / L, at.z() / L});
+  };
+  for (const AnimationFrame& f : sweep.frames) add("linear", f.pressure, f.twist);
+  for (const AnimationFrame& f : sweep.frames)
+    if (f.large) add("large", f.pressure, f.large->threePoint);
+  for (const MeasuredMotion& m : scene.measured)
+    if (m.pressure) add("measured", *m.pressure, fact::displacementTwist(m.before, m.after));
+  return d;
+}
+
+constexpr const char* kLinearColour = "#c0100c";
+constexpr const char* kLargeColour = "#1f4fbf";
+constexpr const char* kMeasuredColour = "#2e8b3e";
+
+}  // namespace
+
+render::Plot sweepPlot(const Scene& scene, const PressureSweep& sweep) {
+  const UnitSystem& u = scene.units;
+  const SweepData d = sweepData(scene, sweep);
+  const fact::Vec3 ref = scene.mechanism.referencePoint;
+  const double L = u.metresPerLength;
+  const auto series = [&](const std::string& source, const std::string& label, double SweepData::Row::*value) {
+    render::PlotSeries s;
+    s.label = label;
+    s.colour = source == "linear" ? kLinearColour : source == "large" ? kLargeColour : kMeasuredColour;
+    s.dashed = source == "large";
+    s.dots = source == "measured";
+    for (const SweepData::Row& r : d.rows)
+      if (r.source == source) s.points.emplace_back(r.pressure, r.*value);
+    return s;
+  };
+  const bool large = std::any_of(d.rows.begin(), d.rows.end(), [](const SweepData::Row& r) { return r.source == "large"; });
+  const bool measured = std::any_of(d.rows.begin(), d.rows.end(), [](const SweepData::Row& r) { return r.source == "measured"; });
+  // Zero to rounding: a billionth of a radian, a billionth of the mechanism's size.
+  double size = 0;
+  for (const fact::Constraint& c : scene.mechanism.constraints) size = std::max({size, c.groundEnd.norm(), c.stageEnd.norm(), c.length()});
   const std::string xLabel = "pressure (" + u.label(Dimension::Pressure) + ")";
-  svg += plotPanel({rotLinear, rotLarge, rotMeasured}, "stage rotation dtheta (rad)", xLabel, 0, W, H);
-  svg += plotPanel({trLinear[0], trLinear[1], trLarge[0], trLarge[1], trMeasured},
-                   fmt::format("translation of ({:.3g}, {:.3g}, {:.3g}) along X' and Z' ({})", ref.x() / L, ref.y() / L, ref.z() / L, u.length), xLabel, H, W, H);
-  // The key.
-  std::string key = fmt::format("<text x=\"56\" y=\"{}\" fill=\"{}\">&#8212; linear FACT (small motion)</text>", 2 * H + 12, kLinear);
-  if (large) key += fmt::format("<text x=\"290\" y=\"{}\" fill=\"{}\">- - large deflection (rods)</text>", 2 * H + 12, kLarge);
-  if (!rotMeasured.points.empty()) key += fmt::format("<text x=\"500\" y=\"{}\" fill=\"{}\">&#9679; measured</text>", 2 * H + 12, kMeasured);
-  return svg + key + "\n</svg>\n";
+  render::Plot plot;
+  render::PlotPanel rotation{"stage rotation d\xCE\xB8 (rad)", xLabel, {}, 1e-9};
+  rotation.series = {series("linear", "", &SweepData::Row::rotation)};
+  if (large) rotation.series.push_back(series("large", "", &SweepData::Row::rotation));
+  if (measured) rotation.series.push_back(series("measured", "", &SweepData::Row::rotation));
+  render::PlotPanel translation{fmt::format("translation of ({:.3g}, {:.3g}, {:.3g}) along X' and Z' ({})", ref.x() / L, ref.y() / L, ref.z() / L, u.length), xLabel, {},
+                                1e-9 * std::max(size, 1e-9) / L};
+  translation.series = {series("linear", "X' linear", &SweepData::Row::x), series("linear", "Z' linear", &SweepData::Row::z)};
+  if (large) translation.series.push_back(series("large", "X' large", &SweepData::Row::x)), translation.series.push_back(series("large", "Z' large", &SweepData::Row::z));
+  if (measured) translation.series.push_back(series("measured", "", &SweepData::Row::x)), translation.series.push_back(series("measured", "", &SweepData::Row::z));
+  plot.panels = {rotation, translation};
+  plot.key.emplace_back("\xE2\x80\x94 linear FACT (small motion)", kLinearColour);
+  if (large) plot.key.emplace_back("- - large deflection (rods)", kLargeColour);
+  if (measured) plot.key.emplace_back("\xE2\x97\x8F measured", kMeasuredColour);
+  return plot;
+}
+
+std::string sweepCsv(const Scene& scene, const PressureSweep& sweep) {
+  const UnitSystem& u = scene.units;
+  std::string csv = fmt::format("source,pressure ({}),rotation (rad),X' ({}),Z' ({})\n", u.label(Dimension::Pressure), u.length, u.length);
+  for (const SweepData::Row& r : sweepData(scene, sweep).rows) csv += fmt::format("{},{:.12g},{:.12g},{:.12g},{:.12g}\n", r.source, r.pressure, r.rotation, r.x, r.z);
+  return csv;
 }
 
 }  // namespace app

@@ -8,6 +8,7 @@
 
 #include "app/motions.h"
 #include "app/scene.h"
+#include "render/plot.h"
 
 namespace app {
 
@@ -39,8 +40,12 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
 /// given on the other side, else the scene's pressure unit.
 std::pair<double, double> parseSweep(const std::string& text, const UnitSystem& units);
 
-/// An SVG with the predicted dtheta (both models' curves when the sweep has both) and the reference point's displacement against
-/// pressure, and the scene's measured motions that carry a pressure, overlaid.
-std::string sweepPlotSvg(const Scene& scene, const PressureSweep& sweep);
+/// The sweep's plot: the predicted dθ (both models' curves when the sweep has both) and the
+/// reference point's displacement against pressure, with the scene's measured motions that
+/// carry a pressure overlaid.
+render::Plot sweepPlot(const Scene& scene, const PressureSweep& sweep);
+/// The plot's data, one row per point: source (linear, large, measured), pressure,
+/// rotation (rad), and the reference point's X' and Z' translation, in the scene's units.
+std::string sweepCsv(const Scene& scene, const PressureSweep& sweep);
 
 }  // namespace app

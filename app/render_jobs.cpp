@@ -107,11 +107,15 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   };
   const std::string written = render::writeFrames(static_cast<int>(sweep.frames.size()), frame, outPath, ro.alpha, progressPrinter("animate " + actuation, ro.quiet),
                                                   [&](const std::string& note) { std::cerr << "factstudio: " << note << "\n"; });
-  // The plot beside the animation: OUT-plot.svg, or plot.svg inside a folder of frames.
+  // The plot beside the animation, as SVG and PNG with its data as CSV: OUT-plot.*, or
+  // plot.* inside a folder of frames.
   const std::filesystem::path out(written);
   const std::filesystem::path plot = std::filesystem::is_directory(out) ? out / "plot.svg" : out.parent_path() / (out.stem().string() + "-plot.svg");
-  render::writeFileAtomically(plot.string(), sweepPlotSvg(scene, sweep));
-  if (!ro.quiet) std::cerr << "wrote " << written << " and " << plot.string() << "\n";
+  const render::Plot drawn = sweepPlot(scene, sweep);
+  render::writeFileAtomically(plot.string(), render::plotSvg(drawn, font));
+  render::writePng(render::plotImage(drawn, font), std::filesystem::path(plot).replace_extension(".png").string());
+  render::writeFileAtomically(std::filesystem::path(plot).replace_extension(".csv").string(), sweepCsv(scene, sweep));
+  if (!ro.quiet) std::cerr << "wrote " << written << " and " << plot.string() << " (with .png and .csv)\n";
   return {written, plot.string(), sweep.stopped};
 }
 

@@ -6,6 +6,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Freetype REQUIRED)
 
-add_library(render image.cpp png.cpp output_file.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp embree_ray_tracer.cpp osmesa_rasterizer.cpp)
+add_library(render image.cpp png.cpp output_file.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp plot.cpp embree_ray_tracer.cpp osmesa_rasterizer.cpp)
 add_library(fact::render ALIAS render)
 target_link_libraries(render PUBLIC fact::geometry PRIVATE embree PkgConfig::OSMESA Freetype::Freetype PNG::PNG Threads::Threads fact_warnings)

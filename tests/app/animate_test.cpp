@@ -1,6 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
+#include <map>
+#include <regex>
+#include <sstream>
 
 #include "app/animate.h"
 #include "app/figures.h"
@@ -48,5 +53,95 @@ TEST_CASE("sweepPressures: every frame count ends exactly at the top of the swee
     INFO(frames << " frames");
     const app::PressureSweep sweep = app::sweepPressures(scene, a, "leg1", p0, p1, frames);
     CHECK(sweep.frames.back().pressure == p1);
+  }
+}
+
+TEST_CASE("The sweep plot's CSV holds the data its SVG draws, and a PNG comes beside them", "[animate][plot]") {
+  // Read back from the SVG: each panel's axes from its tick labels, then every curve's and
+  // dot's pixels mapped to data and compared with the CSV's rows.
+  testing::TempDir tmp;
+  REQUIRE(testing::factstudio("animate " + testing::source("scenes/fig10-tca-robot.yaml") +
+                              " --model large --actuation leg1 --sweep 0:9.3psi --frames 5 --size 32x24 --spp 1 -q -o " + tmp.file("a"))
+              .exitCode == 0);
+  const std::string svg = testing::slurp(tmp.file("a/plot.svg")), csv = testing::slurp(tmp.file("a/plot.csv"));
+  CHECK(std::filesystem::file_size(tmp.file("a/plot.png")) > 1000);
+  // CSV rows by source: pressure, rotation, X', Z'.
+  std::map<std::string, std::vector<std::array<double, 4>>> rows;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  CHECK(line == "source,pressure (psi),rotation (rad),X' (in),Z' (in)");
+  while (std::getline(lines, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream f(line);
+    std::string source;
+    std::array<double, 4> r{};
+    f >> source >> r[0] >> r[1] >> r[2] >> r[3];
+    rows[source].push_back(r);
+  }
+  REQUIRE(rows["linear"].size() == 5);
+  REQUIRE(rows["large"].size() == 5);
+  REQUIRE(rows["measured"].size() == 2);
+  // The panels: one <g> each.
+  const std::size_t first = svg.find("<g class=\"panel\">"), second = svg.find("<g class=\"panel\">", first + 1);
+  REQUIRE(second != std::string::npos);
+  const std::string panels[2] = {svg.substr(first, second - first), svg.substr(second)};
+  const std::regex yTick("y1=\"([0-9.]+)\" x2=\"[0-9.]+\" y2=\"[0-9.]+\" stroke=\"#dddddd\" stroke-width=\"1\"/>\n<text [^>]*text-anchor=\"end\">([-0-9.e]+)</text>");
+  const std::regex xTick("<line x1=\"([0-9.]+)\" y1=\"[0-9.]+\" x2=\"[0-9.]+\" y2=\"[0-9.]+\" stroke=\"#000000\" stroke-width=\"1\"/>\n<text [^>]*text-anchor=\"middle\">([-0-9.e]+)</text>");
+  const auto axis = [](const std::string& text, const std::regex& tick) {
+    std::vector<std::pair<double, double>> t;  // pixel, value
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), tick); it != std::sregex_iterator(); ++it) t.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+    REQUIRE(t.size() >= 2);
+    const double perPixel = (t.back().second - t.front().second) / (t.back().first - t.front().first);
+    return std::pair{t.front(), perPixel};
+  };
+  const auto paths = [](const std::string& text) {
+    std::vector<std::vector<std::pair<double, double>>> out;
+    const std::regex path("<path d=\"([^\"]+)\""), point("(-?[0-9.]+),(-?[0-9.]+)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), path); it != std::sregex_iterator(); ++it) {
+      const std::string d = (*it)[1];
+      out.emplace_back();
+      for (auto p = std::sregex_iterator(d.begin(), d.end(), point); p != std::sregex_iterator(); ++p) out.back().emplace_back(std::stod((*p)[1]), std::stod((*p)[2]));
+    }
+    return out;
+  };
+  const auto dots = [](const std::string& text) {
+    std::vector<std::pair<double, double>> out;
+    const std::regex circle("<circle cx=\"([0-9.]+)\" cy=\"([0-9.]+)\"");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), circle); it != std::sregex_iterator(); ++it) out.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+    return out;
+  };
+  // Curves in drawing order: rotation linear, large; translation X' and Z' linear, then large.
+  const std::vector<std::vector<std::pair<std::string, int>>> expected = {{{"linear", 1}, {"large", 1}}, {{"linear", 2}, {"linear", 3}, {"large", 2}, {"large", 3}}};
+  const std::vector<std::vector<int>> measuredColumns = {{1}, {2, 3}};
+  for (int p = 0; p < 2; ++p) {
+    const auto [x0, xPerPixel] = axis(panels[p], xTick);
+    const auto [y0, yPerPixel] = axis(panels[p], yTick);
+    const auto toData = [&](double px, double py) { return std::pair{x0.second + (px - x0.first) * xPerPixel, y0.second + (py - y0.first) * yPerPixel}; };
+    const auto drawn = paths(panels[p]);
+    REQUIRE(drawn.size() == expected[static_cast<std::size_t>(p)].size());
+    double ySpan = 0;
+    for (const auto& [source, column] : expected[static_cast<std::size_t>(p)])
+      for (const auto& r : rows[source]) ySpan = std::max(ySpan, std::abs(r[static_cast<std::size_t>(column)]));
+    for (std::size_t c = 0; c < drawn.size(); ++c) {
+      const auto& [source, column] = expected[static_cast<std::size_t>(p)][c];
+      INFO("panel " << p << ", curve " << c << " (" << source << ", column " << column << ")");
+      REQUIRE(drawn[c].size() == rows[source].size());
+      for (std::size_t k = 0; k < drawn[c].size(); ++k) {
+        const auto [x, y] = toData(drawn[c][k].first, drawn[c][k].second);
+        CHECK(x == Approx(rows[source][k][0]).margin(0.01 * std::abs(xPerPixel)));
+        CHECK(y == Approx(rows[source][k][static_cast<std::size_t>(column)]).margin(0.01 * std::abs(yPerPixel) + 1e-12 * ySpan));
+      }
+    }
+    const auto measured = dots(panels[p]);
+    REQUIRE(measured.size() == rows["measured"].size() * measuredColumns[static_cast<std::size_t>(p)].size());
+    std::size_t k = 0;
+    for (int column : measuredColumns[static_cast<std::size_t>(p)])
+      for (const auto& r : rows["measured"]) {
+        const auto [x, y] = toData(measured[k].first, measured[k].second);
+        CHECK(x == Approx(r[0]).margin(0.01 * std::abs(xPerPixel)));
+        CHECK(y == Approx(r[static_cast<std::size_t>(column)]).margin(0.01 * std::abs(yPerPixel)));
+        ++k;
+      }
   }
 }
