@@ -8,5 +8,6 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 ./build/app/factstudio figures --scenes scenes -o "$out" --size 160x120 --spp 4 --threads 2 --seed 1 -q
 rm -f tests/golden/*.png
-cp "$out"/*.png tests/golden/   # views only: animations are checked by their own tests
+rm -f "$out"/*-plot.png
+cp "$out"/*.png tests/golden/   # views only: animations and plots are checked by their own tests
 echo "blessed: $(ls tests/golden/*.png | wc -l) images in tests/golden"

@@ -51,7 +51,8 @@ TEST_CASE("figures: every view matches its golden image", "[golden]") {
   CHECK(compared >= 9);
   // Every rendered view has a golden.
   for (const auto& out : fs::directory_iterator(tmp.file("out")))
-    if (out.path().extension() == ".png") CHECK(fs::exists(source("tests/golden/") + out.path().filename().string()));
+    if (out.path().extension() == ".png" && out.path().stem().string().find("-plot") == std::string::npos)  // plots have their own tests
+      CHECK(fs::exists(source("tests/golden/") + out.path().filename().string()));
   // The scenes' animations ride along: the Fig. 10 pressure sweep and its plot.
   CHECK(fs::exists(tmp.file("out/fig10-tca-robot-leg1-pressure-sweep.gif")));
   CHECK(fs::exists(tmp.file("out/fig10-tca-robot-leg1-pressure-sweep-plot.svg")));
@@ -181,7 +182,7 @@ TEST_CASE("animate: the requested frames, deterministic, with a plot beside them
   REQUIRE(factstudio("animate " + scene + args + " --threads 1 -o " + tmp.file("b"), tmp).exitCode == 0);
   int frames = 0;
   for (const auto& f : fs::directory_iterator(tmp.file("a"))) {
-    if (f.path().extension() != ".png") continue;
+    if (f.path().filename().string().rfind("frame-", 0) != 0) continue;
     ++frames;
     CHECK(factstudio("diff " + f.path().string() + " " + tmp.file("b/" + f.path().filename().string()) + " --max-rmse 0 --max-pixel-fraction 0 --threshold 0", tmp)
               .exitCode == 0);
