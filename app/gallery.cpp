@@ -72,8 +72,9 @@ std::string loadText(const Json& m) {
 }
 
 const char* kStyle = R"css(
-body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1d1d1f; margin: 0; background: #fafafa; line-height: 1.45; }
-header, section, footer { max-width: 1180px; margin: 0 auto; padding: 0 24px; }
+html { -webkit-text-size-adjust: 100%; }
+body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1d1d1f; margin: 0; background: #fafafa; line-height: 1.45; overflow-wrap: anywhere; }
+header, section, footer { max-width: 1180px; margin: 0 auto; padding: 0 clamp(10px, 3vw, 24px); }
 header { padding-top: 28px; }
 h1 { font-size: 1.7em; margin: 0 0 6px; }
 h2 { font-size: 1.35em; margin: 36px 0 4px; border-bottom: 2px solid #d8d8dc; padding-bottom: 4px; }
@@ -83,13 +84,15 @@ nav a { margin-right: 14px; }
 a { color: #1f5fbf; }
 .desc { margin: 4px 0; color: #444; }
 .links a { margin-right: 16px; font-size: 0.92em; }
-.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(340px, 1fr)); gap: 18px; margin: 14px 0; }
+.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(min(340px, 100%), 1fr)); gap: 18px; margin: 14px 0; }
 figure { margin: 0; background: #fff; border: 1px solid #e1e1e6; border-radius: 6px; padding: 8px; }
 figure img, figure video { width: 100%; height: auto; display: block; }
 figcaption { font-size: 0.86em; color: #333; margin-top: 6px; }
 figcaption b { display: block; color: #111; }
-table { border-collapse: collapse; margin: 6px 0 14px; font-size: 0.88em; background: #fff; }
+.table { overflow-x: auto; max-width: 100%; margin: 6px 0 14px; }
+table { border-collapse: collapse; font-size: 0.88em; background: #fff; overflow-wrap: normal; }
 th, td { border: 1px solid #d8d8dc; padding: 4px 8px; text-align: left; vertical-align: top; }
+td { min-width: 4em; max-width: 30em; }
 th { background: #f0f0f4; }
 td.num { font-family: "DejaVu Sans Mono", monospace; white-space: nowrap; }
 .error { background: #fdecea; border: 1px solid #e57373; color: #8a1c1c; padding: 10px 14px; border-radius: 6px; font-family: "DejaVu Sans Mono", monospace; white-space: pre-wrap; }
@@ -108,6 +111,8 @@ window.addEventListener('load', function () {
     var im = document.images[i];
     if (!(im.complete && im.naturalWidth > 0)) { broken.push(im.getAttribute('src')); im.classList.add('broken'); }
   }
+  document.body.setAttribute('data-document-width', String(document.documentElement.scrollWidth));
+  document.body.setAttribute('data-viewport-width', String(window.innerWidth));
   document.body.setAttribute('data-images', String(document.images.length));
   document.body.setAttribute('data-broken-images', String(broken.length));
   if (broken.length) document.getElementById('image-status').textContent = 'Images that did not load: ' + broken.join(', ');
@@ -189,7 +194,7 @@ std::string analysisTablesHtml(const Json& r) {
   const Json& pfs = r["freedom_space"];
   const Json& cs = r["constraint_space"];
   const Json& st = r["constraint_status"];
-  h << "<h3>FACT analysis</h3>\n<table class=\"summary\">\n";
+  h << "<h3>FACT analysis</h3>\n<div class=\"table\"><table class=\"summary\">\n";
   h << "<tr><th>Constraints</th><td>" << r["constraints"].size() << " legs, m = " << st["m"].get<int>() << " independent</td></tr>\n";
   h << "<tr><th>Passive DOF</th><td>n = " << st["n"].get<int>() << " (Eq. 1: n + m = 6" << (st["eq1_holds"].get<bool>() ? "" : " fails") << ")</td></tr>\n";
   h << "<tr><th>Constraint status</th><td>" << htmlEscape(str(st, "summary")) << "</td></tr>\n";
@@ -200,27 +205,27 @@ std::string analysisTablesHtml(const Json& r) {
     h << "<tr><th>AFS (active freedom space)</th><td><b>" << htmlEscape(str(afs, "type")) << "</b>, dimension " << afs["dimension"].get<int>() << ": "
       << htmlEscape(str(afs, "description")) << "</td></tr>\n";
   }
-  h << "</table>\n";
+  h << "</table></div>\n";
 
-  h << "<h3>Legs</h3>\n<table>\n<tr><th>name</th><th>kind</th><th>ground end (" << L << ")</th><th>stage end (" << L << ")</th><th>length (" << L
+  h << "<h3>Legs</h3>\n<div class=\"table\"><table>\n<tr><th>name</th><th>kind</th><th>ground end (" << L << ")</th><th>stage end (" << L << ")</th><th>length (" << L
     << ")</th><th>active</th><th>loads</th></tr>\n";
   for (const Json& c : r["constraints"])
     h << "<tr><td>" << htmlEscape(str(c, "name")) << "</td><td>" << htmlEscape(str(c, "kind")) << "</td><td class=\"num\">" << vecText(c["from"])
       << "</td><td class=\"num\">" << vecText(c["to"]) << "</td><td class=\"num\">" << fixed(c["length"].get<double>()) << "</td><td>"
       << (c["active"].get<bool>() ? "yes" : "no") << "</td><td>" << c["loads"].get<int>() << "</td></tr>\n";
-  h << "</table>\n";
+  h << "</table></div>\n";
 
   if (r.contains("afs") && r["afs"].contains("twists") && !r["afs"]["twists"].empty()) {
-    h << "<h3>AFS: stage twist per unit load (Eq. 13)</h3>\n<table>\n<tr><th>leg</th><th>j</th><th>load</th><th>twist [&omega; (rad); v (" << L
+    h << "<h3>AFS: stage twist per unit load (Eq. 13)</h3>\n<div class=\"table\"><table>\n<tr><th>leg</th><th>j</th><th>load</th><th>twist [&omega; (rad); v (" << L
       << ")] per</th></tr>\n";
     for (const Json& t : r["afs"]["twists"])
       h << "<tr><td>" << htmlEscape(str(t, "constraint")) << "</td><td>" << t["load"].get<int>() << "</td><td>" << htmlEscape(str(t, "kind"))
         << "</td><td class=\"num\">" << twistText(t["twist"]) << " per " << htmlEscape(str(t, "per")) << "</td></tr>\n";
-    h << "</table>\n";
+    h << "</table></div>\n";
   }
 
   if (r.contains("motions") && !r["motions"].empty()) {
-    h << "<h3>Stage motions (Eq. 17, as in Table 2)</h3>\n<table>\n<tr><th>motion</th><th>source</th><th>load</th><th>&Delta;&theta; (rad)</th><th>v</th><th>c ("
+    h << "<h3>Stage motions (Eq. 17, as in Table 2)</h3>\n<div class=\"table\"><table>\n<tr><th>motion</th><th>source</th><th>load</th><th>&Delta;&theta; (rad)</th><th>v</th><th>c ("
       << L << ")</th><th>p (" << L << "/rad)</th><th>X'Y'Z' rotation (rad)</th><th>X'Y'Z' translation (" << L << ")</th></tr>\n";
     for (const Json& m : r["motions"]) {
       const std::string kind = str(m, "kind");
@@ -258,7 +263,7 @@ std::string analysisTablesHtml(const Json& r) {
           << (c.contains("large") ? "; large deflection " + errors(c["large"]["translation_relative"]) : std::string()) << "</td></tr>\n";
       }
     }
-    h << "</table>\n<p class=\"note\">X'Y'Z' rotations and translations are those of the stage reference point "
+    h << "</table></div>\n<p class=\"note\">X'Y'Z' rotations and translations are those of the stage reference point "
       << (r["motions"].empty() ? "" : vecText(r["motions"][0]["at_reference"]["point"])) << " " << L << "; forces in " << F << ".</p>\n";
   }
   return h.str();
@@ -296,8 +301,11 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
         else if (it.kind == GalleryItem::Kind::Animation && std::filesystem::path(it.file).extension().empty())
           h << "<a href=\"" << src << "\">frames</a>";
         else
-          h << "<a href=\"" << htmlEscape(it.file) << "\"><img src=\"" << src << "\" alt=\"" << htmlEscape(it.title) << "\"></a>";
-        h << "<figcaption><b>" << htmlEscape(it.title) << "</b>" << htmlEscape(it.caption) << "</figcaption></figure>\n";
+          // Full size on a click; for a reader who cannot see it, the alt text says what it shows.
+          h << "<a href=\"" << htmlEscape(it.file) << "\"><img src=\"" << src << "\" alt=\"" << htmlEscape(it.caption.empty() ? it.title : it.caption) << "\"></a>";
+        h << "<figcaption><b>" << htmlEscape(it.title) << "</b><span class=\"caption\">" << htmlEscape(it.caption) << "</span>";
+        for (const auto& [text, href] : it.links) h << " <a href=\"" << htmlEscape(href) << "\">" << htmlEscape(text) << "</a>";
+        h << "</figcaption></figure>\n";
       }
       h << "</div>\n";
     }

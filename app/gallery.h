@@ -17,6 +17,7 @@ struct GalleryItem {
   std::string title;    ///< e.g. the view name
   std::string caption;  ///< what it shows and what each colour means
   Kind kind = Kind::Image;
+  std::vector<std::pair<std::string, std::string>> links = {};  ///< text, relative href (e.g. the plot's data)
 };
 
 struct GallerySection {

@@ -344,7 +344,9 @@ int main(int argc, char** argv) {
           sec.items.push_back({rel(outs.plot), an.name + " (plot)", std::string("Rotation and reference-point displacement against chamber pressure") +
                                    (own.model.model == app::MotionModel::Large ? ", by the linear model (red) and the large-deflection model (blue, dashed)" : "") +
                                    "; dots are the scene's measured points.",
-                               app::GalleryItem::Kind::Plot});
+                               app::GalleryItem::Kind::Plot,
+                               {{"data (CSV)", rel(std::filesystem::path(outs.plot).replace_extension(".csv").string())},
+                                {"PNG", rel(std::filesystem::path(outs.plot).replace_extension(".png").string())}}});
           ++count;
         }
         for (const app::Scene::TurntableSpec& tt : scene.turntables) {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <set>
 
@@ -90,6 +91,40 @@ TEST_CASE("The gallery: offline, every link resolves, and Chromium loads every i
         }
       }
     CHECK(files > 30);
+  }
+
+  SECTION("every image's alt text is its caption, never its file or view name") {
+    const std::regex figure("<img src=\"([^\"]*)\" alt=\"([^\"]*)\"></a><figcaption><b>([^<]*)</b><span class=\"caption\">([^<]*)</span>");
+    int images = 0;
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), figure); it != std::sregex_iterator(); ++it, ++images) {
+      const std::string src = (*it)[1], alt = (*it)[2], title = (*it)[3], caption = (*it)[4];
+      INFO(src);
+      CHECK(alt == caption);
+      CHECK(alt != title);
+      CHECK(alt.find(src) == std::string::npos);
+      CHECK(alt.size() > 40);  // says what it shows
+    }
+    CHECK(images == static_cast<int>(attributeValues(html, "<img src").size()));
+    CHECK(images >= 17);
+  }
+
+  SECTION("headless Chromium at 1366 and 390 px: the page is exactly as wide as its window (wide tables scroll in their own box)") {
+    REQUIRE(shell("command -v chromium", tmp).exitCode == 0);
+    // Headless windows are at least 500 px wide, so the page is loaded into a frame of the
+    // width a phone has, and the frame's document reports its own widths.
+    for (int width : {1366, 390}) {
+      INFO("window " << width << " px wide");
+      const std::string frame = dir + "/frame-" + std::to_string(width) + ".html";
+      std::ofstream(frame) << "<!DOCTYPE html><html><body style=\"margin:0\"><iframe id=\"f\" src=\"index.html\" width=\"" << width
+                           << "\" height=\"900\" style=\"border:0\"></iframe><script>document.getElementById('f').onload = function () {"
+                              " var b = this.contentDocument.body; setTimeout(function () { document.body.setAttribute('data-inner', "
+                              "b.getAttribute('data-document-width') + ' ' + b.getAttribute('data-viewport-width')); }, 200); };</script></body></html>";
+      const Run dom = shell(chromium(tmp) + " --window-size=1500,900 --allow-file-access-from-files --virtual-time-budget=8000 --dump-dom file://" + frame, tmp);
+      std::smatch m;
+      REQUIRE(std::regex_search(dom.out, m, std::regex("data-inner=\"([0-9]+) ([0-9]+)\"")));
+      CHECK(std::stoi(m[2].str()) == width);  // the frame is the window it is meant to be
+      CHECK(std::stoi(m[1].str()) == width);  // and nothing in the page is wider
+    }
   }
 
   SECTION("headless Chromium: a screenshot that is not blank, no broken images; a removed image is caught") {
