@@ -98,6 +98,8 @@ td.num { font-family: "DejaVu Sans Mono", monospace; white-space: nowrap; }
 .error { background: #fdecea; border: 1px solid #e57373; color: #8a1c1c; padding: 10px 14px; border-radius: 6px; font-family: "DejaVu Sans Mono", monospace; white-space: pre-wrap; }
 .note { color: #555; font-style: italic; }
 .broken { outline: 3px solid #d32f2f; }
+figure.stale img, figure.stale video { opacity: 0.45; }
+.stale-mark { margin: 0 0 6px; color: #8a5a00; font-size: 0.86em; font-weight: bold; }
 #image-status { color: #8a1c1c; font-weight: bold; }
 footer { color: #666; font-size: 0.85em; padding: 30px 24px; }
 )css";
@@ -294,7 +296,7 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
     if (!s.items.empty()) {
       h << "<div class=\"figures\">\n";
       for (const GalleryItem& it : s.items) {
-        h << "<figure>";
+        h << (it.stale ? "<figure class=\"stale\"><p class=\"stale-mark\">Stale: drawn from an earlier save, being redrawn</p>" : "<figure>");
         const std::string src = htmlEscape(it.file) + bust;
         if (it.kind == GalleryItem::Kind::Animation && std::filesystem::path(it.file).extension() == ".mp4")
           h << "<video controls loop muted src=\"" << src << "\"></video>";

@@ -18,6 +18,7 @@ struct GalleryItem {
   std::string caption;  ///< what it shows and what each colour means
   Kind kind = Kind::Image;
   std::vector<std::pair<std::string, std::string>> links = {};  ///< text, relative href (e.g. the plot's data)
+  bool stale = false;  ///< drawn from an earlier version of the scene (watch), being redrawn
 };
 
 struct GallerySection {

@@ -370,6 +370,10 @@ int main(int argc, char** argv) {
       return incomplete ? kExitNotReachable : 0;
     }
     if (*watchCmd) {
+      // A scene that is not there fails now: waiting for it to appear would look like a hang.
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(scenePath, ec))
+        throw app::SceneError({scenePath, 0, 0}, "", std::filesystem::exists(scenePath, ec) ? "not a file" : "no such scene file");
       watchOptions.scenePath = scenePath;
       watchOptions.model = modelOverride;
       app::ModelOptions check;

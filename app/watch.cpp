@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <thread>
 
@@ -133,21 +134,28 @@ class Loop {
   // last good pass until redrawn), then animations.
   void listItems(const Scene& scene, const Json& report) {
     std::vector<GalleryItem> items;
+    // An image this pass has not written yet is the last pass's: say so until it is redrawn.
+    const auto item = [&](const std::string& file, const std::string& title, const std::string& caption, GalleryItem::Kind kind) {
+      GalleryItem it{file, title, caption, kind};
+      const auto drawn = drawnIn_.find(file);
+      it.stale = drawn == drawnIn_.end() || drawn->second != pass_;
+      return it;
+    };
     const std::vector<ViewSpec> views = viewsOf(scene);
-    items.push_back({"preview.png", "preview: " + views.front().name + " (raster)", viewCaption(scene, views.front(), report), GalleryItem::Kind::Image});
+    items.push_back(item("preview.png", "preview: " + views.front().name + " (raster)", viewCaption(scene, views.front(), report), GalleryItem::Kind::Image));
     for (const ViewSpec& v : views)
-      if (fs::exists(out("view-" + v.name + ".png"))) items.push_back({"view-" + v.name + ".png", v.name, viewCaption(scene, v, report), GalleryItem::Kind::Image});
+      if (fs::exists(out("view-" + v.name + ".png"))) items.push_back(item("view-" + v.name + ".png", v.name, viewCaption(scene, v, report), GalleryItem::Kind::Image));
     for (const Scene::AnimationSpec& an : scene.animations)
       for (const char* ext : {".gif", ".mp4"})
         if (fs::exists(out("anim-" + an.name + ext))) {
-          items.push_back({"anim-" + an.name + ext, an.name, "Chamber pressures of '" + an.actuation + "' swept over " + an.sweep + ".", GalleryItem::Kind::Animation});
+          items.push_back(item("anim-" + an.name + ext, an.name, "Chamber pressures of '" + an.actuation + "' swept over " + an.sweep + ".", GalleryItem::Kind::Animation));
           if (fs::exists(out("anim-" + an.name + "-plot.svg")))
-            items.push_back({"anim-" + an.name + "-plot.svg", an.name + " (plot)", "Rotation and displacement against pressure.", GalleryItem::Kind::Plot});
+            items.push_back(item("anim-" + an.name + "-plot.svg", an.name + " (plot)", "Rotation and displacement against pressure.", GalleryItem::Kind::Plot));
         }
     for (const Scene::TurntableSpec& tt : scene.turntables)
       for (const char* ext : {".gif", ".mp4"})
         if (fs::exists(out("turntable-" + tt.name + ext)))
-          items.push_back({"turntable-" + tt.name + ext, tt.name, fmt::format("The camera orbits the view once in {} frames.", tt.frames), GalleryItem::Kind::Animation});
+          items.push_back(item("turntable-" + tt.name + ext, tt.name, fmt::format("The camera orbits the view once in {} frames.", tt.frames), GalleryItem::Kind::Animation));
     section_.items = items;
   }
 
@@ -165,11 +173,19 @@ class Loop {
 
   void pass() {
     const auto t0 = Clock::now();
+    ++pass_;
     Scene scene;
     fact::Analysis a;
     Json report;
     try {
-      scene = loadScene(o_.scenePath);
+      try {
+        scene = loadScene(o_.scenePath);
+      } catch (const SceneError&) {
+        // Perhaps caught half way through a save (an editor truncates, then writes): once
+        // the file has been left alone a moment, it is read again.
+        std::this_thread::sleep_for(std::chrono::milliseconds(o_.settleMilliseconds));
+        scene = loadScene(o_.scenePath);
+      }
       o_.model.applyTo(scene.model);
       a = fact::analyze(scene.mechanism);
       report = analysisJson(scene, a);
@@ -198,6 +214,7 @@ class Loop {
       pr.size = o_.previewSize;
       pr.spp = 1;
       render::writePng(renderFigure(scene, a, views.front(), settingsFor(views.front(), pr), true), out("preview.png"));
+      drawnIn_["preview.png"] = pass_;
       const double previewSeconds = secondsSince(t0);
       listItems(scene, report);
       section_.note = fmt::format("Preview drawn {:.0f} ms after the change was seen{}", previewSeconds * 1e3, o_.rayTrace ? "; ray tracing the views..." : ".");
@@ -211,6 +228,7 @@ class Loop {
         for (std::size_t k = 0; k < views.size(); ++k) {
           if (superseded()) return;
           render::writePng(renderFigure(scene, a, views[k], settingsFor(views[k], ro), false), out("view-" + views[k].name + ".png"), ro.alpha);
+          drawnIn_["view-" + views[k].name + ".png"] = pass_;
           listItems(scene, report);
           section_.note = fmt::format("Ray-traced {} of {} views.", k + 1, views.size());
           publish();
@@ -228,13 +246,15 @@ class Loop {
           if (superseded()) return;
           Scene own = scene;
           own.model = scene.model.with(an.model);
-          animateSweep(own, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, mo, target("anim-" + an.name, an.format));
+          const SweepOutputs made = animateSweep(own, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, mo, target("anim-" + an.name, an.format));
+          drawnIn_[fs::path(made.animation).filename().string()] = drawnIn_[fs::path(made.plot).filename().string()] = pass_;
           listItems(scene, report);
           publish();
         }
         for (const Scene::TurntableSpec& tt : scene.turntables) {
           if (superseded()) return;
-          renderSceneTurntable(scene, a, tt.view.empty() ? views.front() : findView(scene, tt.view), tt.frames, mo, target("turntable-" + tt.name, tt.format));
+          const std::string made = renderSceneTurntable(scene, a, tt.view.empty() ? views.front() : findView(scene, tt.view), tt.frames, mo, target("turntable-" + tt.name, tt.format));
+          drawnIn_[fs::path(made).filename().string()] = pass_;
           listItems(scene, report);
           publish();
         }
@@ -258,6 +278,8 @@ class Loop {
   Clock::time_point lastCheck_{};
   GallerySection section_;
   long version_ = 0;
+  long pass_ = 0;                      ///< the pass drawing now: one per version of the scene read
+  std::map<std::string, long> drawnIn_;  ///< output file -> the pass that wrote it
 };
 
 }  // namespace

@@ -6,7 +6,8 @@
 // when new output arrives (it polls status.js, which works from file://).
 //
 // A scene with an error never ends the loop: the error (file:line:col: field) goes to
-// stderr and onto the page, and the last good images and tables stay.
+// stderr and onto the page, and the last good images and tables stay. Images drawn from an
+// earlier version of the scene are marked stale on the page until they are redrawn.
 
 #include <atomic>
 #include <string>
@@ -24,6 +25,9 @@ struct WatchOptions {
   bool rayTrace = true;                 ///< false: previews only
   bool animations = true;               ///< render the scene's `animations:`
   int pollMilliseconds = 100;
+  /// A scene that fails to load is read again after this long before the error is shown:
+  /// an editor that truncates the file and then writes it is caught half way.
+  int settleMilliseconds = 300;
   ModelOverride model;                  ///< the command line's model, over the scene's
 };
 

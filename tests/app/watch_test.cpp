@@ -215,3 +215,53 @@ TEST_CASE("factstudio watch: a removed output folder is made again, and the loop
   CHECK(watch.alive());
   CHECK(watch.interrupt(10.0) == 0);
 }
+
+TEST_CASE("factstudio watch: a scene that is not there fails at once with exit 2", "[cli][watch][robust]") {
+  testing::TempDir tmp;
+  const testing::Run r = testing::factstudio("watch " + tmp.file("nope.yaml") + " -o " + tmp.file("out") + " -q");
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.err, Contains("nope.yaml") && Contains("no such scene file"));
+  CHECK_FALSE(std::filesystem::exists(tmp.file("out")));
+  CHECK(testing::factstudio("watch " + tmp.file("") + " -q").exitCode == 2);  // a folder is not a scene
+}
+
+TEST_CASE("factstudio watch: a save that truncates the file and then writes it gives no error", "[cli][watch][robust]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
+  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--no-ray", "--no-animations", "--preview-size", "64x48", "--interval", "50"}, log);
+  REQUIRE(watch.started());
+  const std::string analysis = out + "/analysis.json", page = out + "/index.html";
+  REQUIRE(waitFor([&] { return wire1X(analysis) == 25.0 && testing::slurp(page).find("Up to date") != std::string::npos; }));
+  // As some editors save: the file emptied, seen empty by the loop, then written whole.
+  std::string text = testing::slurp(scene);
+  text.replace(text.find("from: [25, 0, 0], to: [25, 0, 50]"), 33, "from: [26, 0, 0], to: [26, 0, 50]");
+  { std::ofstream truncate(scene, std::ios::trunc); }
+  std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  std::ofstream(scene) << text;
+  REQUIRE(waitFor([&] { return wire1X(analysis) == 26.0 && testing::slurp(page).find("Up to date") != std::string::npos; }));
+  CHECK(testing::slurp(page).find("class=\"error\"") == std::string::npos);
+  CHECK(testing::slurp(log).find("empty") == std::string::npos);
+  CHECK(watch.interrupt(10.0) == 0);
+}
+
+TEST_CASE("factstudio watch: images older than the scene are marked stale until they are redrawn", "[cli][watch]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
+  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--size", "240x180", "--spp", "8", "--no-animations", "--preview-size", "64x48", "--interval", "50", "-q"}, log);
+  REQUIRE(watch.started());
+  const std::string page = out + "/index.html";
+  REQUIRE(waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; }));
+  CHECK(testing::slurp(page).find("class=\"stale\"") == std::string::npos);
+  replaceInFile(scene, "from: [25, 0, 0], to: [25, 0, 50]", "from: [26, 0, 0], to: [26, 0, 50]");
+  // While the views are ray traced again, the last save's images carry the mark...
+  REQUIRE(waitFor([&] { return testing::slurp(page).find("class=\"stale\"") != std::string::npos; }));
+  const std::string during = testing::slurp(page);
+  CHECK_THAT(during, Contains("Stale: drawn from an earlier save"));
+  CHECK(during.find("<figure class=\"stale\"><p class=\"stale-mark\">Stale: drawn from an earlier save, being redrawn</p><a href=\"preview.png\"") == std::string::npos);  // the preview is new
+  // ...and once everything is redrawn, none does.
+  REQUIRE(waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; }));
+  CHECK(testing::slurp(page).find("class=\"stale\"") == std::string::npos);
+  CHECK(watch.interrupt(10.0) == 0);
+}
