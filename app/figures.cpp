@@ -116,15 +116,22 @@ render::Camera cameraFor(const Scene& scene, const ViewSpec& view) {
     return cam;
   }
   // Auto-framing: look at the extent box's centre from 35 deg left of the -y axis and
-  // 25 deg above it, far enough that its bounding sphere fills the view.
+  // 25 deg above it, far enough that its bounding sphere fills the view. "Above" is the
+  // way the legs run from ground to stage (z for the paper's robots): a robot built along
+  // another axis is seen the same way, stage up.
   const geometry::ExtentBox box = extentFor(scene, view);
   const double radius = 0.5 * box.size().norm();
   const double az = -35.0 * M_PI / 180.0, el = 25.0 * M_PI / 180.0;
-  const fact::Vec3 dir(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el));
+  fact::Vec3 up = fact::Vec3::Zero();
+  for (const fact::Constraint& c : scene.mechanism.constraints) up += c.axis();
+  up = up.norm() > 1e-9 * double(std::max<std::size_t>(1, scene.mechanism.constraints.size())) ? fact::Vec3(up.normalized()) : fact::Vec3::UnitZ();
+  if ((up - fact::Vec3::UnitZ()).norm() < 1e-6) up = fact::Vec3::UnitZ();  // round-off of a symmetric robot
+  const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(fact::Vec3::UnitZ(), up).toRotationMatrix();
+  const fact::Vec3 dir = turn * fact::Vec3(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el));
   cam.fovDegrees = 30.0;
   cam.target = box.center();
   cam.eye = cam.target + dir * (radius / std::sin(0.5 * cam.fovDegrees * M_PI / 180.0) * 0.95);
-  cam.up = fact::Vec3::UnitZ();
+  cam.up = up;
   return cam;
 }
 
@@ -190,8 +197,10 @@ render::Image panel(const std::vector<render::Image>& images, const std::vector<
     for (int y = 0; y < im.height(); ++y)
       for (int x = 0; x < im.width(); ++x) out.at(x0 + x, gap + y) = im.at(x, y);
     if (k < captions.size()) {
-      const int w = font.width(captions[k], textSize);
-      font.draw(out, captions[k], x0 + std::max(0, (im.width() - w) / 2), gap + height + textSize + textSize / 3, textSize, render::Rgba{0, 0, 0, 1});
+      int size = textSize;  // a long caption is set smaller to stay under its own image
+      while (size > 8 && font.width(captions[k], size) > im.width()) --size;
+      const int w = font.width(captions[k], size);
+      font.draw(out, captions[k], x0 + std::max(0, (im.width() - w) / 2), gap + height + textSize + textSize / 3, size, render::Rgba{0, 0, 0, 1});
     }
     x0 += im.width() + gap;
   }

@@ -449,7 +449,7 @@ int main(int argc, char** argv) {
       if (ro.size.empty()) ro.size = "320x240";
       std::vector<render::Image> images;
       std::vector<std::string> captions;
-      for (const auto& [name, caption] : app::synthesisPanelViews()) {
+      for (const auto& [name, caption] : app::synthesisPanelViews(chosen->dof)) {
         const app::ViewSpec view = app::findView(scene, name);
         images.push_back(app::renderFigure(scene, a, view, app::settingsFor(view, ro), ro.renderer == "raster", app::progressPrinter("panel " + name, ro.quiet)));
         captions.push_back(caption);

@@ -219,9 +219,9 @@ void finishRequest(SynthesisRequest& r) {
   }
 }
 
-std::vector<std::pair<std::string, std::string>> synthesisPanelViews() {
+std::vector<std::pair<std::string, std::string>> synthesisPanelViews(int pfsDof) {
   return {{"a-afs", "(a) desired motions and their AFS"},
-          {"b-pfs", "(b) PFS that completes the AFS"},
+          {"b-pfs", pfsDof == 0 ? "(b) PFS 0DOF: the wires hold the stage" : "(b) PFS that completes the AFS"},
           {"c-constraint-space", "(c) its constraint space"},
           {"d-topology", "(d) wires chosen from it"},
           {"e-tuned", "(e) tuned system and its AFS"}};
@@ -335,8 +335,10 @@ std::string synthesizedScene(const fact::Synthesis& s, const fact::SynthesisCand
   std::string motionList;
   for (const std::string& n : names) motionList += (motionList.empty() ? "" : ", ") + n;
   y << "views:\n";
-  const auto views = synthesisPanelViews();
-  const char* shows[] = {"[afs]", "[afs, freedom_space]", "[constraint_space]", "[mechanism, constraint_space]", "[mechanism, afs]"};
+  const auto views = synthesisPanelViews(c.dof);
+  // A 0DOF PFS has no freedoms to draw: its panel shows the stage held by the wires.
+  const char* shows[] = {"[afs]", c.dof == 0 ? "[mechanism, freedom_space]" : "[afs, freedom_space]", "[constraint_space]", "[mechanism, constraint_space]",
+                         "[mechanism, afs]"};
   for (std::size_t k = 0; k < views.size(); ++k) {
     y << "  # " << views[k].second << "\n";
     y << "  - {name: " << views[k].first << ", show: " << shows[k];

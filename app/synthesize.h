@@ -47,8 +47,9 @@ void finishRequest(SynthesisRequest& request);
 Json synthesisJson(const fact::Synthesis& s, const SynthesisRequest& request, const fact::SynthesisCandidate* chosen);
 std::string synthesisText(const Json& report);
 
-/// The views of the Fig. 6 panel written into a synthesized scene: name and caption.
-std::vector<std::pair<std::string, std::string>> synthesisPanelViews();
+/// The views of the Fig. 6 panel written into a synthesized scene: name and caption (panel
+/// (b) says so when the PFS has no freedom to draw).
+std::vector<std::pair<std::string, std::string>> synthesisPanelViews(int pfsDof);
 
 /// `candidate` as a scene file that loadScene accepts: its wires and material, one
 /// `solve_twist` actuation per desired motion, and the panel's views.

@@ -274,13 +274,28 @@ void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scal
 }
 
 // The plate the stage or the ground forms through a set of attachment points.
-TriangleMesh plate(const std::vector<Vec3>& points, const Vec3& outward, double margin, double thickness) {
+// A plate only where the points lie in one plane across `outward` and every leg arrives
+// from the inner side (the paper's robots); otherwise a disc through scattered points
+// would hide the legs, and each leg end gets a small pad of its own, across the leg.
+TriangleMesh plate(const std::vector<Vec3>& points, const std::vector<Vec3>& arriving, const Vec3& outward, double margin, double thickness, double pad) {
   Vec3 c = Vec3::Zero();
   for (const Vec3& p : points) c += p;
   c /= static_cast<double>(points.size());
+  const Vec3 n = outward.normalized();
+  bool flat = true;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    flat = flat && std::abs((points[k] - c).dot(n)) <= 0.5 * thickness && arriving[k].normalized().dot(n) > 0.5;
+  if (!flat) {
+    TriangleMesh pads;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Vec3 d = arriving[k].normalized();
+      pads.append(disk(points[k] + d * (0.5 * thickness), d, pad, thickness, 32));
+    }
+    return pads;
+  }
   double radius = margin;
   for (const Vec3& p : points) radius = std::max(radius, (p - c).norm() + margin);
-  return disk(c + outward.normalized() * (0.5 * thickness), outward, radius, thickness, 64);
+  return disk(c + n * (0.5 * thickness), n, radius, thickness, 64);
 }
 
 Vec3 meanAxis(const fact::Mechanism& m) {
@@ -299,13 +314,16 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   const Vec3 up = meanAxis(m);
   const double thickness = 0.03 * extent.size().maxCoeff();
 
-  std::vector<Vec3> stagePts, groundPts;
+  std::vector<Vec3> stagePts, groundPts, intoStage, intoGround;
   for (const auto& c : m.constraints) {
     stagePts.push_back(c.stageEnd);
     groundPts.push_back(c.groundEnd);
+    intoStage.push_back(c.stageEnd - c.groundEnd);
+    intoGround.push_back(c.groundEnd - c.stageEnd);
   }
+  const double pad = 0.05 * extent.size().maxCoeff();
   TriangleMesh stage = o.stageMesh;
-  if (stage.empty() && !m.constraints.empty()) stage = plate(stagePts, up, 0.06 * extent.size().maxCoeff(), thickness);
+  if (stage.empty() && !m.constraints.empty()) stage = plate(stagePts, intoStage, up, 0.06 * extent.size().maxCoeff(), thickness, pad);
   // An animated frame: the stage where the motion takes it (exponential map).
   fact::RigidTransform moved;
   if (o.stageMotion) {
@@ -314,7 +332,7 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   }
 
   if (o.mechanism && !m.constraints.empty()) {
-    fig.add("ground", o.groundMesh.empty() ? plate(groundPts, -up, 0.09 * extent.size().maxCoeff(), thickness) : o.groundMesh, style::kGround);
+    fig.add("ground", o.groundMesh.empty() ? plate(groundPts, intoGround, -up, 0.09 * extent.size().maxCoeff(), thickness, pad) : o.groundMesh, style::kGround);
     fig.add("stage", stage, style::kStage);
     for (std::size_t i = 0; i < m.constraints.size(); ++i) {
       const auto& c = m.constraints[i];

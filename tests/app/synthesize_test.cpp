@@ -4,7 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <limits>
 
+#include "app/figures.h"
+#include "app/scene.h"
+#include "fact/analysis.h"
 #include "render/png.h"
 #include "support/cli_runner.h"
 #include "support/report_json.h"
@@ -121,4 +125,61 @@ TEST_CASE("factstudio synthesize: the shipped motions files of the paper's examp
     for (const Json& c : j["candidates"])
       if (c["pfs"] == j["chosen"]) CHECK(c["wires"].size() == static_cast<std::size_t>(wires));
   }
+}
+
+namespace {
+
+// Distance along the ray to the nearest triangle of `mesh` it hits (Moller-Trumbore), or
+// infinity.
+double firstHit(const geometry::TriangleMesh& mesh, const fact::Vec3& origin, const fact::Vec3& dir) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : mesh.triangles) {
+    const fact::Vec3 a = mesh.positions[t[0]].cast<double>(), b = mesh.positions[t[1]].cast<double>(), c = mesh.positions[t[2]].cast<double>();
+    const fact::Vec3 e1 = b - a, e2 = c - a, p = dir.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-18) continue;
+    const fact::Vec3 s = origin - a;
+    const double u = s.dot(p) / det;
+    if (u < 0 || u > 1) continue;
+    const fact::Vec3 q = s.cross(e1);
+    const double v = dir.dot(q) / det, d = e2.dot(q) / det;
+    if (v >= 0 && u + v <= 1 && d > 0) best = std::min(best, d);
+  }
+  return best;
+}
+
+// The fraction of points along the wires that the stage and ground plates hide from the
+// camera of `view`.
+double wiresHidden(const std::string& scenePath, const std::string& viewName) {
+  const app::Scene scene = app::loadScene(scenePath);
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  const app::ViewSpec view = app::findView(scene, viewName);
+  const geometry::Figure figure = app::figureFor(scene, a, view);
+  const render::Camera camera = app::framedCamera(scene, view, figure, 320, 240);
+  geometry::TriangleMesh plates;
+  for (const geometry::Part& p : figure.parts)
+    if (p.name == "stage" || p.name == "ground") plates.append(p.mesh);
+  int hidden = 0, samples = 0;
+  for (const fact::Constraint& c : scene.mechanism.constraints)
+    for (int k = 1; k < 10; ++k, ++samples) {
+      const fact::Vec3 p = c.groundEnd + (c.stageEnd - c.groundEnd) * (k / 10.0);
+      const fact::Vec3 d = (p - camera.eye).normalized();
+      hidden += firstHit(plates, camera.eye, d) < (p - camera.eye).norm() - 1e-9;
+    }
+  return double(hidden) / samples;
+}
+
+}  // namespace
+
+TEST_CASE("Synthesized robots are drawn stage up, with plates that hide no wire, and a panel (b) that draws what it says", "[cli][synthesis][figures]") {
+  testing::TempDir tmp;
+  // Once the ground disc stood between the camera and the six wires of --all: 0 of them showed.
+  REQUIRE(factstudio("synthesize --all -o " + tmp.file("all.yaml") + " --size 64x48 --spp 1 -q").exitCode == 0);
+  CHECK(wiresHidden(tmp.file("all.yaml"), "d-topology") < 0.3);
+  CHECK(wiresHidden(tmp.file("all.yaml"), "e-tuned") < 0.3);
+  REQUIRE(factstudio("synthesize --rotation 'axis=1,0,0;point=0,0,25' --translation 0,0,1 --units mm -o " + tmp.file("ex1.yaml") + " --size 64x48 --spp 1 -q").exitCode == 0);
+  CHECK(wiresHidden(tmp.file("ex1.yaml"), "d-topology") < 0.3);
+  // A 0DOF PFS has nothing of its own to draw: its panel shows the stage the wires hold.
+  const std::string text = testing::slurp(tmp.file("all.yaml"));
+  CHECK_THAT(text, Contains("# (b) PFS 0DOF: the wires hold the stage") && Contains("{name: b-pfs, show: [mechanism, freedom_space]}"));
 }
