@@ -66,7 +66,9 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
     for (std::size_t c = 0; c < 3; ++c) {
       f.chamberPressures[c] = pattern[c] * f.pressure;
       try {
-        f.twist += cols[c]->twist * (cal.force(f.chamberPressures[c]) / 3.0);  // Eq. (10), a third of the force per chamber
+        // Eq. (10), a third of the force per chamber; at an operating point, the change from it.
+        const std::optional<double> operating = scene.tcas[sweep.constraint].operatingPressure;
+        f.twist += cols[c]->twist * ((cal.force(f.chamberPressures[c]) - (operating ? cal.force(*operating) : 0.0)) / 3.0);
       } catch (const fact::CalibrationError& e) {
         throw UnitError("--sweep: " + std::string(e.what()));
       }

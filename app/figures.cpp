@@ -81,12 +81,16 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
       const Motion* m = all.find(name);
       if (!m) continue;
       if (!m->large) {
-        o.motions.push_back({m->name, m->twist, m->source != "analytical", true, {}});
+        // Never drawn under the name of a motion the robot cannot make.
+        const std::string shown = m->missedByDegrees ? fmt::format("nearest reachable to '{}' ({:.3g}\xC2\xB0 away)", m->name, *m->missedByDegrees) : m->name;
+        o.motions.push_back({shown, m->twist, m->source != "analytical", true, {}});
         continue;
       }
       // Large deflection: the solved pose itself (its finite screw), with the legs as solved.
-      geometry::ShownMotion shown{m->large->converged ? m->name + " (large deflection)"
-                                                      : fmt::format("{} (large deflection, solved to {:.0f} % of its load)", m->name, 100 * m->large->loadReached),
+      const bool missed = m->large->load.is_object() && m->large->load.contains("reachable") && !m->large->load["reachable"].get<bool>();
+      geometry::ShownMotion shown{!m->large->converged ? fmt::format("{} (large deflection, solved to {:.0f} % of its load)", m->name, 100 * m->large->loadReached)
+                                  : missed             ? "nearest reachable to '" + m->name + "' (large deflection)"
+                                                       : m->name + " (large deflection)",
                                   m->large->screw, false, true, {}};
       for (const fact::LegEquilibrium& leg : m->large->equilibrium.legs) shown.legShapes.push_back(leg.nodes);
       o.motions.push_back(shown);
@@ -145,21 +149,28 @@ render::Camera framedCamera(const Scene& scene, const ViewSpec& view, const geom
     // corner free, else beside the key or below it.
     const auto [kw, kh] = render::keySize(figure.legend, render::Font(), width, height);
     const double gap = 0.02;
-    const std::vector<render::ImageRegion> regions = {{0, 0, 1, 1}, {double(kw) / width + gap, 0, 1, 1}, {0, double(kh) / height + gap, 1, 1}};
+    // Candidates, preferred in this order when they draw it as large: the whole image, a
+    // centred band clear of the key's width on both sides, beside the key, below it.
+    const double kx = double(kw) / width + gap, ky = double(kh) / height + gap;
+    const std::vector<render::ImageRegion> regions = {{0, 0, 1, 1}, {kx, 0, 1 - kx, 1}, {kx, 0, 1, 1}, {0, ky, 1, 1}};
     render::Camera best = rough;
     double bestArea = -1;
     for (const render::ImageRegion& region : regions) {
-      if (region.x0 > 0.6 || region.y0 > 0.6) continue;
+      if (region.x1 - region.x0 < 0.4 || region.y1 - region.y0 < 0.4) continue;
       const render::Camera c = render::fitCamera(rough, points, width, height, margin, region);
       double x0 = width, y0 = height, x1 = 0, y1 = 0;
-      bool clear = true;
+      std::array<bool, 4> clear{true, true, true, true};  // a corner the key could take without covering the drawing
+      const double cx = kw + gap * width, cy = kh + gap * height;
       for (const fact::Vec3& p : points) {
         const fact::Vec3 q = c.project(p, width, height);
         x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
-        if (q.x() < kw + gap * width && q.y() < kh + gap * height) clear = false;
+        const bool left = q.x() < cx, right = q.x() > width - cx, top = q.y() < cy, bottom = q.y() > height - cy;
+        clear[0] = clear[0] && !(left && top), clear[1] = clear[1] && !(right && top);
+        clear[2] = clear[2] && !(left && bottom), clear[3] = clear[3] && !(right && bottom);
       }
       const double area = (x1 - x0) * (y1 - y0);
-      if ((clear || kw == 0) && area > bestArea) bestArea = area, best = c;
+      const bool room = kw == 0 || std::find(clear.begin(), clear.end(), true) != clear.end();
+      if (room && area > bestArea) bestArea = area, best = c;
     }
     return best;
   }

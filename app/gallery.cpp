@@ -58,7 +58,10 @@ std::string loadText(const Json& m) {
       if (ch.contains("pressure") && ch["pressure"].get<double>() > 1e-9)
         list += fmt::format("{}{} ch{} {:.3g}", list.empty() ? "" : ", ", htmlEscape(ch["constraint"].get<std::string>()), ch["load"].get<int>(), ch["pressure"].get<double>());
     return "solved chamber pressures (" + htmlEscape(str(l, "unit")) + "): " + (list.empty() ? "none" : list) +
-           (l["reachable"].get<bool>() ? " &mdash; reachable" : " &mdash; <b>out of reach</b> (nearest shown)");
+           (l["reachable"].get<bool>() ? " &mdash; reachable"
+                                       : fmt::format(" &mdash; <b>out of reach</b> (the nearest reachable motion is shown, {:.3g}&deg; away)",
+                                                     l.contains("nearest_angle_deg") ? l["nearest_angle_deg"].get<double>() : 0.0)) +
+           (l.contains("operating_pressure") ? fmt::format("; from the operating point, every chamber at {:.3g}", l["operating_pressure"].get<double>()) : "");
   }
   if (l.contains("pressures")) {
     std::string list;
@@ -174,7 +177,16 @@ std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& an
                     ", the motions the legs drive: a translucent red plane of rotation lines, or red lines and black arrows");
   if (!view.motions.empty()) {
     std::string names;
-    for (std::size_t k = 0; k < view.motions.size(); ++k) names += (k ? ", " : "") + fmt::format("T{} {}", k + 1, view.motions[k]);
+    for (std::size_t k = 0; k < view.motions.size(); ++k) {
+      // A motion the legs cannot make is drawn as the nearest they can, and said to be.
+      std::string name = view.motions[k];
+      if (analysis.is_object() && analysis.contains("motions"))
+        for (const Json& m : analysis["motions"])
+          if (str(m, "name") == name && m.contains("load") && m["load"].is_object() && m["load"].contains("nearest_angle_deg"))
+            name = fmt::format("the nearest reachable motion to '{}', {:.3g}° from it: the legs cannot make '{}' itself", name, m["load"]["nearest_angle_deg"].get<double>(),
+                               name);
+      names += (k ? ", " : "") + fmt::format("T{} {}", k + 1, name);
+    }
     const bool large = scene.model.with(view.model).model == MotionModel::Large;
     if (large)
       parts.push_back("Motions (" + names + "): large deflection, solved with every leg a rod: the twist axes are the solved finite screws, the moved "

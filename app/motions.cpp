@@ -112,10 +112,18 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
       anyChambers = true;
     }
   if (!anyChambers) throw SceneError({scene.path, 0, 0}, "constraints", "no TCA has chambers: and a calibration:, so there are no pressures to solve for");
+  // At an operating point each chamber already pushes with its force there: the unknowns
+  // are the changes from it, which may be negative (a chamber let down), within what the
+  // calibration allows on either side.
+  Eigen::VectorXd base = Eigen::VectorXd::Zero(n);
   for (Eigen::Index k = 0; k < n; ++k) {
-    const auto& cal = cals[a.afs.loads[static_cast<std::size_t>(k)].constraint];
+    const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
+    const auto& cal = cals[i];
     if (!cal) continue;
     std::tie(lo[k], hi[k]) = chamberForceRange(*cal, maxPressure);
+    if (scene.tcas[i].operatingPressure) base[k] = cal->force(*scene.tcas[i].operatingPressure) / 3.0;
+    lo[k] -= base[k];
+    hi[k] -= base[k];
   }
   ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), Json::array()};
   const fact::BoundedLoadSolution& s = out.solution;
@@ -124,9 +132,13 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
     const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
     const auto& cal = cals[lt.constraint];
     const bool bound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
-    Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(s.magnitudes[k], Dimension::Force)},
+    Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(base[k] + s.magnitudes[k], Dimension::Force)},
            {"force_unit", u.force}, {"at_bound", bound}};
-    if (cal) e["pressure"] = u.fromSi(cal->pressure(3.0 * std::clamp(s.magnitudes[k], lo[k], hi[k])), Dimension::Pressure);
+    if (cal) e["pressure"] = u.fromSi(cal->pressure(3.0 * (base[k] + std::clamp(s.magnitudes[k], lo[k], hi[k]))), Dimension::Pressure);
+    if (const auto& p0 = scene.tcas[lt.constraint].operatingPressure) {
+      e["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
+      e["force_change"] = u.fromSi(s.magnitudes[k], Dimension::Force);
+    }
     out.loads.push_back(e);
   }
   return out;
@@ -340,6 +352,25 @@ std::string largeLoadMeaning(const LargeDeflectionModel& model, std::size_t i) {
                            : "the load of an ideal actuator (Eq. (10)), following the stage";
 }
 
+// The angle between two twists, in degrees, lengths scaled by `scale` (180 for no motion
+// at all: nothing of the one asked for is made).
+double angleBetween(const fact::Twist& wanted, const fact::Twist& got, double scale) {
+  const fact::Vec6 w = fact::scaled(wanted, scale), g = fact::scaled(got, scale);
+  if (!(w.norm() > 0 && g.norm() > 0)) return 180.0;
+  return std::acos(std::clamp(w.dot(g) / (w.norm() * g.norm()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// The operating pressure the scene's TCAs share, if they do (a report's one line).
+std::optional<double> operatingPressureOf(const Scene& scene) {
+  std::optional<double> p;
+  for (const TcaSpec& t : scene.tcas)
+    if (t.operatingPressure) {
+      if (p && *p != *t.operatingPressure) return std::nullopt;
+      p = t.operatingPressure;
+    }
+  return p;
+}
+
 // The measured motion taken at the same pressures as a pressure entry, if any.
 std::string measuredAtPressures(const Scene& scene, const std::array<double, 3>& p) {
   if (!(p[0] > 0) || p[0] != p[1] || p[1] != p[2]) return "";
@@ -355,19 +386,31 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
   SceneMotions result;
   result.options = options;
   std::unique_ptr<LargeDeflectionModel> large;
-  if (options.model == MotionModel::Large) large = std::make_unique<LargeDeflectionModel>(scene, a, options);
+  if (options.model == MotionModel::Large) {
+    // Not yet: the rods would have to be solved at the operating point first and each motion
+    // measured from that pose.
+    for (const TcaSpec& t : scene.tcas)
+      if (t.operatingPressure)
+        throw SceneError({scene.path, 0, 0}, "operating_point", "the large-deflection model does not take an operating point yet: use --model linear for this scene");
+    large = std::make_unique<LargeDeflectionModel>(scene, a, options);
+  }
   using Term = LargeDeflectionModel::Term;
   const auto calibrationError = [](const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
     return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
   };
 
   for (const ActuationSpec& s : scene.actuation) {
-    Motion m{s.name, "analytical", fact::Twist(), Json::object(), std::nullopt, ""};
+    Motion m{s.name, "analytical", fact::Twist(), Json::object(), std::nullopt, "", std::nullopt};
     if (s.mode == ActuationSpec::Mode::SolvePressures) {
       const ChamberSolve cs = solveChambers(scene, a, s.desired, std::nullopt);
       m.twist = cs.solution.achieved;
       m.load = Json{{"kind", "solved chamber pressures"}, {"chambers", cs.loads}, {"unit", u.label(Dimension::Pressure)},
                     {"reachable", cs.solution.reachable}, {"relative_residual", cs.solution.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      if (const auto p0 = operatingPressureOf(scene)) m.load["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
+      if (!cs.solution.reachable) {
+        m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
+        m.load["nearest_angle_deg"] = *m.missedByDegrees;
+      }
       if (large) {
         // The pressures solved again on this model, chambers pushing only, up to the top of
         // the calibration as this model reads it.
@@ -410,6 +453,10 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
       m.twist = ls.achieved;
       m.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
                     {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      if (!ls.inSpace) {
+        m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
+        m.load["nearest_angle_deg"] = *m.missedByDegrees;
+      }
       if (large) {
         const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
         const LargeDeflectionModel::TwistSolve ts =
@@ -432,9 +479,12 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
       if (s.mode == ActuationSpec::Mode::Pressures) {
         const fact::PressureCalibration cal = resolveCalibration(scene, a, scene.tcas[s.constraint].calibration);
         Json ps = Json::array();
+        const std::optional<double> p0 = scene.tcas[s.constraint].operatingPressure;
         for (std::size_t k = 0; k < 3; ++k) {
           try {
-            m.twist += cols[k]->twist * (cal.force(s.pressures[k]) / 3.0);  // each chamber carries a third of the calibrated force
+            // Each chamber carries a third of the calibrated force; at an operating point,
+            // the motion is the change from the force it holds there.
+            m.twist += cols[k]->twist * ((cal.force(s.pressures[k]) - (p0 ? cal.force(*p0) : 0.0)) / 3.0);
           } catch (const fact::CalibrationError& e) {
             throw calibrationError(s, k, e);
           }
@@ -507,9 +557,9 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
     result.motions.push_back(std::move(m));
   }
   for (const MeasuredMotion& mm : scene.measured) {
-    result.motions.push_back({mm.name, "measured (small-motion twist)", fact::displacementTwist(mm.before, mm.after), Json(), std::nullopt, ""});
+    result.motions.push_back({mm.name, "measured (small-motion twist)", fact::displacementTwist(mm.before, mm.after), Json(), std::nullopt, "", std::nullopt});
     result.motions.push_back(
-        {mm.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(mm.before, mm.after), Json(), std::nullopt, ""});
+        {mm.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(mm.before, mm.after), Json(), std::nullopt, "", std::nullopt});
   }
   return result;
 }

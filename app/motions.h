@@ -47,6 +47,10 @@ struct Motion {
   Json load;           ///< analytical motions: which loads, their magnitudes
   std::optional<LargeMotion> large;
   std::string measured;  ///< the measured motion this one is compared with (empty: none)
+  /// A solved motion the legs cannot make: `twist` is the nearest they can, this many
+  /// degrees from the one asked for (the angle between the two, lengths scaled). Empty:
+  /// reached, or not a solve.
+  std::optional<double> missedByDegrees;
 };
 
 struct SceneMotions {

@@ -403,14 +403,22 @@ std::string analysisText(const Json& r) {
           if (ch.contains("pressure") && ch["pressure"].get<double>() > 1e-9)
             list += fmt::format("{}{} ch{} {:.3g}", list.empty() ? "" : ", ", ch["constraint"].get<std::string>(), ch["load"].get<std::size_t>(), ch["pressure"].get<double>());
         line(fmt::format("    solved chamber pressures ({}): {}", m["load"]["unit"].get<std::string>(), list.empty() ? "none" : list));
-        line(fmt::format("    {} (relative residual {:.3g})", m["load"]["reachable"].get<bool>() ? "reachable" : "OUT OF REACH: the nearest reachable twist is shown",
+        if (m["load"].contains("operating_pressure"))
+          line(fmt::format("    from the operating point: every chamber at {:.3g} {}", m["load"]["operating_pressure"].get<double>(), m["load"]["unit"].get<std::string>()));
+        line(fmt::format("    {} (relative residual {:.3g})",
+                         m["load"]["reachable"].get<bool>()
+                             ? std::string("reachable")
+                             : fmt::format("OUT OF REACH: the nearest reachable twist is shown, {:.3g} deg from the one asked for", m["load"]["nearest_angle_deg"].get<double>()),
                          m["load"]["relative_residual"].get<double>()));
       } else if (m.contains("load") && m["load"].contains("in_afs")) {
         std::string list;
         for (const Json& l : m["load"]["loads"])
           list += fmt::format("{}{} {} {}", list.empty() ? "" : ", ", l["constraint"].get<std::string>(), fmtNum(l["magnitude"]), l["unit"].get<std::string>());
         line("    solved loads (Eq. (16)): " + list);
-        line(fmt::format("    {} (relative residual {:.3g})", m["load"]["in_afs"].get<bool>() ? "in the AFS" : "NOT in the AFS: the nearest reachable twist is shown",
+        line(fmt::format("    {} (relative residual {:.3g})",
+                         m["load"]["in_afs"].get<bool>()
+                             ? std::string("in the AFS")
+                             : fmt::format("NOT in the AFS: the nearest reachable twist is shown, {:.3g} deg from the one asked for", m["load"]["nearest_angle_deg"].get<double>()),
                          m["load"]["relative_residual"].get<double>()));
       } else if (m.contains("load") && m["load"].contains("pressures"))
         line(fmt::format("    chamber pressures of {}: {} {} ({})", m["load"]["constraint"].get<std::string>(), fmtVec(m["load"]["pressures"], 2),

@@ -1,5 +1,7 @@
 #include "app/scene.h"
 
+#include <fmt/format.h>
+
 #include "app/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
@@ -140,7 +142,7 @@ namespace {
 Scene readScene(const std::string& text, const std::string& path) {
   Reader rd(path);
   const YAML::Node root = detail::parseYaml(text, path, "scene file");
-  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection", "gravity"});
+  rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection", "gravity", "operating_point"});
 
   Scene s;
   s.path = path;
@@ -291,7 +293,7 @@ Scene readScene(const std::string& text, const std::string& path) {
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const YAML::Node c = cs[i];
     const std::string field = Reader::index("constraints", i);
-    rd.expectMap(c, field, {"name", "kind", "from", "to", "diameter", "material", "active", "loads", "mesh", "mesh_scale", "chambers", "calibration"});
+    rd.expectMap(c, field, {"name", "kind", "from", "to", "diameter", "material", "active", "loads", "mesh", "mesh_scale", "chambers", "calibration", "operating_pressure"});
     fact::Constraint k;
     k.name = rd.string(rd.require(c, "name", field), field + ".name");
     if (byName.count(k.name)) rd.fail(c["name"], field + ".name", "duplicate constraint name '" + k.name + "'");
@@ -370,11 +372,33 @@ Scene readScene(const std::string& text, const std::string& path) {
       if (!calibrationNames.count(tca.calibration)) rd.fail(c["calibration"], field + ".calibration", "no calibration named '" + tca.calibration + "' (define it under calibrations:)");
       if (!tca.hasChambers) rd.fail(c["calibration"], field + ".calibration", "a calibration drives chambers: give chambers: too");
     }
+    const auto operatingPressure = [&](const YAML::Node& node, const std::string& where) {
+      if (tca.calibration.empty()) rd.fail(node, where, "an operating pressure needs a TCA with chambers: and a calibration:");
+      const double p = rd.quantity(node, where, Dimension::Pressure, U);
+      for (const CalibrationSpec& cal : s.calibrations)
+        if (cal.name == tca.calibration && (p < cal.points.front().pressure || p > cal.points.back().pressure))
+          rd.fail(node, where, "the operating pressure must lie within calibration '" + cal.name + "' (" +
+                                   fmt::format("{:g} to {:g} {}", U.fromSi(cal.points.front().pressure, Dimension::Pressure), U.fromSi(cal.points.back().pressure, Dimension::Pressure),
+                                               U.label(Dimension::Pressure)) + ")");
+      return p;
+    };
+    if (c["operating_pressure"]) {
+      tca.operatingPressure = operatingPressure(c["operating_pressure"], field + ".operating_pressure");
+    } else if (const YAML::Node op = root["operating_point"]; op && op.IsMap() && op["pressure"] && !tca.calibration.empty()) {
+      tca.operatingPressure = operatingPressure(op["pressure"], "operating_point.pressure");
+    }
     s.tcas.push_back(tca);
     byName[k.name] = i;
     s.constraintMeshes.push_back(meshRef(rd, c, field, path, U));
     s.mechanism.constraints.push_back(k);
     s.constraintLocations.push_back(rd.at(c));
+  }
+
+  if (const YAML::Node op = root["operating_point"]) {
+    rd.expectMap(op, "operating_point", {"pressure"});
+    rd.require(op, "pressure", "operating_point");
+    if (std::none_of(s.tcas.begin(), s.tcas.end(), [](const TcaSpec& t) { return t.operatingPressure.has_value(); }))
+      rd.fail(op, "operating_point", "no TCA has chambers: and a calibration: to hold an operating pressure");
   }
 
   // Catch mechanisms the analysis would reject, and say where they are in the file.

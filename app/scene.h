@@ -77,6 +77,9 @@ struct TcaSpec {
   bool hasChambers = false;
   fact::ChamberGeometry chambers;
   std::string calibration;  ///< name in Scene::calibrations (may be empty)
+  /// The pressure every chamber holds at the robot's operating point (Pa): motions are
+  /// changes from the pose it holds there. Empty: the robot works from rest (0 force).
+  std::optional<double> operatingPressure;
 };
 
 /// Three stage points before and after a move (FEA posts, probed spheres...).

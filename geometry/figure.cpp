@@ -433,16 +433,19 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   }
 
   int measuredCount = 0, measuredIndex = 0;
+  std::vector<std::string> axisOutside;  // marks of motions whose axis misses the figure's box
   for (const ShownMotion& mo : o.motions) measuredCount += mo.measured ? 1 : 0;
   for (std::size_t k = 0; k < o.motions.size(); ++k) {
     const ShownMotion& mo = o.motions[k];
     const Appearance look = mo.measured ? style::measured(measuredIndex++, measuredCount) : style::kRotation;
     addTwist(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);
     const Appearance labelLook = motionLook(mo, measuredIndex - (mo.measured ? 1 : 0), measuredCount, scale);
-    const fact::ScrewParameters sp = fact::decompose(mo.twist, scale);
+    const fact::ScrewParameters sp = fact::decompose(mo.twist, scale, 1e-6);  // as addTwist draws it
     Vec3 lo, hi;
     if (sp.isScrew() && clipLine(sp.point, sp.direction, extent, lo, hi))
       fig.labels.push_back({subscripted("T", k + 1), hi, labelLook});  // the layout keeps labels of one point apart
+    else if (sp.isScrew())
+      axisOutside.push_back(subscripted("T", k + 1));
     if (!stage.empty() && mo.ghost) {
       // The stage moved by the motion (exponential map), exaggerated for small motions.
       const fact::RigidTransform X = fact::exp(mo.twist * o.exaggeration);
@@ -464,6 +467,9 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   for (std::size_t k = 0; k < o.markers.size(); ++k) fig.add("marker " + std::to_string(k + 1), sphere(o.markers[k], 2.5 * s.line, 16), style::kTranslation);
   for (const Label& l : o.labels) fig.labels.push_back(l);
   addLegend(fig, o.motions, scale);
+  // An axis far from the robot draws nothing: the key says so rather than leave it unsaid.
+  for (LegendEntry& e : fig.legend)
+    if (e.swatch == Swatch::kMark && std::find(axisOutside.begin(), axisOutside.end(), e.mark) != axisOutside.end()) e.text += " (its axis lies outside the figure)";
   // The PFS's type names the whole drawing of it: a heading of the key, not a label at a point.
   if (o.freedomSpace) fig.legend.insert(fig.legend.begin(), LegendEntry{"PFS: " + a.pfsType.name, style::kRotation, Swatch::kNone, ""});
   return fig;

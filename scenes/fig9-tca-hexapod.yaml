@@ -18,6 +18,11 @@ calibrations:
       - {pressure: 0 psi, force: 0}
       - {pressure: 5 psi, force: 0.000955 lbf, blocked_force: 0.1508 lbf}
       - {pressure: 9.3 psi, force: 0.0118 lbf, blocked_force: 1.8704 lbf}
+# Sec. 6: one air pressure held throughout the robot. Pushing from rest, chambers can only
+# add force, and five of the six motions were out of reach; from 7 psi in every chamber
+# (about the middle of the calibrated force) each can be let down as well as pumped up,
+# and every motion below is reached in both directions, with pressures from 6.3 to 7.6 psi.
+operating_point: {pressure: 7 psi}
 stage:
   reference_point: [0, 0, 4.75]
 constraints:
@@ -35,7 +40,8 @@ constraints:
      chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
 actuation:
   # Fig. 9: three rotations about axes through the stage centre and three translations,
-  # each driven by the chamber pressures that Eq. (16) with push-only chambers finds.
+  # each driven by the chamber pressures that Eq. (16) finds, as changes from the
+  # operating point within the calibration (0 to 9.3 psi).
   - {name: rotation about x, solve_twist: [0.005, 0, 0, 0, 0.02375, 0]}
   - {name: rotation about y, solve_twist: [0, 0.005, 0, -0.02375, 0, 0]}
   - {name: rotation about z, solve_twist: [0, 0, 0.005, 0, 0, 0]}

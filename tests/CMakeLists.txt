@@ -40,6 +40,7 @@ fact_test_suite(app_tests LIBS fact::app SOURCES
   app/synthesize_test.cpp
   app/gallery_test.cpp
   app/figure_layout_test.cpp
+  app/operating_point_test.cpp
   app/watch_test.cpp
   app/large_deflection_test.cpp
   app/robustness_test.cpp

@@ -271,29 +271,28 @@ TEST_CASE("factstudio loads --pressures: chamber pressures for a wanted twist, o
   CHECK_THAT(none.err, Contains("no TCA has chambers"));
 }
 
-TEST_CASE("Fig. 9 hexapod: each of the six motions is driven by non-negative chamber pressures, or reported out of reach", "[cli][tca][paper]") {
+TEST_CASE("Fig. 9 hexapod: from its operating point each of the six motions is driven by pressures within the calibration", "[cli][tca][paper]") {
   const Run r = factstudio("analyze --json " + source("scenes/fig9-tca-hexapod.yaml"));
   REQUIRE(r.exitCode == 0);
   const Json j = Json::parse(r.out);
   CHECK(j["freedom_space"]["dof"] == 0);
   CHECK(j["afs"]["dimension"] == 6);
-  int motions = 0, reachable = 0;
+  int motions = 0;
   for (const Json& m : j["motions"]) {
     if (!m.contains("load") || !m["load"].contains("chambers")) continue;
     ++motions;
     INFO(m["name"].get<std::string>());
-    for (const Json& ch : m["load"]["chambers"]) CHECK(ch["pressure"].get<double>() >= 0.0);
-    const double residual = m["load"]["relative_residual"].get<double>();
-    if (m["load"]["reachable"].get<bool>()) {
-      ++reachable;
-      CHECK(residual < 1e-6);
-      for (int k = 0; k < 6; ++k) CHECK_THAT(m["twist"][k].get<double>(), WithinAbs(m["load"]["desired"][k].get<double>(), 1e-6 * 0.005 * 10));
-    } else {
-      CHECK(residual > 1e-6);  // and the report says so, with the residual
+    for (const Json& ch : m["load"]["chambers"]) {
+      CHECK(ch["pressure"].get<double>() >= 0.0);
+      CHECK(ch["pressure"].get<double>() <= 9.3);
     }
+    CHECK(m["load"]["operating_pressure"].get<double>() == Approx(7.0));
+    CHECK(m["load"]["reachable"].get<bool>());
+    CHECK(m["load"]["relative_residual"].get<double>() < 1e-6);
+    for (int k = 0; k < 6; ++k) CHECK_THAT(m["twist"][k].get<double>(), WithinAbs(m["load"]["desired"][k].get<double>(), 1e-6 * 0.005 * 10));
   }
   CHECK(motions == 6);
-  CHECK(reachable >= 1);  // lifting the stage needs every chamber alike: always reachable
   const Run text = factstudio("analyze " + source("scenes/fig9-tca-hexapod.yaml"));
-  CHECK_THAT(text.out, Contains("OUT OF REACH") && Contains("reachable (relative residual"));
+  CHECK_THAT(text.out, Contains("from the operating point: every chamber at 7 psi") && Contains("reachable (relative residual"));
+  CHECK_THAT(text.out, !Contains("OUT OF REACH"));
 }

@@ -88,7 +88,11 @@ TEST_CASE("analyze --model large: the Fig. 10 robot beside the linear model and 
 }
 
 TEST_CASE("analyze --model large is deterministic", "[large]") {
-  const std::string args = "analyze " + source("scenes/fig9-tca-hexapod.yaml") + " --model large --json";
+  // The hexapod from rest (the large model takes no operating point yet).
+  testing::TempDir tmp;
+  std::string text = testing::slurp(source("scenes/fig9-tca-hexapod.yaml"));
+  text.erase(text.find("operating_point: {pressure: 7 psi}\n"), std::string("operating_point: {pressure: 7 psi}\n").size());
+  const std::string args = "analyze " + tmp.write("hexapod.yaml", text) + " --model large --json";
   const Run a = factstudio(args), b = factstudio(args);
   REQUIRE(a.exitCode == 0);
   CHECK(a.out == b.out);
