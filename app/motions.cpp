@@ -193,28 +193,52 @@ fact::RobotLoading LargeDeflectionModel::loadingOf(const std::vector<Term>& term
   return loading;
 }
 
+std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::operatingTerms() {
+  std::vector<Term> out;
+  for (std::size_t i = 0; i < scene_.tcas.size(); ++i)
+    if (scene_.tcas[i].operatingPressure) {
+      const double f = calibrationFor(i).force(*scene_.tcas[i].operatingPressure) / 3.0;
+      for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, f});
+    }
+  return out;
+}
+
+std::optional<fact::RobotLoading> LargeDeflectionModel::baseLoading(const fact::RobotRods& rods) {
+  const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
+  const std::vector<Term> operating = operatingTerms();
+  if (!heavy && operating.empty()) return std::nullopt;
+  fact::RobotLoading base = heavy ? fact::gravityLoading(scene_.mechanism) : fact::RobotLoading::none(rods.rods.size());
+  if (!operating.empty()) base = fact::sumOf(base, loadingOf(operating, rods));
+  return base;
+}
+
 LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool warm) {
-  const Setup setup = setupFor(terms);
+  // The legs an operating point drives are set up as driven, whatever this motion drives.
+  std::vector<Term> all = operatingTerms();
+  const bool operating = !all.empty();
+  all.insert(all.end(), terms.begin(), terms.end());
+  const Setup setup = setupFor(all);
   const std::vector<bool>& ideal = setup.idealActuator;
   fact::LargeDeflectionSolver& solver = *setup.solver;
   // Gravity: motions are measured from the robot sagging under its own weight, as an
-  // experiment measures them from the unpressurised robot.
+  // experiment measures them from the unpressurised robot; at an operating point, from the
+  // pose the robot holds there.
   const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
-  const fact::RobotLoading weight = fact::gravityLoading(scene_.mechanism);
-  if (heavy && !solvers_->sag.count(ideal)) {
+  const std::optional<fact::RobotLoading> base = baseLoading(setup.rods);
+  if (base && !solvers_->sag.count(ideal)) {
     solver.reset();
-    const fact::RobotSolveReport sr = solver.solve(weight);
+    const fact::RobotSolveReport sr = solver.solve(*base);
     solvers_->sagReport[ideal] = sr;
     solvers_->sag[ideal] = solver.equilibrium().stage;
     warm = false;
   }
   if (!warm) solver.reset();
   fact::RobotLoading loading = loadingOf(terms, setup.rods);
-  if (heavy) loading = fact::sumOf(weight, loading);
+  if (base) loading = fact::sumOf(*base, loading);
   fact::RobotSolveReport r = solver.solve(loading);
-  if (heavy && !solvers_->sagReport[ideal].converged) {
+  if (base && !solvers_->sagReport[ideal].converged) {
     r.converged = false;
-    r.message = "under its own weight alone: " + solvers_->sagReport[ideal].message;
+    r.message = std::string(operating ? "at the operating point alone: " : "under its own weight alone: ") + solvers_->sagReport[ideal].message;
   }
 
   LargeMotion out;
@@ -226,8 +250,9 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
   out.residual = r.residual;
   out.equilibrium = solver.equilibrium();
   out.idealActuator = ideal;
-  const fact::RigidTransform rest = heavy ? solvers_->sag[ideal] : fact::RigidTransform();
-  if (heavy) out.sag = rest;
+  const fact::RigidTransform rest = base ? solvers_->sag[ideal] : fact::RigidTransform();
+  if (operating) out.operatingPose = rest;
+  else if (heavy) out.sag = rest;
   out.screw = fact::log(out.equilibrium.stage * rest.inverse());
   // The paper's script on the scene's own measured points (the FEA posts), so that the
   // large-deflection motion is read exactly as the measurement was; else a frame at the
@@ -254,11 +279,11 @@ LargeMotion LargeDeflectionModel::matchRotation(const std::vector<Term>& unit, d
   for (Term& t : scaled) t.magnitude *= guess;
   LargeMotion first = solve(scaled);
   if (!first.converged) return first;
-  const Setup setup = setupFor(unit);  // the solver `first` left at its equilibrium
-  const bool heavy = first.sag.has_value();
-  const fact::RobotLoading weight = fact::gravityLoading(scene_.mechanism);
-  const fact::RotationMatch m = fact::matchRotation(*setup.solver, loadingOf(unit, setup.rods), dtheta, guess, heavy ? &weight : nullptr,
-                                                    heavy ? *first.sag : fact::RigidTransform());
+  std::vector<Term> all = operatingTerms();
+  all.insert(all.end(), unit.begin(), unit.end());
+  const Setup setup = setupFor(all);  // the solver `first` left at its equilibrium
+  const std::optional<fact::RobotLoading> base = baseLoading(setup.rods);
+  const fact::RotationMatch m = fact::matchRotation(*setup.solver, loadingOf(unit, setup.rods), dtheta, guess, base ? &*base : nullptr, first.base());
   magnitude = m.magnitude;
   // Re-solve from rest at the matched load, so the result does not depend on the path.
   scaled = unit;
@@ -337,8 +362,9 @@ LargeDeflectionModel::TwistSolve LargeDeflectionModel::solveForTwist(const fact:
 
 std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::chamberTerms(std::size_t i, const std::array<double, 3>& pressures) {
   const fact::PressureCalibration& cal = calibrationFor(i);
+  const std::optional<double> p0 = scene_.tcas[i].operatingPressure;
   std::vector<Term> out;
-  for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, cal.force(pressures[k]) / 3.0});  // a third of the TCA's force per chamber
+  for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, (cal.force(pressures[k]) - (p0 ? cal.force(*p0) : 0.0)) / 3.0});  // a third of the TCA's force per chamber
   return out;
 }
 
@@ -386,14 +412,7 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
   SceneMotions result;
   result.options = options;
   std::unique_ptr<LargeDeflectionModel> large;
-  if (options.model == MotionModel::Large) {
-    // Not yet: the rods would have to be solved at the operating point first and each motion
-    // measured from that pose.
-    for (const TcaSpec& t : scene.tcas)
-      if (t.operatingPressure)
-        throw SceneError({scene.path, 0, 0}, "operating_point", "the large-deflection model does not take an operating point yet: use --model linear for this scene");
-    large = std::make_unique<LargeDeflectionModel>(scene, a, options);
-  }
+  if (options.model == MotionModel::Large) large = std::make_unique<LargeDeflectionModel>(scene, a, options);
   using Term = LargeDeflectionModel::Term;
   const auto calibrationError = [](const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
     return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
@@ -416,21 +435,25 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
         // the calibration as this model reads it.
         const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
         Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+        Eigen::VectorXd base = Eigen::VectorXd::Zero(n);  // the chamber forces at the operating point
         for (Eigen::Index k = 0; k < n; ++k) {
           const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
           if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
           std::tie(lo[k], hi[k]) = chamberForceRange(large->calibrationFor(i));
+          if (scene.tcas[i].operatingPressure) base[k] = large->calibrationFor(i).force(*scene.tcas[i].operatingPressure) / 3.0;
+          lo[k] -= base[k];
+          hi[k] -= base[k];
         }
         const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, lo, hi);
         Json chambers = Json::array();
         for (std::size_t k = 0; k < ts.terms.size(); ++k) {
           const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
+          const auto kk = static_cast<Eigen::Index>(k);
           Json e{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
-                 {"force", u.fromSi(ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
-          if (std::isfinite(hi[static_cast<Eigen::Index>(k)])) {
+                 {"force", u.fromSi(base[kk] + ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
+          if (std::isfinite(hi[kk])) {
             const fact::PressureCalibration& cal = large->calibrationFor(ts.terms[k].constraint);
-            e["pressure"] = u.fromSi(cal.pressure(3.0 * std::clamp(ts.terms[k].magnitude, lo[static_cast<Eigen::Index>(k)], hi[static_cast<Eigen::Index>(k)])),
-                                     Dimension::Pressure);
+            e["pressure"] = u.fromSi(cal.pressure(3.0 * (base[kk] + std::clamp(ts.terms[k].magnitude, lo[kk], hi[kk]))), Dimension::Pressure);
           }
           chambers.push_back(e);
         }

@@ -30,7 +30,12 @@ struct LargeMotion {
   /// Under gravity: the stage's pose sagging under the robot's weight alone, from which
   /// the motion is measured. Empty without gravity.
   std::optional<fact::RigidTransform> sag;
-  fact::Twist screw;       ///< exact finite screw from rest, or from the sag (exp() of it times the sag is the pose)
+  /// At an operating point: the stage's pose with every chamber at its operating pressure
+  /// (and the robot's weight), from which the motion is measured instead.
+  std::optional<fact::RigidTransform> operatingPose;
+  fact::Twist screw;       ///< exact finite screw from rest, or from the sag or operating pose (exp() of it times that pose is the pose)
+  /// The pose the motion is measured from (identity: rest).
+  fact::RigidTransform base() const { return operatingPose ? *operatingPose : sag ? *sag : fact::RigidTransform(); }
   fact::StagePoints points;  ///< stage points (at rest) for the paper's three-point script...
   fact::Twist threePoint;    ///< ...and the twist it gives for the solved pose
   int iterations = 0, loadSteps = 0;
@@ -124,7 +129,8 @@ class LargeDeflectionModel {
   /// Whether the actuated leg `i` is an elastic rod (true) or an ideal actuator.
   bool legIsRod(std::size_t i) const;
   /// The chamber loads of TCA `i` at these chamber pressures, through its calibration as this
-  /// model reads it (rod legs: the chambers' blocked force; ideal actuators: the linear force).
+  /// model reads it (rod legs: the chambers' blocked force; ideal actuators: the linear force),
+  /// as changes from its operating point when it has one.
   std::vector<Term> chamberTerms(std::size_t i, const std::array<double, 3>& pressures);
   /// The calibration of TCA `i` as this model reads it.
   const fact::PressureCalibration& calibrationFor(std::size_t i);
@@ -140,6 +146,10 @@ class LargeDeflectionModel {
     fact::LargeDeflectionSolver* solver = nullptr;
   };
   Setup setupFor(const std::vector<Term>& terms);
+  /// Every chamber at its operating pressure (empty: no operating point).
+  std::vector<Term> operatingTerms();
+  /// What every solve starts from: the weight and the operating point, when there are.
+  std::optional<fact::RobotLoading> baseLoading(const fact::RobotRods& rods);
   fact::RobotLoading loadingOf(const std::vector<Term>& terms, const fact::RobotRods& rods) const;
   const Scene& scene_;
   const fact::Analysis& analysis_;

@@ -141,6 +141,12 @@ Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& sc
                     {"translation", vec(lm.sag->translation() / L)},
                     {"reference_displacement", vec((lm.sag->applyToPoint(ref) - ref) / L)}};
   }
+  if (lm.operatingPose) {
+    // At an operating point the motion is measured from the pose held there.
+    j["operating_pose"] = Json{{"rotation_vector", vec(fact::rotationLog(lm.operatingPose->rotation()))},
+                               {"translation", vec(lm.operatingPose->translation() / L)},
+                               {"reference_displacement", vec((lm.operatingPose->applyToPoint(ref) - ref) / L)}};
+  }
   if (!lm.converged) j["message"] = lm.message;
   return j;
 }

@@ -88,7 +88,7 @@ TEST_CASE("analyze --model large: the Fig. 10 robot beside the linear model and 
 }
 
 TEST_CASE("analyze --model large is deterministic", "[large]") {
-  // The hexapod from rest (the large model takes no operating point yet).
+  // The hexapod from rest, chambers pushing only.
   testing::TempDir tmp;
   std::string text = testing::slurp(source("scenes/fig9-tca-hexapod.yaml"));
   text.erase(text.find("operating_point: {pressure: 7 psi}\n"), std::string("operating_point: {pressure: 7 psi}\n").size());

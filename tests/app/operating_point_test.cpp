@@ -144,12 +144,35 @@ TEST_CASE("operating_point: checked where it is read", "[tca][operating][robust]
   const testing::Run r2 = testing::factstudio("analyze " + tmp.write("leg.yaml", perLeg));
   CHECK(r2.exitCode == 2);
   CHECK_THAT(r2.err, Contains("constraints[0].operating_pressure"));
-  const testing::Run r3 = testing::factstudio("analyze --model large " + testing::source("scenes/fig9-tca-hexapod.yaml"));
-  CHECK(r3.exitCode == 2);
-  CHECK_THAT(r3.err, Contains("does not take an operating point yet"));
   std::string wires = testing::slurp(testing::source("scenes/fig3-three-wires.yaml"));
   wires.replace(wires.find("stage:"), 6, "operating_point: {pressure: 3 psi}\nstage:");
   const testing::Run r4 = testing::factstudio("analyze " + tmp.write("wires.yaml", wires));
   CHECK(r4.exitCode == 2);
   CHECK_THAT(r4.err, Contains("operating_point") && Contains("no TCA"));
+}
+
+TEST_CASE("Fig. 9 hexapod at its operating point in the large-deflection model: the rods hold the operating pose, and the six motions are reached from it", "[tca][operating][large]") {
+  const testing::Run r = testing::factstudio("analyze --json --model large " + testing::source("scenes/fig9-tca-hexapod.yaml"));
+  REQUIRE(r.exitCode == 0);
+  const app::Json j = app::Json::parse(r.out);
+  int motions = 0;
+  for (const app::Json& m : j["motions"]) {
+    if (!m.contains("large")) continue;
+    ++motions;
+    INFO(m["name"].get<std::string>());
+    const app::Json& g = m["large"];
+    CHECK(g["converged"].get<bool>());
+    CHECK(g["load"]["reachable"].get<bool>());
+    CHECK(g["load"]["relative_residual"].get<double>() <= 1e-6);
+    for (const app::Json& ch : g["load"]["chambers"]) {
+      CHECK(ch["pressure"].get<double>() >= 0.0);
+      CHECK(ch["pressure"].get<double>() <= 9.3);
+    }
+    // Every chamber at 7 psi lifts the stage: the motion is measured from there, not from rest.
+    CHECK(g["operating_pose"]["translation"][2].get<double>() > 0.01);
+    // The solved finite screw is the motion asked for, from the operating pose.
+    for (int k = 0; k < 6; ++k)
+      CHECK_THAT(g["finite_screw"]["twist"][k].get<double>(), Catch::Matchers::WithinAbs(g["load"]["desired"][k].get<double>(), 1e-7));
+  }
+  CHECK(motions == 6);
 }
