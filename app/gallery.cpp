@@ -87,7 +87,7 @@ nav a { margin-right: 14px; }
 a { color: #1f5fbf; }
 .desc { margin: 4px 0; color: #444; }
 .links a { margin-right: 16px; font-size: 0.92em; }
-.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(min(340px, 100%), 1fr)); gap: 18px; margin: 14px 0; }
+.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(min(440px, 100%), 1fr)); gap: 18px; margin: 14px 0; }
 figure { margin: 0; background: #fff; border: 1px solid #e1e1e6; border-radius: 6px; padding: 8px; }
 figure img, figure video { width: 100%; height: auto; display: block; }
 figcaption { font-size: 0.86em; color: #333; margin-top: 6px; }

@@ -450,7 +450,13 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
       // The stage moved by the motion (exponential map), exaggerated for small motions.
       const fact::RigidTransform X = fact::exp(mo.twist * o.exaggeration);
       TriangleMesh ghostStage = stage;
-      for (auto& p : ghostStage.positions) p = X.applyToPoint(p.cast<double>()).cast<float>();
+      // Grown by 1 % about its centre: a motion that keeps the stage in its own plane (a
+      // rotation about its normal) would otherwise leave two faces at one depth, which
+      // render as speckle.
+      Vec3 centre = Vec3::Zero();
+      for (const auto& p : stage.positions) centre += p.cast<double>();
+      centre /= std::max<double>(1.0, double(stage.positions.size()));
+      for (auto& p : ghostStage.positions) p = X.applyToPoint(centre + 1.01 * (p.cast<double>() - centre)).cast<float>();
       Appearance ghost = style::kStage;
       ghost.opacity = 0.45f;
       fig.add(mo.name + " moved stage", std::move(ghostStage), ghost);

@@ -196,22 +196,17 @@ TEST_CASE("importMesh: a PLY header must be PLY throughout", "[mesh][import][rob
   CHECK(geometry::importMesh(tmp.write("crlf.ply", crlf), 1.0).triangles.size() == 1);
   // An unknown property type once made assimp spin past 10 s (the fuzzer's input is kept in
   // tests/fuzz/regressions/mesh/); a misspelt coordinate was read as zeros, exit 0.
-  std::string unknownType = good;
-  unknownType.replace(unknownType.find("float x"), 7, "f<amfloat x");
-  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("type.ply", unknownType), 1.0), Contains("type.ply") && Contains("line 4") && Contains("TYPE one of"));
-  std::string misspelt = good;
-  misspelt.replace(misspelt.find("float y"), 7, "float yy");
-  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("misspelt.ply", misspelt), 1.0), Contains("misspelt.ply") && Contains("no 'y' property"));
-  std::string keyword = good;
-  keyword.replace(keyword.find("property float z"), 8, "py");
-  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("keyword.ply", keyword), 1.0), Contains("keyword.ply") && Contains("not a PLY header keyword"));
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    return text.replace(text.find(from), from.size(), to);
+  };
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("type.ply", edited("float x", "f<amfloat x")), 1.0), Contains("type.ply") && Contains("line 4") && Contains("TYPE one of"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("misspelt.ply", edited("float y", "float yy")), 1.0), Contains("misspelt.ply") && Contains("no 'y' property"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("keyword.ply", edited("property float z", "py float z")), 1.0), Contains("keyword.ply") && Contains("not a PLY header keyword"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("format.ply", "ply\nformat utf8 1.0\n" + vertices + faces), 1.0), Contains("format.ply") && Contains("the format is"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("magic.ply", "\x02ply\nformat ascii 1.0\n" + vertices + faces), 1.0), Contains("magic.ply") && Contains("starts with the line"));
-  std::string count = good;
-  count.replace(count.find("vertex 3"), 8, "vertex 3x");
-  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("count.ply", count), 1.0), Contains("count.ply") && Contains("element NAME COUNT"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("count.ply", edited("vertex 3", "vertex 3x")), 1.0), Contains("count.ply") && Contains("element NAME COUNT"));
   // An ASCII body too short for its counts.
-  std::string many = good;
-  many.replace(many.find("vertex 3"), 8, "vertex 3000");
+  const std::string many = edited("vertex 3", "vertex 3000");
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("many.ply", many), 1.0), Contains("many.ply") && Contains("truncated"));
 }
