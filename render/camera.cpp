@@ -19,17 +19,25 @@ Basis basisOf(const Camera& c) {
 }
 }  // namespace
 
-Ray Camera::rayThrough(double x, double y, int width, int height) const {
-  const Basis b = basisOf(*this);
-  const double aspect = static_cast<double>(width) / height;
-  const double sx = (2.0 * x / width - 1.0), sy = (1.0 - 2.0 * y / height);
-  if (orthographic()) {
-    const double h = 0.5 * orthoHeight;
-    return {eye + b.right * (sx * h * aspect) + b.up * (sy * h), b.forward};
-  }
-  const double t = std::tan(0.5 * fovDegrees * M_PI / 180.0);
-  return {eye, (b.forward + b.right * (sx * t * aspect) + b.up * (sy * t)).normalized()};
+RayGenerator::RayGenerator(const Camera& c, int width, int height)
+    : eye_(c.eye),
+      width_(width),
+      height_(height),
+      aspect_(static_cast<double>(width) / height),
+      halfHeight_(0.5 * c.orthoHeight),
+      tanHalf_(std::tan(0.5 * c.fovDegrees * M_PI / 180.0)),
+      orthographic_(c.orthographic()) {
+  const Basis b = basisOf(c);
+  forward_ = b.forward, right_ = b.right, up_ = b.up;
 }
+
+Ray RayGenerator::through(double x, double y) const {
+  const double sx = (2.0 * x / width_ - 1.0), sy = (1.0 - 2.0 * y / height_);
+  if (orthographic_) return {eye_ + right_ * (sx * halfHeight_ * aspect_) + up_ * (sy * halfHeight_), forward_};
+  return {eye_, (forward_ + right_ * (sx * tanHalf_ * aspect_) + up_ * (sy * tanHalf_)).normalized()};
+}
+
+Ray Camera::rayThrough(double x, double y, int width, int height) const { return RayGenerator(*this, width, height).through(x, y); }
 
 fact::Vec3 Camera::project(const fact::Vec3& p, int width, int height) const {
   const Basis b = basisOf(*this);

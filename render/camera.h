@@ -27,6 +27,20 @@ struct Camera {
   fact::Vec3 project(const fact::Vec3& p, int width, int height) const;
 };
 
+/// A camera's rays for one image size, with what every ray shares (the camera's basis, the
+/// field of view's tangent, the aspect ratio) computed once: the same rays as
+/// Camera::rayThrough, bit for bit.
+class RayGenerator {
+ public:
+  RayGenerator(const Camera& camera, int width, int height);
+  Ray through(double x, double y) const;
+
+ private:
+  fact::Vec3 eye_, forward_, right_, up_;
+  double width_, height_, aspect_, halfHeight_, tanHalf_;
+  bool orthographic_;
+};
+
 /// A part of an image, in fractions of its width and height from the top-left corner.
 struct ImageRegion {
   double x0 = 0, y0 = 0, x1 = 1, y1 = 1;

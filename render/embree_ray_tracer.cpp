@@ -106,12 +106,22 @@ struct RayTracer::Impl {
     return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
   }
 
+  // The lights stand where the camera puts them: the same for every sample of a render.
+  struct Lights {
+    Vec3 key, fill, keyAcross1, keyAcross2;
+    explicit Lights(const Camera& cam) {
+      const Vec3 forward = (cam.target - cam.eye).normalized();
+      const Vec3 right = forward.cross(cam.up).normalized(), up = right.cross(forward);
+      key = (-forward + 0.9 * up - 0.7 * right).normalized();  // upper left, behind the viewer
+      fill = (-forward + 0.2 * up + 0.9 * right).normalized();
+      keyAcross1 = orthogonal(key), keyAcross2 = key.cross(keyAcross1);
+    }
+  };
+
   // One camera sample: front-to-back compositing through translucent layers.
-  Rgba shade(const Ray& ray, const Camera& cam, Sampler& rng, std::uint64_t& rays) const {
-    const Vec3 forward = (cam.target - cam.eye).normalized();
-    const Vec3 right = forward.cross(cam.up).normalized(), up = right.cross(forward);
-    const Vec3 key = (-forward + 0.9 * up - 0.7 * right).normalized();  // upper left, behind the viewer
-    const Vec3 fill = (-forward + 0.2 * up + 0.9 * right).normalized();
+  Rgba shade(const Ray& ray, const Lights& lights, Sampler& rng, std::uint64_t& rays) const {
+    const Vec3& key = lights.key;
+    const Vec3& fill = lights.fill;
     const double eps = 1e-4 * size;
 
     double r = 0, g = 0, b = 0, transmit = 1.0;
@@ -130,8 +140,7 @@ struct RayTracer::Impl {
 
       // Soft key shadow: a jittered direction inside a 4-degree cone around the key light.
       const double a1 = 2 * M_PI * rng.next(), rad = 0.07 * std::sqrt(rng.next());
-      const Vec3 t1 = orthogonal(key), t2 = key.cross(t1);
-      const Vec3 k = (key + rad * (std::cos(a1) * t1 + std::sin(a1) * t2)).normalized();
+      const Vec3 k = (key + rad * (std::cos(a1) * lights.keyAcross1 + std::sin(a1) * lights.keyAcross2)).normalized();
       const double keyTerm = std::max(0.0, n.dot(k)) * (occluded(q, k, 1e30) ? 0.0 : 1.0);
       const double fillTerm = std::max(0.0, n.dot(fill));
       // Ambient occlusion: one cosine-weighted ray of limited reach.
@@ -196,6 +205,8 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
   std::mutex progressMutex;
   std::atomic<bool> cancelled{false};
 
+  const RayGenerator primary(camera, s.width, s.height);  // per render, not per ray
+  const Impl::Lights lights(camera);
   const auto work = [&] {
     std::uint64_t rays = 0;
     for (int tile = next++; tile < tiles && !cancelled; tile = next++) {
@@ -207,7 +218,7 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
             Sampler rng(static_cast<std::uint32_t>(y * s.width + x), static_cast<std::uint32_t>(k), s.seed);
             // Stratified: sample k jitters inside cell (k mod n, k div n) of an n x n grid.
             const double jx = ((k % strata) + rng.next()) / strata, jy = ((k / strata % strata) + rng.next()) / strata;
-            const Rgba c = impl_->shade(camera.rayThrough(x + jx, y + jy, s.width, s.height), camera, rng, rays);
+            const Rgba c = impl_->shade(primary.through(x + jx, y + jy), lights, rng, rays);
             r += c.r, g += c.g, b += c.b, a += c.a;
           }
           const double inv = 1.0 / s.samplesPerPixel;

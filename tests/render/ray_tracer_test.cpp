@@ -88,6 +88,30 @@ TEST_CASE("RenderSettings: sizes and sample counts out of range are refused", "[
   CHECK_THROWS_WITH(tracer.render(camera(), s), Catch::Matchers::Contains("samples per pixel"));
 }
 
+TEST_CASE("RayGenerator: the rays a camera's basis gives, computed once per render, bit for bit", "[render][camera]") {
+  // The pinhole model written out per ray, as the tracer once did: the generator that
+  // hoists the basis and the tangent must give the very same bits (the pictures stay).
+  const auto perRay = [](const render::Camera& c, double x, double y, int w, int h) {
+    const Vec3 f = (c.target - c.eye).normalized();
+    const Vec3 r = f.cross(c.up).normalized(), u = r.cross(f);
+    const double aspect = static_cast<double>(w) / h, sx = 2.0 * x / w - 1.0, sy = 1.0 - 2.0 * y / h;
+    if (c.orthographic()) return render::Ray{c.eye + r * (sx * 0.5 * c.orthoHeight * aspect) + u * (sy * 0.5 * c.orthoHeight), f};
+    const double t = std::tan(0.5 * c.fovDegrees * M_PI / 180.0);
+    return render::Ray{c.eye, (f + r * (sx * t * aspect) + u * (sy * t)).normalized()};
+  };
+  for (double ortho : {0.0, 3.0}) {
+    render::Camera c = camera();
+    c.orthoHeight = ortho;
+    const render::RayGenerator g(c, 97, 61);
+    for (double x : {0.0, 0.5, 13.37, 96.99})
+      for (double y : {0.0, 30.5, 60.75}) {
+        const render::Ray a = g.through(x, y), b = perRay(c, x, y, 97, 61);
+        CHECK(a.origin == b.origin);
+        CHECK(a.direction == b.direction);
+      }
+  }
+}
+
 TEST_CASE("Camera: project inverts rayThrough, perspective and orthographic", "[render][camera]") {
   for (double ortho : {0.0, 3.0}) {
     render::Camera c = camera();
