@@ -8,4 +8,6 @@ find_package(Freetype REQUIRED)
 
 add_library(render image.cpp png.cpp output_file.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp plot.cpp embree_ray_tracer.cpp osmesa_rasterizer.cpp)
 add_library(fact::render ALIAS render)
-target_link_libraries(render PUBLIC fact::geometry PRIVATE embree PkgConfig::OSMESA Freetype::Freetype PNG::PNG Threads::Threads fact_warnings)
+target_link_libraries(render PUBLIC fact::geometry PRIVATE embree Freetype::Freetype PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} fact_warnings)
+# OSMesa's headers only: the library is opened at the first raster render (osmesa_rasterizer.cpp).
+target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})

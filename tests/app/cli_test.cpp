@@ -296,3 +296,24 @@ TEST_CASE("Fig. 9 hexapod: from its operating point each of the six motions is d
   CHECK_THAT(text.out, Contains("from the operating point: every chamber at 7 psi") && Contains("reachable (relative residual"));
   CHECK_THAT(text.out, !Contains("OUT OF REACH"));
 }
+
+TEST_CASE("Commands that do not rasterize never load OSMesa (nor the LLVM it brings)", "[cli][start]") {
+  // The dynamic loader's own log: which libraries each command initialises.
+  testing::TempDir tmp;
+  const auto loads = [&](const std::string& args) {
+    const std::string log = tmp.file("ld.log");
+    const std::string cmd = "LD_DEBUG=libs LD_DEBUG_OUTPUT=" + log + " " + std::string(FACTSTUDIO_BIN) + " " + args + " >/dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::string all;
+    for (const auto& e : std::filesystem::directory_iterator(tmp.file("")))
+      if (e.path().filename().string().rfind("ld.log", 0) == 0) {
+        all += testing::slurp(e.path().string());
+        std::filesystem::remove(e.path());
+      }
+    return all;
+  };
+  const std::string scene = source("scenes/fig3-three-wires.yaml");
+  CHECK_THAT(loads("analyze " + scene), !Contains("libOSMesa") && !Contains("libLLVM"));
+  CHECK_THAT(loads("loads " + scene + " --twist '0 0 0 0 0 1'"), !Contains("libOSMesa"));
+  CHECK_THAT(loads("render " + scene + " --renderer raster --size 32x24 -q -o " + tmp.file("r.png")), Contains("libOSMesa"));
+}
