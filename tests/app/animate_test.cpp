@@ -115,8 +115,9 @@ TEST_CASE("The sweep plot's CSV holds the data its SVG draws, and a PNG comes be
   const std::vector<std::vector<std::pair<std::string, int>>> expected = {{{"linear", 1}, {"large", 1}}, {{"linear", 2}, {"linear", 3}, {"large", 2}, {"large", 3}}};
   const std::vector<std::vector<int>> measuredColumns = {{1}, {2, 3}};
   for (int p = 0; p < 2; ++p) {
-    const auto [x0, xPerPixel] = axis(panels[p], xTick);
-    const auto [y0, yPerPixel] = axis(panels[p], yTick);
+    const auto xAxis = axis(panels[p], xTick), yAxis = axis(panels[p], yTick);  // (first tick, value per pixel)
+    const std::pair<double, double> x0 = xAxis.first, y0 = yAxis.first;
+    const double xPerPixel = xAxis.second, yPerPixel = yAxis.second;
     const auto toData = [&](double px, double py) { return std::pair{x0.second + (px - x0.first) * xPerPixel, y0.second + (py - y0.first) * yPerPixel}; };
     const auto drawn = paths(panels[p]);
     REQUIRE(drawn.size() == expected[static_cast<std::size_t>(p)].size());
