@@ -27,5 +27,7 @@ class Image {
 
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value, clamped to [0, 1].
 float linearToSrgb(float linear);
+/// The 8-bit code of linearToSrgb(linear), by table (the same bytes, without a pow).
+std::uint8_t linearToSrgb8(float linear);
 
 }  // namespace render
