@@ -4,11 +4,14 @@
 // Baseline, measured in the same run: the same evaluation written literally from the
 // paper with dynamic-size matrices and explicit inverses (S^-1 and N^-1 by inversion,
 // the kernel by full-pivot LU, Eq. (16) through the normal equations). Compare the
-// "designs/s" counters of the two, not absolute times, across machines.
+// "designs/s (wall)" counters of the two, not absolute times, across machines; every rate
+// is per wall-clock second, for one thread and for two.
 
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+
+#include <chrono>
 
 #include "fact/analysis.h"
 #include "fact/synthesis.h"
@@ -54,14 +57,23 @@ double evaluateLiterally(const Mechanism& m, const Twist& desired) {
   return f.sum() + static_cast<double>(pfs.cols());
 }
 
+// Designs per wall-clock second: each thread counts its own designs over its own wall
+// time, and the counters of the threads add up (Google Benchmark sums them), so with two
+// threads it is what both cores deliver together.
+void countWall(benchmark::State& state, std::chrono::steady_clock::time_point start, const char* name = "designs/s (wall)") {
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  state.counters[name] = seconds > 0 ? static_cast<double>(state.iterations()) / seconds : 0.0;
+}
+
 template <double (*Evaluate)(const Mechanism&, const Twist&)>
 void run(benchmark::State& state, const Mechanism& m, const Twist& desired) {
   double sink = 0.0;
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     sink += Evaluate(m, desired);
     benchmark::DoNotOptimize(sink);
   }
-  state.counters["designs/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  countWall(state, start);
 }
 
 const Mechanism kThreeLeg = testing::fig10Robot();
@@ -73,32 +85,34 @@ void ThreeLegLiteralBaseline(benchmark::State& s) { run<evaluateLiterally>(s, kT
 void SixLeg(benchmark::State& s) { run<evaluate>(s, kSixLeg, kUp); }
 void SixLegLiteralBaseline(benchmark::State& s) { run<evaluateLiterally>(s, kSixLeg, kUp); }
 void ThreeLegFullAnalysis(benchmark::State& state) {
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) benchmark::DoNotOptimize(analyze(kThreeLeg).dof());
-  state.counters["designs/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  countWall(state, start);
 }
 
 // Synthesis (Sec. 4) of whole requests: every candidate placed, built and tuned. Each
 // tuning step is a design evaluation, so compare "requests/s" with "designs/s" above.
 void SynthesizeExample1(benchmark::State& state) {
   const std::vector<Twist> desired{Twist::rotation(Vec3(0, 0, 0.025), Vec3::UnitX(), 1.0), Twist::translation(Vec3::UnitZ())};
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) benchmark::DoNotOptimize(synthesize(desired).candidates.size());
-  state.counters["requests/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  countWall(state, start, "requests/s (wall)");
 }
 void SynthesizeThreeWireRoundTrip(benchmark::State& state) {
   const std::vector<Twist> desired = analyze(testing::threeWires()).afs.span.basis;
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) benchmark::DoNotOptimize(synthesize(desired).candidates.size());
-  state.counters["requests/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  countWall(state, start, "requests/s (wall)");
 }
 
-BENCHMARK(ThreeLeg);
-BENCHMARK(ThreeLegLiteralBaseline);
-BENCHMARK(SixLeg);
-BENCHMARK(SixLegLiteralBaseline);
-BENCHMARK(ThreeLegFullAnalysis);
-BENCHMARK(SynthesizeExample1)->Unit(benchmark::kMillisecond);
-BENCHMARK(SynthesizeThreeWireRoundTrip)->Unit(benchmark::kMillisecond);
-// Both cores: independent designs evaluated on two threads.
-BENCHMARK(ThreeLeg)->Threads(2)->UseRealTime();
+// One thread and two (independent designs on both cores), each beside its baseline.
+BENCHMARK(ThreeLeg)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(ThreeLegLiteralBaseline)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(SixLeg)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(SixLegLiteralBaseline)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(ThreeLegFullAnalysis)->UseRealTime();
+BENCHMARK(SynthesizeExample1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(SynthesizeThreeWireRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
