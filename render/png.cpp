@@ -12,7 +12,7 @@
 namespace render {
 namespace {
 
-void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, const std::string& path) {
+void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, const std::string& path, PngEffort effort = PngEffort::kSmall) {
   OutputFile out(path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -21,6 +21,7 @@ void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, co
     throw ImageError(path + ": PNG encoding failed");
   }
   png_init_io(png, out.stream());
+  if (effort == PngEffort::kFast) png_set_compression_level(png, 1);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
@@ -33,9 +34,9 @@ void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, co
 
 }  // namespace
 
-void writePng(const Image& image, const std::string& path, bool withAlpha) {
+void writePng(const Image& image, const std::string& path, bool withAlpha, PngEffort effort) {
   std::vector<std::uint8_t> rgba = image.toSrgb8();
-  if (withAlpha) return writeRgba(rgba.data(), image.width(), image.height(), 4, path);
+  if (withAlpha) return writeRgba(rgba.data(), image.width(), image.height(), 4, path, effort);
   // Composite over white: the paper's background.
   std::vector<std::uint8_t> rgb;
   rgb.reserve(rgba.size() / 4 * 3);
@@ -43,7 +44,7 @@ void writePng(const Image& image, const std::string& path, bool withAlpha) {
     const int a = rgba[i + 3];
     for (int c = 0; c < 3; ++c) rgb.push_back(static_cast<std::uint8_t>((rgba[i + c] * a + 255 * (255 - a) + 127) / 255));
   }
-  writeRgba(rgb.data(), image.width(), image.height(), 3, path);
+  writeRgba(rgb.data(), image.width(), image.height(), 3, path, effort);
 }
 
 void writePng(const Png& png, const std::string& path) { writeRgba(png.rgba.data(), png.width, png.height, 4, path); }

@@ -14,8 +14,12 @@ class ImageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How hard zlib works: kSmall (its default, for files that are kept) or kFast (level 1,
+/// for frames that only pass through on their way to a video encoder).
+enum class PngEffort { kSmall, kFast };
+
 /// 8-bit sRGB RGBA (alpha kept when `withAlpha`, else RGB on white). Throws ImageError.
-void writePng(const Image& image, const std::string& path, bool withAlpha = false);
+void writePng(const Image& image, const std::string& path, bool withAlpha = false, PngEffort effort = PngEffort::kSmall);
 
 /// 8-bit RGBA pixels of a PNG file, as stored (no colour conversion).
 struct Png {

@@ -51,7 +51,8 @@ std::string writeFrames(int frames, const std::function<Image(int)>& frame, cons
     for (int k = 0; k < frames; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "frame-%04d.png", k);
-      writePng(frame(k), (folder / name).string(), alpha);
+      // Frames bound for the encoder are read once and deleted: fast zlib, not small files.
+      writePng(frame(k), (folder / name).string(), alpha, encode ? PngEffort::kFast : PngEffort::kSmall);
       if (progress) progress(double(k + 1) / frames);
     }
     if (!encode) return folder.string();
