@@ -144,7 +144,10 @@ int main(int argc, char** argv) {
   std::string viewName, outPath, scenesDir = "scenes", outDir = "figures";
   const auto renderFlags = [&](CLI::App* c) {
     c->add_option("--size", ro.size, "image size WIDTHxHEIGHT (default: the view's, else 960x720)");
-    c->add_option("--spp", ro.spp, "samples per pixel (default 16)");
+    c->add_option("--spp", ro.spp, "the most samples a pixel takes (default 16)");
+    c->add_option("--noise", ro.noise,
+                  "adaptive sampling: a pixel stops once the standard error of its brightness (0..1) is below this, and its neighbours' too "
+                  "(default " + std::to_string(render::RenderSettings::kDefaultNoiseThreshold).substr(0, 5) + "; 0: every pixel takes --spp)");
     c->add_option("--threads", ro.threads, "rendering threads (default: every core)");
     c->add_option("--seed", ro.seed, "sampling seed (default 1)");
     c->add_flag("--alpha", ro.alpha, "keep a transparent background (RGBA PNG)");

@@ -53,6 +53,7 @@ render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o)
   rs.height = view.height > 0 ? view.height : 720;
   if (!o.size.empty()) std::tie(rs.width, rs.height) = parseSize(o.size);
   rs.samplesPerPixel = o.spp;
+  rs.noiseThreshold = o.noise;
   rs.threads = o.threads;
   rs.seed = o.seed;
   rs.transparentBackground = o.alpha;

@@ -16,6 +16,7 @@ namespace app {
 struct RenderOptions {
   std::string size, renderer = "ray";  ///< size "WIDTHxHEIGHT" (empty: the view's); renderer "ray" or "raster"
   int spp = 16, threads = 0;
+  double noise = render::RenderSettings::kDefaultNoiseThreshold;  ///< adaptive sampling's threshold (0: every sample everywhere)
   unsigned seed = 1;
   bool alpha = false, quiet = false;
   /// Polled by ray-traced renders between tiles; true abandons the render (RenderCancelled).

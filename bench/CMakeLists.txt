@@ -15,3 +15,7 @@ target_compile_definitions(watch_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(large_deflection_bench large_deflection_bench.cpp)
 target_include_directories(large_deflection_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(large_deflection_bench PRIVATE fact::fact benchmark::benchmark fact_warnings)
+
+add_executable(render_quality render_quality.cpp)
+target_link_libraries(render_quality PRIVATE app_core fact_warnings)
+target_compile_definitions(render_quality PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,12 +1,13 @@
-// Rendering speed for the Fig. 10 view at 1280x720 with 16 samples per pixel: the full ray
-// tracer (seconds per frame, rays per second), the OSMesa rasterizer (frames per second),
-// and, on the same camera rays, the raw Embree traversal with no shading. The ratio of the
-// full renderer's rays/s to the raw traversal's rays/s is the cost of shading.
+// Rendering speed for the Fig. 10 view at 1280x720 on two threads, all wall-clock: the ray
+// tracer at its defaults (16 samples at most, adaptive) and with 16 samples in every pixel
+// (frames/s, and rays/s counting every camera, shadow and occlusion ray), the OSMesa
+// rasterizer (frames/s), and Embree's traversal alone of the very rays the default render
+// casts (RawTraversal). RayTracerFrame's rays/s over RawTraversal's is the share of the time
+// the tracer spends in Embree; the rest is sampling and shading. Quality against time is
+// bench/render_quality's job.
 
 #include <benchmark/benchmark.h>
 
-#include <atomic>
-#include <thread>
 
 #include "app/figures.h"
 #include "render/rasterizer.h"
@@ -25,6 +26,7 @@ struct Fixture {
     s.width = 1280;
     s.height = 720;
     s.samplesPerPixel = 16;
+    s.threads = 2;
     return s;
   }();
 };
@@ -34,40 +36,43 @@ Fixture& fixture() {
   return f;
 }
 
-void RayTracerFrame(benchmark::State& state) {
+void tracerFrames(benchmark::State& state, const render::RenderSettings& settings) {
   Fixture& f = fixture();
   const render::RayTracer tracer(f.figure);
   std::uint64_t rays = 0;
   for (auto _ : state) {
     render::RenderStats stats;
-    benchmark::DoNotOptimize(tracer.render(f.camera, f.settings, {}, &stats));
+    benchmark::DoNotOptimize(tracer.render(f.camera, settings, {}, &stats));
     rays += stats.rays;
   }
   state.counters["rays/s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// The same camera rays (every pixel, every sample), traversal only, on the same threads.
+void RayTracerFrame(benchmark::State& state) { tracerFrames(state, fixture().settings); }
+
+void RayTracerFrameEveryPixel16(benchmark::State& state) {
+  render::RenderSettings s = fixture().settings;
+  s.noiseThreshold = 0.0;
+  tracerFrames(state, s);
+}
+
+// The rays a default render casts (every camera, shadow and occlusion packet, logged once),
+// traversed again by Embree with no shading, on the same two threads: what the tracer would
+// reach if shading and sampling cost nothing.
 void RawTraversal(benchmark::State& state) {
   Fixture& f = fixture();
   const render::RayTracer tracer(f.figure);
-  const render::RenderSettings& s = f.settings;
+  static const render::RayLog log = [&] {
+    render::RayLog l;
+    tracer.render(f.camera, f.settings, {}, nullptr, &l);
+    return l;
+  }();
+  const std::uint64_t perPass = log.rays();
   std::uint64_t rays = 0;
   for (auto _ : state) {
-    std::atomic<int> next{0};
-    std::atomic<std::uint64_t> hits{0};
-    const auto work = [&] {
-      std::uint64_t h = 0;
-      for (int y = next++; y < s.height; y = next++)
-        for (int x = 0; x < s.width; ++x)
-          for (int k = 0; k < s.samplesPerPixel; ++k) h += tracer.traceOnly(f.camera.rayThrough(x + (k % 4 + 0.5) / 4, y + (k / 4 + 0.5) / 4, s.width, s.height));
-      hits += h;
-    };
-    std::thread other(work);
-    work();
-    other.join();
-    benchmark::DoNotOptimize(hits.load());
-    rays += static_cast<std::uint64_t>(s.width) * s.height * s.samplesPerPixel;
+    benchmark::DoNotOptimize(tracer.traverse(log, 2));
+    rays += perPass;
   }
   state.counters["rays/s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
 }
@@ -81,6 +86,7 @@ void RasterizerFrame(benchmark::State& state) {
 
 BENCHMARK(RawTraversal)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(RayTracerFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(RayTracerFrameEveryPixel16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(RasterizerFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

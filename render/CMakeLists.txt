@@ -11,3 +11,6 @@ add_library(fact::render ALIAS render)
 target_link_libraries(render PUBLIC fact::geometry PRIVATE embree Freetype::Freetype PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} fact_warnings)
 # OSMesa's headers only: the library is opened at the first raster render (osmesa_rasterizer.cpp).
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
+# The tracer's packet loops vectorise only when sqrt need not set errno (it is never given a
+# negative number there).
+set_source_files_properties(embree_ray_tracer.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

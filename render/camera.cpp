@@ -37,6 +37,17 @@ Ray RayGenerator::through(double x, double y) const {
   return {eye_, (forward_ + right_ * (sx * tanHalf_ * aspect_) + up_ * (sy * tanHalf_)).normalized()};
 }
 
+RayGenerator::Affine RayGenerator::affine() const {
+  // through() with sx = 2x/w - 1 and sy = 1 - 2y/h expanded in x and y.
+  const fact::Vec3 zero = fact::Vec3::Zero();
+  if (orthographic_) {
+    const double a = halfHeight_ * aspect_;
+    return {eye_ - right_ * a + up_ * halfHeight_, right_ * (2.0 * a / width_), -up_ * (2.0 * halfHeight_ / height_), forward_, zero, zero};
+  }
+  const double a = tanHalf_ * aspect_;
+  return {eye_, zero, zero, forward_ - right_ * a + up_ * tanHalf_, right_ * (2.0 * a / width_), -up_ * (2.0 * tanHalf_ / height_)};
+}
+
 Ray Camera::rayThrough(double x, double y, int width, int height) const { return RayGenerator(*this, width, height).through(x, y); }
 
 fact::Vec3 Camera::project(const fact::Vec3& p, int width, int height) const {

@@ -35,6 +35,14 @@ class RayGenerator {
   RayGenerator(const Camera& camera, int width, int height);
   Ray through(double x, double y) const;
 
+  /// The same rays as affine functions of the pixel position, for a tracer that builds
+  /// them in single precision: the ray through (x, y) leaves origin0 + x originX + y originY
+  /// along direction0 + x directionX + y directionY (normalised).
+  struct Affine {
+    fact::Vec3 origin0, originX, originY, direction0, directionX, directionY;
+  };
+  Affine affine() const;
+
  private:
   fact::Vec3 eye_, forward_, right_, up_;
   double width_, height_, aspect_, halfHeight_, tanHalf_;

@@ -1,16 +1,19 @@
 #include <embree3/rtcore.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <system_error>
-#include <exception>
+#include <thread>
 
 #include "render/ray_tracer.h"
+#include "render/sample_sequence.h"
 
 namespace render {
 
@@ -20,32 +23,98 @@ void RenderSettings::validate() const {
   if (samplesPerPixel < 1 || samplesPerPixel > 4096)
     throw std::invalid_argument("samples per pixel must be between 1 and 4096, got " + std::to_string(samplesPerPixel));
   if (threads < 0) throw std::invalid_argument("the thread count cannot be negative");
+  if (!(noiseThreshold >= 0.0 && noiseThreshold <= 1.0))
+    throw std::invalid_argument("the noise threshold must be between 0 and 1 (0: every pixel takes every sample), got " + std::to_string(noiseThreshold));
+}
+
+std::uint64_t RayLog::rays() const {
+  std::uint64_t n = 0;
+  for (const Packet& p : packets)
+    for (int v : p.valid) n += v != 0;
+  return n;
 }
 
 namespace {
 
-using fact::Vec3;
+using V3 = Eigen::Vector3f;
+constexpr int kPacket = 16;      // rays per Embree packet (rtcIntersect16)
+constexpr int kTile = 16;        // tiles of 16 x 16 pixels, handed to threads
+constexpr int kPassSamples = 4;  // samples a pixel takes per pass
 
-// Counter-based random numbers: a sample's stream depends only on (pixel, sample, seed),
-// never on which thread draws it.
-std::uint32_t hash(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
+// Sample k's points in pair `dimension` for a packet's lanes (a loop that vectorises).
+inline void packetPoints(const std::uint32_t* key, const std::uint32_t* k, std::uint32_t dimension, float* u, float* v) {
+  for (int i = 0; i < kPacket; ++i) {
+    const sampling::UnitPair p = sampling::sequencePoint(key[i], k[i], dimension);
+    u[i] = p.u, v[i] = p.v;
+  }
 }
-struct Sampler {
-  std::uint32_t state;
-  Sampler(std::uint32_t pixel, std::uint32_t sample, std::uint32_t seed) : state(hash(pixel * 9781u + hash(sample * 6271u + hash(seed)))) {}
-  double next() {
-    state = hash(state + 0x9e3779b9u);
-    return (state >> 8) * (1.0 / 16777216.0);
+
+// A unit vector's orthonormal complement without a square root or a branch on its size
+// (Duff et al., "Building an orthonormal basis, revisited", JCGT 2017).
+void basisAround(const V3& n, V3& a, V3& b) {
+  const float sign = std::copysign(1.0f, n.z()), p = -1.0f / (sign + n.z()), q = n.x() * n.y() * p;
+  a = V3(1.0f + sign * n.x() * n.x() * p, sign * q, -sign * n.x());
+  b = V3(q, sign + n.y() * n.y() * p, -n.y());
+}
+
+// Runs job(tile) for every tile on `threads` threads (as many as can be had). An exception
+// in any of them is carried out, and every thread is joined whatever happens.
+void forEachTile(int tiles, int threads, std::atomic<bool>& cancelled, const std::function<void(int)>& job) {
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  const auto work = [&] {
+    try {
+      for (int tile = next++; tile < tiles && !cancelled; tile = next++) job(tile);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+      cancelled = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had (a busy machine): render with those there are
+    }
+  }
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// A pixel's running sums: colour composited over white, and the brightness and coverage
+// moments its error is estimated from.
+struct PixelSums {
+  float r = 0, g = 0, b = 0, a = 0;
+  float y = 0, yy = 0, aa = 0;
+  int n = 0;
+  // The standard error of the mean of brightness or coverage, whichever is larger.
+  float error() const {
+    if (n < 2) return std::numeric_limits<float>::infinity();
+    const float vy = std::max(0.0f, yy - y * y / float(n)) / float(n - 1), va = std::max(0.0f, aa - a * a / float(n)) / float(n - 1);
+    return std::sqrt(std::max(vy, va) / float(n));
   }
 };
 
-Vec3 orthogonal(const Vec3& n) { return std::abs(n.x()) < 0.9 ? n.cross(Vec3::UnitX()).normalized() : n.cross(Vec3::UnitY()).normalized(); }
+struct Sample {
+  int pixel, index;
+};
+
+void record(RayLog* log, bool occlusion, bool coherent, const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,
+            const float* dy, const float* dz, const float* tfar) {
+  RayLog::Packet p;
+  p.occlusion = occlusion, p.coherent = coherent;
+  for (int i = 0; i < kPacket; ++i) {
+    p.valid[i] = valid[i];
+    p.org[0][i] = ox[i], p.org[1][i] = oy[i], p.org[2][i] = oz[i];
+    p.dir[0][i] = dx[i], p.dir[1][i] = dy[i], p.dir[2][i] = dz[i];
+    p.tfar[i] = tfar[i];
+  }
+  log->packets.push_back(p);
+}
 
 }  // namespace
 
@@ -53,8 +122,8 @@ struct RayTracer::Impl {
   RTCDevice device = nullptr;
   RTCScene all = nullptr;     // camera rays see everything
   RTCScene opaque = nullptr;  // shadow and occlusion rays see only opaque parts
-  std::vector<geometry::Appearance> looks;  // by geometry id in `all`
-  double size = 1.0;                        // scene size, for ray offsets and AO distance
+  std::vector<float> lookR, lookG, lookB, lookOpacity;  // by geometry id in `all`
+  float size = 1.0f;                        // scene size, for ray offsets and AO distance
   std::string error;
 
   static void onError(void* self, RTCError, const char* message) { static_cast<Impl*>(self)->error = message ? message : "unknown Embree error"; }
@@ -78,88 +147,194 @@ struct RayTracer::Impl {
     return id;
   }
 
-  bool occluded(const Vec3& from, const Vec3& dir, double far) const {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRay r{};
-    r.org_x = float(from.x()), r.org_y = float(from.y()), r.org_z = float(from.z());
-    r.dir_x = float(dir.x()), r.dir_y = float(dir.y()), r.dir_z = float(dir.z());
-    r.tnear = 0.0f;
-    r.tfar = float(far);
-    r.mask = ~0u;
-    rtcOccluded1(opaque, &ctx, &r);
-    return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
-  }
-
-  bool intersect(const Vec3& from, const Vec3& dir, RTCRayHit& rh) const {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    rh = RTCRayHit{};
-    rh.ray.org_x = float(from.x()), rh.ray.org_y = float(from.y()), rh.ray.org_z = float(from.z());
-    rh.ray.dir_x = float(dir.x()), rh.ray.dir_y = float(dir.y()), rh.ray.dir_z = float(dir.z());
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(all, &ctx, &rh);
-    return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-  }
-
-  // The lights stand where the camera puts them: the same for every sample of a render.
-  struct Lights {
-    Vec3 key, fill, keyAcross1, keyAcross2;
-    explicit Lights(const Camera& cam) {
-      const Vec3 forward = (cam.target - cam.eye).normalized();
-      const Vec3 right = forward.cross(cam.up).normalized(), up = right.cross(forward);
-      key = (-forward + 0.9 * up - 0.7 * right).normalized();  // upper left, behind the viewer
-      fill = (-forward + 0.2 * up + 0.9 * right).normalized();
-      keyAcross1 = orthogonal(key), keyAcross2 = key.cross(keyAcross1);
+  // The camera's rays in single precision, from the generator's affine form.
+  struct CameraRays {
+    V3 origin0, originX, originY, direction0, directionX, directionY;
+    explicit CameraRays(const RayGenerator& g) {
+      const RayGenerator::Affine a = g.affine();
+      origin0 = a.origin0.cast<float>(), originX = a.originX.cast<float>(), originY = a.originY.cast<float>();
+      direction0 = a.direction0.cast<float>(), directionX = a.directionX.cast<float>(), directionY = a.directionY.cast<float>();
     }
   };
 
-  // One camera sample: front-to-back compositing through translucent layers.
-  Rgba shade(const Ray& ray, const Lights& lights, Sampler& rng, std::uint64_t& rays) const {
-    const Vec3& key = lights.key;
-    const Vec3& fill = lights.fill;
-    const double eps = 1e-4 * size;
-
-    double r = 0, g = 0, b = 0, transmit = 1.0;
-    Vec3 origin = ray.origin;
-    for (int layer = 0; layer < 8 && transmit > 1e-3; ++layer) {
-      RTCRayHit rh;
-      ++rays;
-      if (!intersect(origin, ray.direction, rh)) break;
-      rays += 2;  // the shadow and occlusion rays below
-      const geometry::Appearance& look = looks[rh.hit.geomID];
-      const Vec3 p = origin + ray.direction * double(rh.ray.tfar);
-      Vec3 n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-      n.normalize();
-      if (n.dot(ray.direction) > 0) n = -n;  // shade the side the ray sees
-      const Vec3 q = p + n * eps;
-
-      // Soft key shadow: a jittered direction inside a 4-degree cone around the key light.
-      const double a1 = 2 * M_PI * rng.next(), rad = 0.07 * std::sqrt(rng.next());
-      const Vec3 k = (key + rad * (std::cos(a1) * lights.keyAcross1 + std::sin(a1) * lights.keyAcross2)).normalized();
-      const double keyTerm = std::max(0.0, n.dot(k)) * (occluded(q, k, 1e30) ? 0.0 : 1.0);
-      const double fillTerm = std::max(0.0, n.dot(fill));
-      // Ambient occlusion: one cosine-weighted ray of limited reach.
-      const double a2 = 2 * M_PI * rng.next(), s2 = rng.next();
-      const Vec3 u1 = orthogonal(n), u2 = n.cross(u1);
-      const Vec3 h = (std::sqrt(s2) * (std::cos(a2) * u1 + std::sin(a2) * u2) + std::sqrt(1 - s2) * n).normalized();
-      const double ao = occluded(q, h, 0.12 * size) ? 0.0 : 1.0;
-      const double light = 0.30 * (0.35 + 0.65 * ao) + 0.62 * keyTerm + 0.22 * fillTerm;
-
-      const double w = transmit * look.opacity;
-      r += w * look.r * light;
-      g += w * look.g * light;
-      b += w * look.b * light;
-      transmit *= 1.0 - look.opacity;
-      origin = p + ray.direction * eps;
+  // The lights stand where the camera puts them: the same for every sample of a render.
+  struct Lights {
+    V3 key, fill, keyAcross1, keyAcross2;
+    explicit Lights(const Camera& cam) {
+      const fact::Vec3 forward = (cam.target - cam.eye).normalized();
+      const fact::Vec3 right = forward.cross(cam.up).normalized(), up = right.cross(forward);
+      key = (-forward + 0.9 * up - 0.7 * right).normalized().cast<float>();  // upper left, behind the viewer
+      fill = (-forward + 0.2 * up + 0.9 * right).normalized().cast<float>();
+      basisAround(key, keyAcross1, keyAcross2);
     }
-    return Rgba{float(r + transmit), float(g + transmit), float(b + transmit), float(1.0 - transmit)};
-  }
+  };
+
+  std::uint64_t shade(const Sample* samples, int count, const CameraRays& camera, const Lights& lights, std::uint32_t seed, PixelSums* sums, int width,
+                      RayLog* log) const;
 };
+
+namespace {
+
+// sin(2 pi u) and cos(2 pi u) for u in [0, 1), by the half angle in [-pi/2, pi/2) and
+// Taylor polynomials (error below 1e-7): branch-free, so a loop over a packet vectorises.
+inline void sinCosTurn(float u, float& s, float& c) {
+  const float h = float(M_PI) * (u - 0.5f), h2 = h * h;
+  const float sh = h * (1.0f + h2 * (-1.0f / 6 + h2 * (1.0f / 120 + h2 * (-1.0f / 5040 + h2 * (1.0f / 362880 + h2 * (-1.0f / 39916800))))));
+  const float ch = 1.0f + h2 * (-0.5f + h2 * (1.0f / 24 + h2 * (-1.0f / 720 + h2 * (1.0f / 40320 + h2 * (-1.0f / 3628800 + h2 * (1.0f / 479001600))))));
+  s = -2.0f * sh * ch;        // sin(2 pi u) = -sin(2 h)
+  c = 2.0f * sh * sh - 1.0f;  // cos(2 pi u) = -cos(2 h)
+}
+
+}  // namespace
+
+// Up to sixteen camera samples, traced together: front-to-back compositing through
+// translucent layers, with a soft key shadow and one ambient-occlusion ray per layer. Adds
+// each sample's colour to its pixel's sums; returns the rays cast. Every lane's arithmetic is
+// written as a loop over the packet without branches, so that it vectorises (and is compiled
+// for the wider vector units where the processor has them).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+std::uint64_t RayTracer::Impl::shade(const Sample* samples, int count, const CameraRays& camera, const Lights& lights, std::uint32_t seed, PixelSums* sums,
+                                     int width, RayLog* log) const {
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) RTCRay16 shadow, occlusion;
+  alignas(64) int alive[kPacket];  // Embree wants 16-wide valid masks on 64 bytes
+  alignas(64) int hit[kPacket];
+  alignas(64) float ox[kPacket], oy[kPacket], oz[kPacket], dx[kPacket], dy[kPacket], dz[kPacket];
+  alignas(64) float nx[kPacket], ny[kPacket], nz[kPacket], px[kPacket], py[kPacket], pz[kPacket];
+  alignas(64) float r[kPacket] = {}, g[kPacket] = {}, b[kPacket] = {}, transmit[kPacket];
+  alignas(64) float u[kPacket], v[kPacket], cu[kPacket], cv[kPacket];
+  alignas(64) std::uint32_t key[kPacket], index[kPacket];
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < kPacket; ++i) {
+    const Sample& sample = samples[i < count ? i : 0];  // spare lanes repeat the first, masked off
+    key[i] = sampling::pixelKey(static_cast<std::uint32_t>(sample.pixel), seed);
+    index[i] = static_cast<std::uint32_t>(sample.index);
+    alive[i] = i < count ? -1 : 0;
+    transmit[i] = 1.0f;
+    px[i] = float(sample.pixel % width), py[i] = float(sample.pixel / width);
+  }
+  packetPoints(key, index, 0, u, v);
+  for (int i = 0; i < kPacket; ++i) {
+    const float x = px[i] + u[i], y = py[i] + v[i];
+    ox[i] = camera.origin0.x() + x * camera.originX.x() + y * camera.originY.x();
+    oy[i] = camera.origin0.y() + x * camera.originX.y() + y * camera.originY.y();
+    oz[i] = camera.origin0.z() + x * camera.originX.z() + y * camera.originY.z();
+    const float ex = camera.direction0.x() + x * camera.directionX.x() + y * camera.directionY.x();
+    const float ey = camera.direction0.y() + x * camera.directionX.y() + y * camera.directionY.y();
+    const float ez = camera.direction0.z() + x * camera.directionX.z() + y * camera.directionY.z();
+    const float inv = 1.0f / std::sqrt(ex * ex + ey * ey + ez * ez);
+    dx[i] = ex * inv, dy[i] = ey * inv, dz[i] = ez * inv;
+  }
+  const float eps = 1e-4f * size, reach = 0.12f * size;
+  const V3 keyDir = lights.key, across1 = lights.keyAcross1, across2 = lights.keyAcross2, fill = lights.fill;
+  std::uint64_t rays = 0;
+  for (int layer = 0; layer < 8; ++layer) {
+    int active = 0;
+    for (int i = 0; i < kPacket; ++i) active += alive[i] != 0;
+    if (active == 0) break;
+    for (int i = 0; i < kPacket; ++i) {
+      rh.ray.org_x[i] = ox[i], rh.ray.org_y[i] = oy[i], rh.ray.org_z[i] = oz[i];
+      rh.ray.dir_x[i] = dx[i], rh.ray.dir_y[i] = dy[i], rh.ray.dir_z[i] = dz[i];
+      rh.ray.tnear[i] = 0.0f, rh.ray.tfar[i] = inf, rh.ray.time[i] = 0.0f;
+      rh.ray.mask[i] = ~0u, rh.ray.id[i] = 0, rh.ray.flags[i] = 0;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    // Camera rays of neighbouring samples leave side by side; behind a translucent sheet
+    // they are fewer, and Embree is told so.
+    ctx.flags = layer == 0 ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    if (log) record(log, false, layer == 0, alive, rh.ray.org_x, rh.ray.org_y, rh.ray.org_z, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar);
+    rtcIntersect16(alive, all, &ctx, &rh);
+    rays += static_cast<std::uint64_t>(active);
+
+    int hits = 0;
+    for (int i = 0; i < kPacket; ++i) {
+      hit[i] = alive[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
+      hits += hit[i] != 0;
+    }
+    if (hits == 0) break;
+    // The surface each lane hit, its normal facing the ray, and the shadow and occlusion
+    // rays from just above it (lanes that missed get a harmless ray, masked off).
+    packetPoints(key, index, 1 + 2 * static_cast<std::uint32_t>(layer), cu, cv);
+    packetPoints(key, index, 2 + 2 * static_cast<std::uint32_t>(layer), u, v);
+    for (int i = 0; i < kPacket; ++i) {
+      // Selects, not branches: a lane that missed computes with a stand-in normal.
+      const bool h = hit[i] != 0;
+      const float t = h ? rh.ray.tfar[i] : 0.0f;
+      px[i] = ox[i] + dx[i] * t, py[i] = oy[i] + dy[i] * t, pz[i] = oz[i] + dz[i] * t;
+      const float gx = rh.hit.Ng_x[i], gy = rh.hit.Ng_y[i], gz = rh.hit.Ng_z[i], len2 = gx * gx + gy * gy + gz * gz;
+      const bool usable = h & (len2 > 0.0f);
+      const float facing = gx * dx[i] + gy * dy[i] + gz * dz[i] > 0.0f ? -1.0f : 1.0f;  // shade the side the ray sees
+      const float inv = usable ? facing / std::sqrt(usable ? len2 : 1.0f) : 0.0f;
+      const float mx = gx * inv, my = gy * inv, mz = usable ? gz * inv : 1.0f;
+      nx[i] = mx, ny[i] = my, nz[i] = mz;
+      const float qx = px[i] + mx * eps, qy = py[i] + my * eps, qz = pz[i] + mz * eps;
+      // Soft key shadow: a direction inside a 4-degree cone around the key light.
+      float s1, c1;
+      sinCosTurn(cu[i], s1, c1);
+      const float rad = 0.07f * std::sqrt(cv[i]);
+      float kx = keyDir.x() + rad * (c1 * across1.x() + s1 * across2.x());
+      float ky = keyDir.y() + rad * (c1 * across1.y() + s1 * across2.y());
+      float kz = keyDir.z() + rad * (c1 * across1.z() + s1 * across2.z());
+      const float kinv = 1.0f / std::sqrt(kx * kx + ky * ky + kz * kz);
+      kx *= kinv, ky *= kinv, kz *= kinv;
+      // Ambient occlusion: one cosine-weighted ray of limited reach, in a basis around the
+      // normal (Duff et al. 2017); unit length by construction.
+      const float sign = mz >= 0.0f ? 1.0f : -1.0f, pp = -1.0f / (sign + mz), q = mx * my * pp;
+      const float ax = 1.0f + sign * mx * mx * pp, ay = sign * q, az = -sign * mx;
+      const float bx = q, by = sign + my * my * pp, bz = -my;
+      float s2, c2;
+      sinCosTurn(u[i], s2, c2);
+      const float radial = std::sqrt(v[i]), up = std::sqrt(1.0f - v[i]);
+      shadow.org_x[i] = occlusion.org_x[i] = qx, shadow.org_y[i] = occlusion.org_y[i] = qy, shadow.org_z[i] = occlusion.org_z[i] = qz;
+      shadow.dir_x[i] = kx, shadow.dir_y[i] = ky, shadow.dir_z[i] = kz;
+      occlusion.dir_x[i] = radial * (c2 * ax + s2 * bx) + up * mx;
+      occlusion.dir_y[i] = radial * (c2 * ay + s2 * by) + up * my;
+      occlusion.dir_z[i] = radial * (c2 * az + s2 * bz) + up * mz;
+      shadow.tnear[i] = occlusion.tnear[i] = 0.0f, shadow.time[i] = occlusion.time[i] = 0.0f;
+      shadow.mask[i] = occlusion.mask[i] = ~0u, shadow.id[i] = occlusion.id[i] = 0, shadow.flags[i] = occlusion.flags[i] = 0;
+      shadow.tfar[i] = 1e30f, occlusion.tfar[i] = reach;
+    }
+    RTCIntersectContext coherent, incoherent;
+    rtcInitIntersectContext(&coherent);
+    rtcInitIntersectContext(&incoherent);
+    coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // all toward the key light
+    incoherent.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    if (log) {
+      record(log, true, true, hit, shadow.org_x, shadow.org_y, shadow.org_z, shadow.dir_x, shadow.dir_y, shadow.dir_z, shadow.tfar);
+      record(log, true, false, hit, occlusion.org_x, occlusion.org_y, occlusion.org_z, occlusion.dir_x, occlusion.dir_y, occlusion.dir_z, occlusion.tfar);
+    }
+    rtcOccluded16(hit, opaque, &coherent, &shadow);
+    rtcOccluded16(hit, opaque, &incoherent, &occlusion);
+    rays += 2 * static_cast<std::uint64_t>(hits);
+    for (int i = 0; i < kPacket; ++i) {
+      const bool h = hit[i] != 0;
+      const unsigned id = h ? rh.hit.geomID[i] : 0u;
+      const float lr = lookR[id], lg = lookG[id], lb = lookB[id], opacity = h ? lookOpacity[id] : 0.0f;  // loads stay in range
+      const float keyTerm = shadow.tfar[i] < 0.0f ? 0.0f : std::max(0.0f, nx[i] * shadow.dir_x[i] + ny[i] * shadow.dir_y[i] + nz[i] * shadow.dir_z[i]);
+      const float fillTerm = std::max(0.0f, nx[i] * fill.x() + ny[i] * fill.y() + nz[i] * fill.z());
+      const float ao = occlusion.tfar[i] < 0.0f ? 0.0f : 1.0f;  // Embree sets tfar to -inf on a hit
+      const float light = 0.30f * (0.35f + 0.65f * ao) + 0.62f * keyTerm + 0.22f * fillTerm;
+      const float w = transmit[i] * opacity;
+      r[i] += w * lr * light, g[i] += w * lg * light, b[i] += w * lb * light;
+      transmit[i] *= 1.0f - opacity;
+      ox[i] = px[i] + dx[i] * eps, oy[i] = py[i] + dy[i] * eps, oz[i] = pz[i] + dz[i] * eps;
+      alive[i] = h & (transmit[i] > 1e-3f) ? -1 : 0;
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    PixelSums& sum = sums[samples[i].pixel];
+    const float cr = r[i] + transmit[i], cg = g[i] + transmit[i], cb = b[i] + transmit[i], ca = 1.0f - transmit[i];
+    const float y = 0.2126f * cr + 0.7152f * cg + 0.0722f * cb;
+    sum.r += cr, sum.g += cg, sum.b += cb, sum.a += ca;
+    sum.y += y, sum.yy += y * y, sum.aa += ca * ca;
+    ++sum.n;
+  }
+  return rays;
+}
 
 RayTracer::RayTracer(const geometry::Figure& figure) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -169,14 +344,16 @@ RayTracer::RayTracer(const geometry::Figure& figure) : impl_(std::make_unique<Im
   m.all = rtcNewScene(m.device);
   m.opaque = rtcNewScene(m.device);
   rtcSetSceneBuildQuality(m.all, RTC_BUILD_QUALITY_HIGH);
-  m.size = std::max(1e-9, figure.extent.size().norm());
+  rtcSetSceneBuildQuality(m.opaque, RTC_BUILD_QUALITY_HIGH);
+  m.size = float(std::max(1e-9, figure.extent.size().norm()));
   for (const geometry::Part& part : figure.parts) {
     if (part.mesh.empty()) continue;
     const unsigned id = m.attach(m.all, part.mesh);
-    if (m.looks.size() <= id) m.looks.resize(id + 1);
-    m.looks[id] = part.look;
+    if (m.lookR.size() <= id) m.lookR.resize(id + 1), m.lookG.resize(id + 1), m.lookB.resize(id + 1), m.lookOpacity.resize(id + 1);
+    m.lookR[id] = part.look.r, m.lookG[id] = part.look.g, m.lookB[id] = part.look.b, m.lookOpacity[id] = part.look.opacity;
     if (part.look.opacity >= 0.999f) m.attach(m.opaque, part.mesh);
   }
+  if (m.lookR.empty()) m.lookR.resize(1), m.lookG.resize(1), m.lookB.resize(1), m.lookOpacity.resize(1);  // read (masked) by lanes that miss
   rtcCommitScene(m.all);
   rtcCommitScene(m.opaque);
   m.check("building the scene");
@@ -188,90 +365,123 @@ RayTracer::~RayTracer() {
   if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
-bool RayTracer::traceOnly(const Ray& ray) const {
-  RTCRayHit rh;
-  return impl_->intersect(ray.origin, ray.direction, rh);
-}
-
-Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Progress& progress, RenderStats* stats) const {
+Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Progress& progress, RenderStats* stats, RayLog* log) const {
   s.validate();
-  Image image(s.width, s.height);
-  constexpr int kTile = 16;
-  const int tilesX = (s.width + kTile - 1) / kTile, tilesY = (s.height + kTile - 1) / kTile;
-  const int tiles = tilesX * tilesY;
-  const int strata = static_cast<int>(std::ceil(std::sqrt(double(s.samplesPerPixel))));
-  std::atomic<int> next{0}, done{0};
-  std::atomic<std::uint64_t> totalRays{0};
-  std::mutex progressMutex;
+  const int tilesX = (s.width + kTile - 1) / kTile, tilesY = (s.height + kTile - 1) / kTile, tiles = tilesX * tilesY;
+  const int passes = (s.samplesPerPixel + kPassSamples - 1) / kPassSamples;
+  const int threads = log ? 1 : s.threads > 0 ? s.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
+  std::vector<PixelSums> sums(pixels);
+  std::vector<std::uint8_t> going(pixels, 1);  // still taking samples
   std::atomic<bool> cancelled{false};
+  std::atomic<std::uint64_t> totalRays{0}, totalSamples{0};
+  std::mutex progressMutex;
+  int done = 0;
 
-  const RayGenerator primary(camera, s.width, s.height);  // per render, not per ray
+  const Impl::CameraRays primary(RayGenerator(camera, s.width, s.height));  // per render, not per ray
   const Impl::Lights lights(camera);
-  const auto work = [&] {
-    std::uint64_t rays = 0;
-    for (int tile = next++; tile < tiles && !cancelled; tile = next++) {
+  for (int pass = 0; pass < passes && !cancelled; ++pass) {
+    const int first = pass * kPassSamples, last = std::min(s.samplesPerPixel, first + kPassSamples);
+    forEachTile(tiles, threads, cancelled, [&](int tile) {
+      // The tile's samples for this pass, a 4 x 4 block of pixels at a time so that a
+      // packet's rays leave the camera side by side.
       const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-      for (int y = y0; y < std::min(y0 + kTile, s.height); ++y)
-        for (int x = x0; x < std::min(x0 + kTile, s.width); ++x) {
-          double r = 0, g = 0, b = 0, a = 0;
-          for (int k = 0; k < s.samplesPerPixel; ++k) {
-            Sampler rng(static_cast<std::uint32_t>(y * s.width + x), static_cast<std::uint32_t>(k), s.seed);
-            // Stratified: sample k jitters inside cell (k mod n, k div n) of an n x n grid.
-            const double jx = ((k % strata) + rng.next()) / strata, jy = ((k / strata % strata) + rng.next()) / strata;
-            const Rgba c = impl_->shade(primary.through(x + jx, y + jy), lights, rng, rays);
-            r += c.r, g += c.g, b += c.b, a += c.a;
-          }
-          const double inv = 1.0 / s.samplesPerPixel;
-          Rgba& px = image.at(x, y);
-          px = Rgba{float(r * inv), float(g * inv), float(b * inv), float(a * inv)};
-          if (s.transparentBackground && px.a > 0) {  // un-premultiply the white background away
-            const float bg = 1.0f - px.a;
-            px.r = (px.r - bg) / px.a, px.g = (px.g - bg) / px.a, px.b = (px.b - bg) / px.a;
-          } else if (!s.transparentBackground) {
-            px.a = 1.0f;
-          }
-        }
-      const int d = ++done;
+      const int x1 = std::min(x0 + kTile, s.width), y1 = std::min(y0 + kTile, s.height);
+      std::vector<Sample> work;
+      work.reserve(kTile * kTile * kPassSamples);
+      for (int by = y0; by < y1; by += 4)
+        for (int bx = x0; bx < x1; bx += 4)
+          for (int k = first; k < last; ++k)
+            for (int y = by; y < std::min(by + 4, y1); ++y)
+              for (int x = bx; x < std::min(bx + 4, x1); ++x)
+                if (going[static_cast<std::size_t>(y) * s.width + x]) work.push_back({y * s.width + x, k});
+      std::uint64_t rays = 0;
+      for (std::size_t i = 0; i < work.size(); i += kPacket)
+        rays += impl_->shade(work.data() + i, static_cast<int>(std::min<std::size_t>(kPacket, work.size() - i)), primary, lights, s.seed, sums.data(),
+                             s.width, log);
+      totalRays += rays;
+      totalSamples += work.size();
       if (progress || s.cancelled) {
         std::lock_guard<std::mutex> lock(progressMutex);
-        if (progress) progress(double(d) / tiles);
+        ++done;
+        if (progress) progress(std::min(1.0, double(done) / (double(tiles) * passes)));
         if (s.cancelled && s.cancelled()) cancelled = true;
       }
-    }
-    totalRays += rays;
-  };
-  const int threads = s.threads > 0 ? s.threads : std::max(1u, std::thread::hardware_concurrency());
-  // Workers share the tiles; an exception in any of them (a progress callback's, say) is
-  // carried out of the render, and every thread is joined whatever happens.
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  const auto guarded = [&] {
-    try {
-      work();
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failureMutex);
-      if (!failure) failure = std::current_exception();
-      cancelled = true;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(guarded);
-    } catch (const std::system_error&) {
-      break;  // no more threads to be had (a busy machine): render with those there are
-    }
+    });
+    if (cancelled || s.noiseThreshold <= 0.0 || pass + 1 == passes) continue;
+    // Which pixels go on: those whose own estimate, or a neighbour's, is still noisy (a
+    // neighbour's noise is an edge this pixel's samples may have missed). Four samples that
+    // saw something are too few to trust their own spread (four unshadowed occlusion rays
+    // say nothing of the fifth): only empty background stops after the first pass.
+    std::vector<std::uint8_t> noisy(pixels, 0);
+    for (std::size_t i = 0; i < pixels; ++i)
+      noisy[i] = going[i] && (sums[i].error() >= float(s.noiseThreshold) || (sums[i].n < 2 * kPassSamples && sums[i].a > 0.0f));
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        std::uint8_t& g = going[static_cast<std::size_t>(y) * s.width + x];
+        if (!g) continue;
+        bool any = false;
+        for (int v = std::max(0, y - 1); v <= std::min(s.height - 1, y + 1) && !any; ++v)
+          for (int u = std::max(0, x - 1); u <= std::min(s.width - 1, x + 1) && !any; ++u) any = noisy[static_cast<std::size_t>(v) * s.width + u];
+        g = any;
+      }
   }
-  guarded();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
   if (cancelled) throw RenderCancelled();
   impl_->check("rendering");
+
+  Image image(s.width, s.height);
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const PixelSums& sum = sums[static_cast<std::size_t>(y) * s.width + x];
+      const float inv = 1.0f / float(sum.n);
+      Rgba& px = image.at(x, y);
+      px = Rgba{sum.r * inv, sum.g * inv, sum.b * inv, sum.a * inv};
+      if (s.transparentBackground && px.a > 0) {  // un-premultiply the white background away
+        const float bg = 1.0f - px.a;
+        px.r = (px.r - bg) / px.a, px.g = (px.g - bg) / px.a, px.b = (px.b - bg) / px.a;
+      } else if (!s.transparentBackground) {
+        px.a = 1.0f;
+      }
+    }
   if (stats) {
-    stats->cameraSamples = static_cast<std::uint64_t>(s.width) * s.height * s.samplesPerPixel;
+    stats->cameraSamples = totalSamples;
     stats->rays = totalRays;
   }
   return image;
+}
+
+std::uint64_t RayTracer::traverse(const RayLog& log, int threads) const {
+  constexpr int kChunk = 256;
+  const int chunks = static_cast<int>((log.packets.size() + kChunk - 1) / kChunk);
+  std::atomic<std::uint64_t> hits{0};
+  std::atomic<bool> stop{false};
+  forEachTile(chunks, std::max(1, threads), stop, [&](int chunk) {
+    std::uint64_t h = 0;
+    const std::size_t end = std::min(log.packets.size(), std::size_t(chunk + 1) * kChunk);
+    for (std::size_t p = std::size_t(chunk) * kChunk; p < end; ++p) {
+      const RayLog::Packet& in = log.packets[p];
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      ctx.flags = in.coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+      alignas(64) RTCRayHit16 rh;
+      RTCRay16& ray = rh.ray;
+      for (int i = 0; i < kPacket; ++i) {
+        ray.org_x[i] = in.org[0][i], ray.org_y[i] = in.org[1][i], ray.org_z[i] = in.org[2][i];
+        ray.dir_x[i] = in.dir[0][i], ray.dir_y[i] = in.dir[1][i], ray.dir_z[i] = in.dir[2][i];
+        ray.tnear[i] = 0.0f, ray.tfar[i] = in.tfar[i], ray.time[i] = 0.0f, ray.mask[i] = ~0u, ray.id[i] = 0, ray.flags[i] = 0;
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      }
+      if (in.occlusion) {
+        rtcOccluded16(in.valid, impl_->opaque, &ctx, &ray);
+        for (int i = 0; i < kPacket; ++i) h += in.valid[i] && ray.tfar[i] < 0.0f;
+      } else {
+        rtcIntersect16(in.valid, impl_->all, &ctx, &rh);
+        for (int i = 0; i < kPacket; ++i) h += in.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+      }
+    }
+    hits += h;
+  });
+  return hits;
 }
 
 }  // namespace render

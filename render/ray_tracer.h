@@ -1,14 +1,23 @@
 #pragma once
 // The Embree 3 ray tracer: paper-style figures (white background, key and fill lights with
-// soft shadows, ambient occlusion, translucent sheets), stratified anti-aliasing with fixed
-// seeds, tiles over all cores. The same scene and settings give the same image, whatever
-// the number of threads: every sample's random numbers depend only on its pixel, its index
-// and the seed.
+// soft shadows, ambient occlusion, translucent sheets), tiles over all cores.
+//
+// Samples come in passes of four. Each sample's pixel position, shadow cone and occlusion
+// direction are drawn from scrambled (0,2)-sequences, so any four, eight or sixteen of a
+// pixel's samples are stratified over each pair of dimensions. After each pass a pixel whose
+// estimated error is below RenderSettings::noiseThreshold, and whose neighbours' are too,
+// stops: the white background after four samples, smooth surfaces soon after, edges and
+// penumbrae only at samplesPerPixel. Rays are traced sixteen at a time (Embree packets).
+//
+// The same scene and settings give the same image, whatever the number of threads: every
+// sample's random numbers depend only on its pixel, its index and the seed, and which pixels
+// go on is decided between passes, from whole passes.
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "geometry/figure.h"
 #include "render/camera.h"
@@ -19,7 +28,11 @@ namespace render {
 struct RenderSettings {
   int width = 800;
   int height = 600;
-  int samplesPerPixel = 16;
+  int samplesPerPixel = 16;  ///< the most samples a pixel takes
+  /// Adaptive sampling: a pixel stops once the standard error of its mean brightness (linear,
+  /// 0..1) is below this, and its eight neighbours' too. 0 gives every pixel samplesPerPixel.
+  double noiseThreshold = kDefaultNoiseThreshold;
+  static constexpr double kDefaultNoiseThreshold = 0.004;
   int threads = 0;  ///< 0: every core
   std::uint32_t seed = 1;
   bool transparentBackground = false;
@@ -35,6 +48,19 @@ struct RenderSettings {
 struct RenderStats {
   std::uint64_t cameraSamples = 0;
   std::uint64_t rays = 0;  ///< every ray traced: camera rays through each layer, shadow and occlusion rays
+};
+
+/// Every packet of rays a render traced, for a benchmark that traverses the same rays with
+/// no shading (RayTracer::traverse). Kept in the order traced by each tile.
+struct RayLog {
+  struct Packet {
+    bool occlusion = false;  ///< an occlusion query on the opaque parts, else the nearest hit on all
+    bool coherent = false;
+    alignas(64) int valid[16] = {};  // as Embree wants a 16-wide mask
+    float org[3][16] = {}, dir[3][16] = {}, tfar[16] = {};
+  };
+  std::vector<Packet> packets;
+  std::uint64_t rays() const;
 };
 
 /// Called with the fraction done (0..1) from the rendering threads, serialised.
@@ -59,11 +85,14 @@ class RayTracer {
   RayTracer(const RayTracer&) = delete;
   RayTracer& operator=(const RayTracer&) = delete;
 
-  Image render(const Camera& camera, const RenderSettings& settings, const Progress& progress = {}, RenderStats* stats = nullptr) const;
+  /// With `log`, every packet traced is also recorded there (slow: for benchmarks).
+  Image render(const Camera& camera, const RenderSettings& settings, const Progress& progress = {}, RenderStats* stats = nullptr,
+               RayLog* log = nullptr) const;
 
-  /// Casts one primary ray with no shading: the raw traversal, for benchmarks. Returns
-  /// whether it hit.
-  bool traceOnly(const Ray& ray) const;
+  /// Traverses the logged packets again with the same Embree calls and no shading, on
+  /// `threads` threads: the raw traversal a benchmark compares the tracer with. Returns the
+  /// number of hits.
+  std::uint64_t traverse(const RayLog& log, int threads) const;
 
  private:
   struct Impl;

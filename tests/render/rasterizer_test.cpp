@@ -49,7 +49,9 @@ TEST_CASE("Rasterizer and RayTracer: silhouettes of the same view overlap with I
   render::RenderSettings s;
   s.width = 160;
   s.height = 120;
-  s.samplesPerPixel = 16;
+  // Enough samples that a pixel near half covered is decided by the geometry, not by noise
+  // (at 16 the orthographic view's IoU wanders 0.979-0.983 with the seed; converged, 0.983).
+  s.samplesPerPixel = 64;
   for (double ortho : {0.0, 0.12}) {
     render::Camera cam;
     cam.eye = Vec3(0.09, -0.15, 0.10);

@@ -41,15 +41,71 @@ render::RenderSettings smallImage(int spp, int threads = 0) {
 
 }  // namespace
 
-TEST_CASE("RayTracer: one thread and two threads give identical images", "[render][determinism]") {
+TEST_CASE("RayTracer: one thread and two threads give identical images, adaptive or not", "[render][determinism]") {
   const render::RayTracer tracer(smallFigure());
-  render::RenderSettings s = smallImage(4, 1);
-  const auto one = tracer.render(camera(), s).toSrgb8();
-  s.threads = 2;
-  const auto two = tracer.render(camera(), s).toSrgb8();
-  CHECK(one == two);
-  s.seed = 2;  // a different seed is a different (equally valid) image
-  CHECK(tracer.render(camera(), s).toSrgb8() != one);
+  for (double threshold : {0.0, render::RenderSettings::kDefaultNoiseThreshold, 0.02}) {
+    INFO("noise threshold " << threshold);
+    render::RenderSettings s = smallImage(16, 1);
+    s.noiseThreshold = threshold;
+    const auto one = tracer.render(camera(), s).toSrgb8();
+    s.threads = 2;
+    const auto two = tracer.render(camera(), s).toSrgb8();
+    CHECK(one == two);
+    s.threads = 3;
+    CHECK(tracer.render(camera(), s).toSrgb8() == one);
+    s.seed = 2;  // a different seed is a different (equally valid) image
+    CHECK(tracer.render(camera(), s).toSrgb8() != one);
+  }
+}
+
+TEST_CASE("RayTracer: adaptive sampling stops the background after one pass and keeps the figure's quality", "[render][adaptive]") {
+  render::RenderSettings s = smallImage(16, 2);
+  const std::uint64_t pixels = 64 * 48;
+  render::RenderStats stats;
+  // Nothing to see: every pixel is white after its first four samples.
+  geometry::Figure empty;
+  empty.extent = {Vec3(-1, -1, -1), Vec3(1, 1, 1)};
+  const render::Image blank = render::RayTracer(empty).render(camera(), s, {}, &stats);
+  CHECK(stats.cameraSamples == 4 * pixels);
+  CHECK(blank.at(31, 20).r == 1.0f);
+  // Threshold 0: every pixel takes every sample.
+  const render::RayTracer tracer(smallFigure());
+  s.noiseThreshold = 0.0;
+  const render::Image every = tracer.render(camera(), s, {}, &stats);
+  CHECK(stats.cameraSamples == 16 * pixels);
+  // The default: fewer samples (the white around the figure), the same picture to within
+  // the noise of 16 samples (measured against a 256-sample reference).
+  s.noiseThreshold = render::RenderSettings::kDefaultNoiseThreshold;
+  const render::Image adaptive = tracer.render(camera(), s, {}, &stats);
+  CHECK(stats.cameraSamples < 12 * pixels);
+  CHECK(stats.cameraSamples > 4 * pixels);
+  s.noiseThreshold = 0.0, s.samplesPerPixel = 256;
+  const render::Png reference = toPng(tracer.render(camera(), s));
+  const double everyError = render::compare(toPng(every), reference).rmse, adaptiveError = render::compare(toPng(adaptive), reference).rmse;
+  INFO("RMSE against 256 samples: every pixel " << everyError << ", adaptive " << adaptiveError);
+  CHECK(everyError < 3.0);
+  CHECK(adaptiveError < 1.15 * everyError);
+  // A loose threshold takes fewer samples and is noisier: the threshold is what decides.
+  s.samplesPerPixel = 16, s.noiseThreshold = 0.05;
+  render::RenderStats loose;
+  const double looseError = render::compare(toPng(tracer.render(camera(), s, {}, &loose)), reference).rmse;
+  CHECK(loose.cameraSamples < stats.cameraSamples);
+  CHECK(looseError > adaptiveError);
+}
+
+TEST_CASE("RayTracer: the logged rays are the rays counted, and traverse again the same way on any thread count", "[render][bench]") {
+  const render::RayTracer tracer(smallFigure());
+  render::RenderSettings s = smallImage(8, 2);
+  render::RenderStats stats;
+  render::RayLog log;
+  const auto logged = tracer.render(camera(), s, {}, &stats, &log).toSrgb8();
+  CHECK(logged == tracer.render(camera(), s).toSrgb8());  // logging changes nothing
+  CHECK(log.rays() == stats.rays);
+  CHECK(stats.rays > stats.cameraSamples);  // shadow and occlusion rays too
+  const std::uint64_t hits = tracer.traverse(log, 1);
+  CHECK(hits > 0);
+  CHECK(hits < log.rays());
+  CHECK(tracer.traverse(log, 2) == hits);
 }
 
 TEST_CASE("RayTracer: the image shows the scene on a white background", "[render]") {
@@ -86,9 +142,14 @@ TEST_CASE("RenderSettings: sizes and sample counts out of range are refused", "[
   s.width = 10;
   s.samplesPerPixel = 0;
   CHECK_THROWS_WITH(tracer.render(camera(), s), Catch::Matchers::Contains("samples per pixel"));
+  s.samplesPerPixel = 4;
+  for (double bad : {-0.1, 2.0, std::nan("")}) {
+    s.noiseThreshold = bad;
+    CHECK_THROWS_WITH(tracer.render(camera(), s), Catch::Matchers::Contains("noise threshold"));
+  }
 }
 
-TEST_CASE("RayGenerator: the rays a camera's basis gives, computed once per render, bit for bit", "[render][camera]") {
+TEST_CASE("RayGenerator: the rays a camera's basis gives, computed once per render, bit for bit, and as affine maps", "[render][camera]") {
   // The pinhole model written out per ray, as the tracer once did: the generator that
   // hoists the basis and the tangent must give the very same bits (the pictures stay).
   const auto perRay = [](const render::Camera& c, double x, double y, int w, int h) {
@@ -108,6 +169,10 @@ TEST_CASE("RayGenerator: the rays a camera's basis gives, computed once per rend
         const render::Ray a = g.through(x, y), b = perRay(c, x, y, 97, 61);
         CHECK(a.origin == b.origin);
         CHECK(a.direction == b.direction);
+        // The affine form the tracer builds its single-precision rays from: the same ray.
+        const render::RayGenerator::Affine f = g.affine();
+        CHECK((f.origin0 + x * f.originX + y * f.originY - a.origin).norm() < 1e-12);
+        CHECK((f.direction0 + x * f.directionX + y * f.directionY).normalized().dot(a.direction) > 1.0 - 1e-14);
       }
   }
 }
