@@ -12,5 +12,7 @@ target_link_libraries(render PUBLIC fact::geometry PRIVATE embree Freetype::Free
 # OSMesa's headers only: the library is opened at the first raster render (osmesa_rasterizer.cpp).
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # The tracer's packet loops vectorise only when sqrt need not set errno (it is never given a
-# negative number there).
-set_source_files_properties(embree_ray_tracer.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# negative number there). No fused multiply-adds: the AVX-512, AVX2 and baseline builds of
+# those loops (and clang's, in the sanitizer build) then give the same bits, so images do
+# not depend on the processor.
+set_source_files_properties(embree_ray_tracer.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
