@@ -213,7 +213,8 @@ class Loop {
       RenderOptions pr = o_.render;
       pr.size = o_.previewSize;
       pr.spp = 1;
-      render::writePng(renderFigure(scene, a, views.front(), settingsFor(views.front(), pr), true), out("preview.png"));
+      render::writePng(renderFigure(scene, a, views.front(), settingsFor(views.front(), pr), true), out("preview.png"), false,
+                       render::PngEffort::kFast);  // redrawn on every save, read once by the page
       drawnIn_["preview.png"] = pass_;
       const double previewSeconds = secondsSince(t0);
       listItems(scene, report);

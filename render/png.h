@@ -15,7 +15,7 @@ class ImageError : public std::runtime_error {
 };
 
 /// How hard zlib works: kSmall (its default, for files that are kept) or kFast (level 1,
-/// for frames that only pass through on their way to a video encoder).
+/// for images redrawn often and read once, like the studio loop's preview).
 enum class PngEffort { kSmall, kFast };
 
 /// 8-bit sRGB RGBA (alpha kept when `withAlpha`, else RGB on white). Throws ImageError.

@@ -5,11 +5,8 @@
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <filesystem>
-#include <cstdlib>
+#include <memory>
 #include <vector>
-#include <cstring>
-#include <cerrno>
-#include <unistd.h>
 
 #include "render/png.h"
 #include "render/video.h"
@@ -33,36 +30,30 @@ std::string writeFrames(int frames, const std::function<Image(int)>& frame, cons
   const bool video = ext == ".mp4" || ext == ".gif";
   if (!video && !ext.empty()) throw ImageError(output + ": unknown output (use .mp4, .gif, or a folder for PNG frames)");
   const bool encode = video && ffmpegAvailable();
-  fs::path folder = video ? fs::path(output).replace_extension("") : fs::path(output);
+  const fs::path folder = video ? fs::path(output).replace_extension("") : fs::path(output);
   if (video && !encode && note) note("ffmpeg is not installed: writing PNG frames to " + folder.string() + " instead of " + output);
   if (encode) {
-    // The frames go to a fresh private folder beside the video (mkdtemp: a name no one
-    // can plant a link at), encoded, then removed.
+    // Frames go straight to ffmpeg as they are rendered; the encoder is made with the first
+    // (its size). Any failure leaves no video: the encoder's temporary goes with it.
     checkReplaceable(output);
-    std::string pattern = (fs::path(output).parent_path() / ("." + fs::path(output).filename().string() + ".frames.XXXXXX")).string();
-    std::vector<char> buf(pattern.begin(), pattern.end());
-    buf.push_back('\0');
-    if (!::mkdtemp(buf.data())) throw ImageError(output + ": cannot write here (" + std::string(std::strerror(errno)) + ")");
-    folder = buf.data();
-  } else {
-    fs::create_directories(folder);
-  }
-  try {
+    std::unique_ptr<VideoEncoder> encoder;
     for (int k = 0; k < frames; ++k) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame-%04d.png", k);
-      // Frames bound for the encoder are read once and deleted: fast zlib, not small files.
-      writePng(frame(k), (folder / name).string(), alpha, encode ? PngEffort::kFast : PngEffort::kSmall);
+      const Image image = frame(k);
+      if (!encoder) encoder = std::make_unique<VideoEncoder>(output, image.width(), image.height(), 24.0);
+      encoder->add(image);
       if (progress) progress(double(k + 1) / frames);
     }
-    if (!encode) return folder.string();
-    encodeVideo((folder / "frame-%04d.png").string(), 24.0, output);
-  } catch (...) {
-    if (encode) fs::remove_all(folder);
-    throw;
+    encoder->finish();
+    return output;
   }
-  fs::remove_all(folder);
-  return output;
+  fs::create_directories(folder);
+  for (int k = 0; k < frames; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%04d.png", k);
+    writePng(frame(k), (folder / name).string(), alpha);
+    if (progress) progress(double(k + 1) / frames);
+  }
+  return folder.string();
 }
 
 std::string renderTurntable(const RayTracer& tracer, const Camera& base, const RenderSettings& settings, int frames, const std::string& output,
