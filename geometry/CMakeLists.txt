@@ -3,8 +3,18 @@
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
 
-add_library(geometry extent.cpp mesh.cpp figure.cpp mesh_import.cpp mesh_file_checks.cpp isolated_import.cpp tca_mesh_cgal.cpp)
+add_library(geometry extent.cpp mesh.cpp figure.cpp module.cpp mesh_import.cpp mesh_file_checks.cpp isolated_import.cpp tca_mesh_cgal.cpp)
 add_library(fact::geometry ALIAS geometry)
-target_link_libraries(geometry PUBLIC fact::fact PRIVATE assimp::assimp CGAL::CGAL fact_warnings)
+target_link_libraries(geometry PUBLIC fact::fact PRIVATE CGAL::CGAL ${CMAKE_DL_LIBS} fact_warnings)
+target_compile_definitions(geometry PRIVATE FACT_MODULE_BUILD_DIR="${PROJECT_BINARY_DIR}/lib/factstudio")
+
+# assimp is a module opened at the first mesh import (module.h): scenes without meshes never
+# load it, nor the libraries it brings (draco, minizip, brotli).
+add_library(factstudio_assimp MODULE assimp_reader.cpp)
+target_include_directories(factstudio_assimp PRIVATE $<TARGET_PROPERTY:fact::fact,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(factstudio_assimp PRIVATE assimp::assimp fact_warnings)
+set_target_properties(factstudio_assimp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/factstudio
+                                                   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(geometry factstudio_assimp)
 # CGAL stays in tca_mesh_cgal.cpp; its headers warn under -Wconversion.
 set_source_files_properties(tca_mesh_cgal.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")

@@ -12,27 +12,10 @@
 #include <system_error>
 #include <thread>
 
-#include "render/ray_tracer.h"
+#include "render/ray_tracer_backend.h"
 #include "render/sample_sequence.h"
 
 namespace render {
-
-void RenderSettings::validate() const {
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw std::invalid_argument("image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range (1..16384 on each side)");
-  if (samplesPerPixel < 1 || samplesPerPixel > 4096)
-    throw std::invalid_argument("samples per pixel must be between 1 and 4096, got " + std::to_string(samplesPerPixel));
-  if (threads < 0) throw std::invalid_argument("the thread count cannot be negative");
-  if (!(noiseThreshold >= 0.0 && noiseThreshold <= 1.0))
-    throw std::invalid_argument("the noise threshold must be between 0 and 1 (0: every pixel takes every sample), got " + std::to_string(noiseThreshold));
-}
-
-std::uint64_t RayLog::rays() const {
-  std::uint64_t n = 0;
-  for (const Packet& p : packets)
-    for (int v : p.valid) n += v != 0;
-  return n;
-}
 
 namespace {
 
@@ -118,7 +101,16 @@ void record(RayLog* log, bool occlusion, bool coherent, const int* valid, const 
 
 }  // namespace
 
-struct RayTracer::Impl {
+// The tracer itself, built in its own module (libfactstudio_embree.so) so that only the
+// commands that ray-trace load Embree.
+class EmbreeTracer final : public RayTracerBackend {
+ public:
+  explicit EmbreeTracer(const geometry::Figure& figure);
+  ~EmbreeTracer() override;
+  Image render(const Camera& camera, const RenderSettings& settings, const Progress& progress, RenderStats* stats, RayLog* log) const override;
+  std::uint64_t traverse(const RayLog& log, int threads) const override;
+
+ private:
   RTCDevice device = nullptr;
   RTCScene all = nullptr;     // camera rays see everything
   RTCScene opaque = nullptr;  // shadow and occlusion rays see only opaque parts
@@ -126,7 +118,7 @@ struct RayTracer::Impl {
   float size = 1.0f;                        // scene size, for ray offsets and AO distance
   std::string error;
 
-  static void onError(void* self, RTCError, const char* message) { static_cast<Impl*>(self)->error = message ? message : "unknown Embree error"; }
+  static void onError(void* self, RTCError, const char* message) { static_cast<EmbreeTracer*>(self)->error = message ? message : "unknown Embree error"; }
 
   void check(const char* what) const {
     if (!error.empty()) throw RenderError(std::string("Embree failed while ") + what + ": " + error);
@@ -195,7 +187,7 @@ inline void sinCosTurn(float u, float& s, float& c) {
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-std::uint64_t RayTracer::Impl::shade(const Sample* samples, int count, const CameraRays& camera, const Lights& lights, std::uint32_t seed, PixelSums* sums,
+std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const CameraRays& camera, const Lights& lights, std::uint32_t seed, PixelSums* sums,
                                      int width, RayLog* log) const {
   alignas(64) RTCRayHit16 rh;
   alignas(64) RTCRay16 shadow, occlusion;
@@ -336,11 +328,11 @@ std::uint64_t RayTracer::Impl::shade(const Sample* samples, int count, const Cam
   return rays;
 }
 
-RayTracer::RayTracer(const geometry::Figure& figure) : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
+EmbreeTracer::EmbreeTracer(const geometry::Figure& figure) {
+  EmbreeTracer& m = *this;
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw RenderError("cannot create an Embree device");
-  rtcSetDeviceErrorFunction(m.device, &Impl::onError, &m);
+  rtcSetDeviceErrorFunction(m.device, &EmbreeTracer::onError, &m);
   m.all = rtcNewScene(m.device);
   m.opaque = rtcNewScene(m.device);
   rtcSetSceneBuildQuality(m.all, RTC_BUILD_QUALITY_HIGH);
@@ -359,14 +351,13 @@ RayTracer::RayTracer(const geometry::Figure& figure) : impl_(std::make_unique<Im
   m.check("building the scene");
 }
 
-RayTracer::~RayTracer() {
-  if (impl_->all) rtcReleaseScene(impl_->all);
-  if (impl_->opaque) rtcReleaseScene(impl_->opaque);
-  if (impl_->device) rtcReleaseDevice(impl_->device);
+EmbreeTracer::~EmbreeTracer() {
+  if (all) rtcReleaseScene(all);
+  if (opaque) rtcReleaseScene(opaque);
+  if (device) rtcReleaseDevice(device);
 }
 
-Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Progress& progress, RenderStats* stats, RayLog* log) const {
-  s.validate();
+Image EmbreeTracer::render(const Camera& camera, const RenderSettings& s, const Progress& progress, RenderStats* stats, RayLog* log) const {
   const int tilesX = (s.width + kTile - 1) / kTile, tilesY = (s.height + kTile - 1) / kTile, tiles = tilesX * tilesY;
   const int passes = (s.samplesPerPixel + kPassSamples - 1) / kPassSamples;
   const int threads = log ? 1 : s.threads > 0 ? s.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -378,8 +369,8 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
   std::mutex progressMutex;
   int done = 0;
 
-  const Impl::CameraRays primary(RayGenerator(camera, s.width, s.height));  // per render, not per ray
-  const Impl::Lights lights(camera);
+  const CameraRays primary(RayGenerator(camera, s.width, s.height));  // per render, not per ray
+  const Lights lights(camera);
   for (int pass = 0; pass < passes && !cancelled; ++pass) {
     const int first = pass * kPassSamples, last = std::min(s.samplesPerPixel, first + kPassSamples);
     forEachTile(tiles, threads, cancelled, [&](int tile) {
@@ -397,7 +388,7 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
                 if (going[static_cast<std::size_t>(y) * s.width + x]) work.push_back({y * s.width + x, k});
       std::uint64_t rays = 0;
       for (std::size_t i = 0; i < work.size(); i += kPacket)
-        rays += impl_->shade(work.data() + i, static_cast<int>(std::min<std::size_t>(kPacket, work.size() - i)), primary, lights, s.seed, sums.data(),
+        rays += shade(work.data() + i, static_cast<int>(std::min<std::size_t>(kPacket, work.size() - i)), primary, lights, s.seed, sums.data(),
                              s.width, log);
       totalRays += rays;
       totalSamples += work.size();
@@ -427,7 +418,7 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
       }
   }
   if (cancelled) throw RenderCancelled();
-  impl_->check("rendering");
+  check("rendering");
 
   Image image(s.width, s.height);
   for (int y = 0; y < s.height; ++y)
@@ -450,7 +441,7 @@ Image RayTracer::render(const Camera& camera, const RenderSettings& s, const Pro
   return image;
 }
 
-std::uint64_t RayTracer::traverse(const RayLog& log, int threads) const {
+std::uint64_t EmbreeTracer::traverse(const RayLog& log, int threads) const {
   constexpr int kChunk = 256;
   const int chunks = static_cast<int>((log.packets.size() + kChunk - 1) / kChunk);
   std::atomic<std::uint64_t> hits{0};
@@ -472,10 +463,10 @@ std::uint64_t RayTracer::traverse(const RayLog& log, int threads) const {
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
       }
       if (in.occlusion) {
-        rtcOccluded16(in.valid, impl_->opaque, &ctx, &ray);
+        rtcOccluded16(in.valid, opaque, &ctx, &ray);
         for (int i = 0; i < kPacket; ++i) h += in.valid[i] && ray.tfar[i] < 0.0f;
       } else {
-        rtcIntersect16(in.valid, impl_->all, &ctx, &rh);
+        rtcIntersect16(in.valid, all, &ctx, &rh);
         for (int i = 0; i < kPacket; ++i) h += in.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
       }
     }
@@ -485,3 +476,8 @@ std::uint64_t RayTracer::traverse(const RayLog& log, int threads) const {
 }
 
 }  // namespace render
+
+// The module's entry point (the only symbol it exports).
+extern "C" __attribute__((visibility("default"))) render::RayTracerBackend* factstudio_make_embree_tracer(const geometry::Figure& figure) {
+  return new render::EmbreeTracer(figure);
+}

@@ -297,7 +297,7 @@ TEST_CASE("Fig. 9 hexapod: from its operating point each of the six motions is d
   CHECK_THAT(text.out, !Contains("OUT OF REACH"));
 }
 
-TEST_CASE("Commands that do not rasterize never load OSMesa (nor the LLVM it brings)", "[cli][start]") {
+TEST_CASE("Commands load only what they use: OSMesa to rasterize, Embree to ray-trace, assimp to import", "[cli][start]") {
   // The dynamic loader's own log: which libraries each command initialises.
   testing::TempDir tmp;
   const auto loads = [&](const std::string& args) {
@@ -313,7 +313,19 @@ TEST_CASE("Commands that do not rasterize never load OSMesa (nor the LLVM it bri
     return all;
   };
   const std::string scene = source("scenes/fig3-three-wires.yaml");
-  CHECK_THAT(loads("analyze " + scene), !Contains("libOSMesa") && !Contains("libLLVM"));
-  CHECK_THAT(loads("loads " + scene + " --twist '0 0 0 0 0 1'"), !Contains("libOSMesa"));
-  CHECK_THAT(loads("render " + scene + " --renderer raster --size 32x24 -q -o " + tmp.file("r.png")), Contains("libOSMesa"));
+  // (Catch's composed matchers hold references to their parts: built afresh for each check.)
+  for (const std::string& args : {"analyze " + scene, "loads " + scene + " --twist '0 0 0 0 0 1'", std::string("--version")}) {
+    INFO(args);
+    CHECK_THAT(loads(args), !Contains("libOSMesa") && !Contains("libLLVM") && !Contains("libembree3") && !Contains("libtbb") && !Contains("libassimp"));
+  }
+  CHECK_THAT(loads("render " + scene + " --renderer raster --size 32x24 -q -o " + tmp.file("r.png")), Contains("libOSMesa") && !Contains("libembree3"));
+  CHECK_THAT(loads("render " + scene + " --size 32x24 --spp 1 -q -o " + tmp.file("t.png")), Contains("libembree3") && !Contains("libOSMesa"));
+}
+
+TEST_CASE("A module that cannot be found is an error naming it and where it was looked for", "[cli][start]") {
+  testing::TempDir tmp;
+  const Run r = factstudio("render " + source("scenes/fig3-three-wires.yaml") + " --size 32x24 -q -o " + tmp.file("r.png"), "FACTSTUDIO_MODULE_DIR=" + tmp.file("none"));
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.err, Contains("libfactstudio_embree.so") && Contains(tmp.file("none")));
+  CHECK_FALSE(std::filesystem::exists(tmp.file("r.png")));
 }

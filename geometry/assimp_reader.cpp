@@ -1,0 +1,108 @@
+// The assimp module (libfactstudio_assimp.so): what mesh_import.cpp asks of assimp, in a
+// shared object opened at the first import so that scenes without meshes never load assimp
+// and the libraries it brings. The file has passed mesh_import.cpp's checks already.
+#include "geometry/assimp_reader.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <functional>
+
+namespace geometry {
+
+namespace {
+
+const aiScene* load(Assimp::Importer& importer, const std::string& file) {
+  // ValidateDataStructure rejects scenes whose indices or counts do not hold together. No
+  // other post-processing: assimp's triangulation asserts (aborts the process) on faces a
+  // broken file leaves inconsistent, so polygons are fanned into triangles here instead.
+  const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw MeshImportError(file + ": cannot read the mesh (" + std::string(importer.GetErrorString()) + ")");
+  return scene;
+}
+
+const aiNode* findNode(const aiNode* node, const std::string& name) {
+  if (name == node->mName.C_Str()) return node;
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    if (const aiNode* n = findNode(node->mChildren[i], name)) return n;
+  return nullptr;
+}
+
+aiMatrix4x4 globalTransform(const aiNode* node) {
+  aiMatrix4x4 m;
+  for (const aiNode* n = node; n; n = n->mParent) m = n->mTransformation * m;
+  return m;
+}
+
+std::vector<std::string> nodeNames(const std::string& file) {
+  Assimp::Importer importer;
+  const aiScene* scene = load(importer, file);
+  std::vector<std::string> names;
+  const std::function<void(const aiNode*)> walk = [&](const aiNode* n) {
+    if (n->mName.length > 0) names.emplace_back(n->mName.C_Str());
+    for (unsigned i = 0; i < n->mNumChildren; ++i) walk(n->mChildren[i]);
+  };
+  walk(scene->mRootNode);
+  return names;
+}
+
+TriangleMesh readMesh(const std::string& file, const std::string& nodeName, double scale, unsigned long long maxVertices) {
+  Assimp::Importer importer;
+  const aiScene* scene = load(importer, file);
+  const aiNode* root = scene->mRootNode;
+  if (!nodeName.empty()) {
+    root = findNode(scene->mRootNode, nodeName);
+    if (!root) {
+      std::string names;
+      for (const std::string& n : nodeNames(file)) names += (names.empty() ? "" : ", ") + n;
+      throw MeshImportError(file + ": no node named '" + nodeName + "' (the file has: " + names + ")");
+    }
+  }
+  TriangleMesh out;
+  const std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* n, const aiMatrix4x4& parent) {
+    const aiMatrix4x4 m = parent * n->mTransformation;
+    for (unsigned k = 0; k < n->mNumMeshes; ++k) {
+      const aiMesh* mesh = scene->mMeshes[n->mMeshes[k]];
+      if (!(mesh->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON))) continue;
+      const auto base = static_cast<std::uint32_t>(out.positions.size());
+      if (out.positions.size() + mesh->mNumVertices > maxVertices)
+        throw MeshImportError(file + ": the mesh has more than " + std::to_string(maxVertices) + " vertices, over the limit");
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        const aiVector3D p = m * mesh->mVertices[v];
+        const Eigen::Vector3f q(float(p.x * scale), float(p.y * scale), float(p.z * scale));
+        if (!q.allFinite()) throw MeshImportError(file + ": vertex " + std::to_string(v + 1) + " is not a finite point");
+        out.positions.push_back(q);
+      }
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        if (face.mNumIndices < 3 || !face.mIndices) continue;  // points and lines draw nothing
+        for (unsigned c = 0; c < face.mNumIndices; ++c)
+          if (face.mIndices[c] >= mesh->mNumVertices)
+            throw MeshImportError(file + ": face " + std::to_string(f + 1) + " names vertex " + std::to_string(face.mIndices[c]) + " of " + std::to_string(mesh->mNumVertices));
+        // A fan from the first corner (the faces of CAD exports are convex).
+        for (unsigned c = 1; c + 1 < face.mNumIndices; ++c)
+          out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[c], base + face.mIndices[c + 1]});
+      }
+    }
+    for (unsigned i = 0; i < n->mNumChildren; ++i) walk(n->mChildren[i], m);
+  };
+  walk(root, root->mParent ? globalTransform(root->mParent) : aiMatrix4x4());
+  if (out.triangles.empty()) throw MeshImportError(file + (nodeName.empty() ? "" : "#" + nodeName) + ": the mesh has no triangles");
+  return out;
+}
+
+}  // namespace
+
+}  // namespace geometry
+
+// The module's entry points (the only symbols it exports).
+extern "C" __attribute__((visibility("default"))) void factstudio_assimp_read_mesh(const std::string& file, const std::string& node, double scale,
+                                                                                   unsigned long long maxVertices, geometry::TriangleMesh& out) {
+  out = geometry::readMesh(file, node, scale, maxVertices);
+}
+
+extern "C" __attribute__((visibility("default"))) void factstudio_assimp_node_names(const std::string& file, std::vector<std::string>& out) {
+  out = geometry::nodeNames(file);
+}

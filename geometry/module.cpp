@@ -1,0 +1,62 @@
+#include "geometry/module.h"
+
+#include <dlfcn.h>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <vector>
+
+namespace geometry {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Where the modules are: $FACTSTUDIO_MODULE_DIR, else ../lib/factstudio from the
+// executable (bin/ and lib/ side by side, installed or in the build tree), else the build
+// tree this was compiled in (programs built deeper in it, like the fuzzers).
+std::vector<fs::path> moduleDirectories() {
+  if (const char* dir = std::getenv("FACTSTUDIO_MODULE_DIR"); dir && *dir) return {dir};
+  std::vector<fs::path> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "lib" / "factstudio");
+#ifdef FACT_MODULE_BUILD_DIR
+  dirs.emplace_back(FACT_MODULE_BUILD_DIR);
+#endif
+  return dirs;
+}
+
+}  // namespace
+
+void* moduleSymbol(const std::string& name, const char* symbol) {
+  static std::mutex mutex;
+  static std::map<std::string, void*> opened;
+  std::lock_guard<std::mutex> lock(mutex);
+  void*& handle = opened[name];
+  const std::string file = "lib" + name + ".so";
+  if (!handle) {
+    // Never closed: what it made (a tracer, say) may outlive any one caller.
+    std::string tried;
+    for (const fs::path& dir : moduleDirectories()) {
+      std::error_code ec;
+      if (!fs::exists(dir / file, ec)) {
+        tried += (tried.empty() ? "" : ", ") + dir.string();
+        continue;
+      }
+      handle = ::dlopen((dir / file).c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle) break;
+      const char* why = ::dlerror();
+      throw ModuleError("cannot load FACT Studio's module " + (dir / file).string() + " (" + (why ? why : "unknown error") + ")");
+    }
+    if (!handle)
+      throw ModuleError("FACT Studio's module " + file + " is not in " + (tried.empty() ? std::string("any folder") : tried) +
+                        " (FACTSTUDIO_MODULE_DIR names the folder that holds it)");
+  }
+  void* found = ::dlsym(handle, symbol);
+  if (!found) throw ModuleError(file + " has no " + symbol + ": it belongs to another build of FACT Studio");
+  return found;
+}
+
+}  // namespace geometry
