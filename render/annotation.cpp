@@ -62,7 +62,7 @@ class InkMap {
   long& at(int x, int y) { return sum_[std::size_t(y) * std::size_t(w_ + 1) + std::size_t(x)]; }
   long at(int x, int y) const { return sum_[std::size_t(y) * std::size_t(w_ + 1) + std::size_t(x)]; }
   int w_, h_;
-  std::vector<long> sum_;
+  std::vector<long, PixelAllocator<long>> sum_;  // image-sized: huge pages where there are
 };
 
 // Text metrics, from the font's size: where the glyphs of a line reach above and below

@@ -83,7 +83,9 @@ struct PixelSums {
 };
 
 struct Sample {
-  int pixel, index;
+  int pixel;  // in the image, row-major
+  int index;  // of the sample in the pixel's sequence
+  int slot;   // of the pixel in its tile's sums
 };
 
 void record(RayLog* log, bool occlusion, bool coherent, const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,
@@ -318,7 +320,7 @@ std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const Camera
     }
   }
   for (int i = 0; i < count; ++i) {
-    PixelSums& sum = sums[samples[i].pixel];
+    PixelSums& sum = sums[samples[i].slot];
     const float cr = r[i] + transmit[i], cg = g[i] + transmit[i], cb = b[i] + transmit[i], ca = 1.0f - transmit[i];
     const float y = 0.2126f * cr + 0.7152f * cg + 0.0722f * cb;
     sum.r += cr, sum.g += cg, sum.b += cb, sum.a += ca;
@@ -361,9 +363,7 @@ Image EmbreeTracer::render(const Camera& camera, const RenderSettings& s, const 
   const int tilesX = (s.width + kTile - 1) / kTile, tilesY = (s.height + kTile - 1) / kTile, tiles = tilesX * tilesY;
   const int passes = (s.samplesPerPixel + kPassSamples - 1) / kPassSamples;
   const int threads = log ? 1 : s.threads > 0 ? s.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
-  std::vector<PixelSums> sums(pixels);
-  std::vector<std::uint8_t> going(pixels, 1);  // still taking samples
+  Image image(s.width, s.height);
   std::atomic<bool> cancelled{false};
   std::atomic<std::uint64_t> totalRays{0}, totalSamples{0};
   std::mutex progressMutex;
@@ -371,69 +371,72 @@ Image EmbreeTracer::render(const Camera& camera, const RenderSettings& s, const 
 
   const CameraRays primary(RayGenerator(camera, s.width, s.height));  // per render, not per ray
   const Lights lights(camera);
-  for (int pass = 0; pass < passes && !cancelled; ++pass) {
-    const int first = pass * kPassSamples, last = std::min(s.samplesPerPixel, first + kPassSamples);
-    forEachTile(tiles, threads, cancelled, [&](int tile) {
-      // The tile's samples for this pass, a 4 x 4 block of pixels at a time so that a
-      // packet's rays leave the camera side by side.
-      const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-      const int x1 = std::min(x0 + kTile, s.width), y1 = std::min(y0 + kTile, s.height);
-      std::vector<Sample> work;
-      work.reserve(kTile * kTile * kPassSamples);
-      for (int by = y0; by < y1; by += 4)
-        for (int bx = x0; bx < x1; bx += 4)
+  // A tile takes all its passes at once, its sums in the cache; which of its pixels go on
+  // after a pass depends only on the tile itself, so tiles are independent of threads.
+  forEachTile(tiles, threads, cancelled, [&](int tile) {
+    const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+    const int w = std::min(kTile, s.width - x0), h = std::min(kTile, s.height - y0);
+    PixelSums sums[kTile * kTile];
+    bool going[kTile * kTile], noisy[kTile * kTile];
+    std::fill(going, going + kTile * kTile, true);
+    std::vector<Sample> work;
+    work.reserve(kTile * kTile * kPassSamples);
+    std::uint64_t rays = 0, samples = 0;
+    for (int pass = 0; pass < passes; ++pass) {
+      // This pass's samples, a 4 x 4 block of pixels at a time so that a packet's rays
+      // leave the camera side by side.
+      const int first = pass * kPassSamples, last = std::min(s.samplesPerPixel, first + kPassSamples);
+      work.clear();
+      for (int by = 0; by < h; by += 4)
+        for (int bx = 0; bx < w; bx += 4)
           for (int k = first; k < last; ++k)
-            for (int y = by; y < std::min(by + 4, y1); ++y)
-              for (int x = bx; x < std::min(bx + 4, x1); ++x)
-                if (going[static_cast<std::size_t>(y) * s.width + x]) work.push_back({y * s.width + x, k});
-      std::uint64_t rays = 0;
+            for (int y = by; y < std::min(by + 4, h); ++y)
+              for (int x = bx; x < std::min(bx + 4, w); ++x)
+                if (going[y * kTile + x]) work.push_back({(y0 + y) * s.width + x0 + x, k, y * kTile + x});
+      if (work.empty()) break;
       for (std::size_t i = 0; i < work.size(); i += kPacket)
-        rays += shade(work.data() + i, static_cast<int>(std::min<std::size_t>(kPacket, work.size() - i)), primary, lights, s.seed, sums.data(),
-                             s.width, log);
-      totalRays += rays;
-      totalSamples += work.size();
-      if (progress || s.cancelled) {
-        std::lock_guard<std::mutex> lock(progressMutex);
-        ++done;
-        if (progress) progress(std::min(1.0, double(done) / (double(tiles) * passes)));
-        if (s.cancelled && s.cancelled()) cancelled = true;
+        rays += shade(work.data() + i, static_cast<int>(std::min<std::size_t>(kPacket, work.size() - i)), primary, lights, s.seed, sums, s.width, log);
+      samples += work.size();
+      if (s.noiseThreshold <= 0.0) continue;
+      // Which pixels go on: those whose own estimate, or a neighbour's in the tile, is still
+      // noisy (a neighbour's noise is an edge this pixel's samples may have missed). Four
+      // samples that saw something are too few to trust their own spread (four unshadowed
+      // occlusion rays say nothing of the fifth): only empty background stops after one pass.
+      for (int i = 0; i < kTile * kTile; ++i)
+        noisy[i] = going[i] && (sums[i].error() >= float(s.noiseThreshold) || (sums[i].n < 2 * kPassSamples && sums[i].a > 0.0f));
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          bool& g = going[y * kTile + x];
+          bool any = false;
+          for (int v = std::max(0, y - 1); v <= std::min(h - 1, y + 1); ++v)
+            for (int u = std::max(0, x - 1); u <= std::min(w - 1, x + 1); ++u) any = any || noisy[v * kTile + u];
+          g = g && any;
+        }
+    }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const PixelSums& sum = sums[y * kTile + x];
+        const float inv = 1.0f / float(sum.n);
+        Rgba& px = image.at(x0 + x, y0 + y);
+        px = Rgba{sum.r * inv, sum.g * inv, sum.b * inv, sum.a * inv};
+        if (s.transparentBackground && px.a > 0) {  // un-premultiply the white background away
+          const float bg = 1.0f - px.a;
+          px.r = (px.r - bg) / px.a, px.g = (px.g - bg) / px.a, px.b = (px.b - bg) / px.a;
+        } else if (!s.transparentBackground) {
+          px.a = 1.0f;
+        }
       }
-    });
-    if (cancelled || s.noiseThreshold <= 0.0 || pass + 1 == passes) continue;
-    // Which pixels go on: those whose own estimate, or a neighbour's, is still noisy (a
-    // neighbour's noise is an edge this pixel's samples may have missed). Four samples that
-    // saw something are too few to trust their own spread (four unshadowed occlusion rays
-    // say nothing of the fifth): only empty background stops after the first pass.
-    std::vector<std::uint8_t> noisy(pixels, 0);
-    for (std::size_t i = 0; i < pixels; ++i)
-      noisy[i] = going[i] && (sums[i].error() >= float(s.noiseThreshold) || (sums[i].n < 2 * kPassSamples && sums[i].a > 0.0f));
-    for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x) {
-        std::uint8_t& g = going[static_cast<std::size_t>(y) * s.width + x];
-        if (!g) continue;
-        bool any = false;
-        for (int v = std::max(0, y - 1); v <= std::min(s.height - 1, y + 1) && !any; ++v)
-          for (int u = std::max(0, x - 1); u <= std::min(s.width - 1, x + 1) && !any; ++u) any = noisy[static_cast<std::size_t>(v) * s.width + u];
-        g = any;
-      }
-  }
+    totalRays += rays;
+    totalSamples += samples;
+    if (progress || s.cancelled) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      ++done;
+      if (progress) progress(double(done) / tiles);
+      if (s.cancelled && s.cancelled()) cancelled = true;
+    }
+  });
   if (cancelled) throw RenderCancelled();
   check("rendering");
-
-  Image image(s.width, s.height);
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x) {
-      const PixelSums& sum = sums[static_cast<std::size_t>(y) * s.width + x];
-      const float inv = 1.0f / float(sum.n);
-      Rgba& px = image.at(x, y);
-      px = Rgba{sum.r * inv, sum.g * inv, sum.b * inv, sum.a * inv};
-      if (s.transparentBackground && px.a > 0) {  // un-premultiply the white background away
-        const float bg = 1.0f - px.a;
-        px.r = (px.r - bg) / px.a, px.g = (px.g - bg) / px.a, px.b = (px.b - bg) / px.a;
-      } else if (!s.transparentBackground) {
-        px.a = 1.0f;
-      }
-    }
   if (stats) {
     stats->cameraSamples = totalSamples;
     stats->rays = totalRays;

@@ -2,12 +2,35 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstring>
+#include <new>
+#include <sys/mman.h>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace render {
+
+namespace {
+constexpr std::size_t kHugePage = 2u << 20;
+}
+
+void* allocatePixels(std::size_t bytes) {
+  if (bytes < 2 * kHugePage) return ::operator new(bytes);
+  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, rounded);
+  if (!p) throw std::bad_alloc();
+  ::madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without huge pages it is ordinary memory
+  return p;
+}
+
+void freePixels(void* p, std::size_t bytes) noexcept {
+  if (bytes < 2 * kHugePage)
+    ::operator delete(p);
+  else
+    std::free(p);
+}
 
 Image::Image(int width, int height) : width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width > 32768 || height > 32768)
@@ -29,6 +52,9 @@ std::uint8_t byteOf(float v) { return static_cast<std::uint8_t>(std::lround(v * 
 // value, so it is the number of thresholds at or below it, where threshold k - 1 is the
 // smallest float whose code is k, found once by bisection over the float bit patterns
 // (ordered as the values are for floats >= 0). The same bytes as byteOf(linearToSrgb(x)).
+// A value's top 16 bits (its exponent and 7 bits of mantissa) pick a bucket that knows the
+// first threshold at or above its start; no bucket holds more than one, so one or two
+// comparisons finish the count.
 class SrgbTable {
  public:
   SrgbTable() {
@@ -50,14 +76,23 @@ class SrgbTable {
       }
       thresholds_[static_cast<std::size_t>(k - 1)] = value(hi);
     }
+    for (std::uint32_t b = 0; b < kBuckets; ++b)
+      first_[b] = static_cast<std::uint8_t>(std::lower_bound(thresholds_.begin(), thresholds_.end(), value(b << 16)) - thresholds_.begin());
   }
   std::uint8_t operator()(float x) const {
     if (!(x > 0.0f)) return 0;  // and NaN, as the formula gives
-    return static_cast<std::uint8_t>(std::upper_bound(thresholds_.begin(), thresholds_.end(), x) - thresholds_.begin());
+    if (x >= 1.0f) return 255;
+    std::uint32_t u;
+    std::memcpy(&u, &x, sizeof u);
+    std::size_t code = first_[u >> 16];
+    while (code < thresholds_.size() && thresholds_[code] <= x) ++code;
+    return static_cast<std::uint8_t>(code);
   }
 
  private:
+  static constexpr std::uint32_t kBuckets = (0x3f800000u >> 16) + 1;  // up to the bucket of 1.0f
   std::array<float, 255> thresholds_{};
+  std::array<std::uint8_t, kBuckets> first_{};
 };
 
 }  // namespace

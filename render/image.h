@@ -10,6 +10,26 @@ struct Rgba {
   float r = 0, g = 0, b = 0, a = 1;
 };
 
+/// Memory for large pixel buffers in transparent huge pages where the kernel offers them
+/// (madvise): a 1280x720 image is then eight page faults instead of some 3,600, which
+/// matter where faults are slow (virtual machines). Small buffers come from operator new.
+void* allocatePixels(std::size_t bytes);
+void freePixels(void* p, std::size_t bytes) noexcept;
+
+template <typename T>
+struct PixelAllocator {
+  using value_type = T;
+  PixelAllocator() = default;
+  template <typename U>
+  PixelAllocator(const PixelAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocatePixels(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { freePixels(p, n * sizeof(T)); }
+  template <typename U>
+  bool operator==(const PixelAllocator<U>&) const { return true; }
+  template <typename U>
+  bool operator!=(const PixelAllocator<U>&) const { return false; }
+};
+
 class Image {
  public:
   Image(int width, int height);  ///< throws std::invalid_argument for a size <= 0
@@ -22,7 +42,7 @@ class Image {
 
  private:
   int width_, height_;
-  std::vector<Rgba> pixels_;
+  std::vector<Rgba, PixelAllocator<Rgba>> pixels_;
 };
 
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value, clamped to [0, 1].
