@@ -329,3 +329,16 @@ TEST_CASE("A module that cannot be found is an error naming it and where it was 
   CHECK_THAT(r.err, Contains("libfactstudio_embree.so") && Contains(tmp.file("none")));
   CHECK_FALSE(std::filesystem::exists(tmp.file("r.png")));
 }
+
+TEST_CASE("render --noise: the adaptive threshold from the command line, checked", "[cli][render]") {
+  testing::TempDir tmp;
+  const std::string scene = source("scenes/fig3-three-wires.yaml");
+  const Run bad = factstudio("render " + scene + " --size 32x24 --noise -0.5 -q -o " + tmp.file("bad.png"));
+  CHECK(bad.exitCode == 2);
+  CHECK_THAT(bad.err, Contains("noise threshold"));
+  CHECK_FALSE(std::filesystem::exists(tmp.file("bad.png")));
+  // 0 (every pixel every sample) and a loose threshold are different pictures of the same view.
+  REQUIRE(factstudio("render " + scene + " --size 64x48 --noise 0 -q -o " + tmp.file("every.png")).exitCode == 0);
+  REQUIRE(factstudio("render " + scene + " --size 64x48 --noise 0.2 -q -o " + tmp.file("loose.png")).exitCode == 0);
+  CHECK(testing::slurp(tmp.file("every.png")) != testing::slurp(tmp.file("loose.png")));
+}
