@@ -89,7 +89,13 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& 
       const std::size_t i = carrying[k];
       const Rod rod = loadedRod(robot_.rods[i], load, i);
       const RodActuation& a = load.actuation[i];
-      const RodTipJacobian tj = integrateRodWithJacobian(rod, a, s.baseForce[i], s.baseMoment[i]);
+      // The tip's derivatives only when the Jacobian is wanted: a line-search trial needs the
+      // residual alone (the same tip, bit for bit, at a fifth of the cost).
+      RodTipJacobian tj;
+      if (J)
+        tj = integrateRodWithJacobian(rod, a, s.baseForce[i], s.baseMoment[i]);
+      else
+        tj.tip = integrateRod(rod, a, s.baseForce[i], s.baseMoment[i]);
       const RodNode& tip = tj.tip;
       const Vec3 attach = Rs * (rod.tipAtRest() - Vec3::Zero()) + ts;
       const Mat3 targetFrame = Rs * rod.frame;

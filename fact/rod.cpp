@@ -1,6 +1,5 @@
 #include "fact/rod.h"
 
-#include <unsupported/Eigen/AutoDiff>
 
 namespace fact {
 
@@ -68,6 +67,38 @@ State<T> rk4Step(const Rod& rod, const RodActuation& a, const State<T>& y, doubl
   return y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
+// rate() and its derivative along six directions at once: the variational equations of the
+// rod, δy' = (∂rate/∂y) δy, written out for each column of δy (what forward automatic
+// differentiation of rate() gives, as 3-vectors and 3x3 blocks instead of scalars that each
+// carry six derivatives).
+using Tangent = Eigen::Matrix<double, 18, 6>;
+void rateWithTangent(const Rod& rod, const RodActuation& a, const State<double>& y, const Tangent& dy, State<double>& d, Tangent& dd) {
+  d = rate(rod, a, y);
+  const Eigen::Map<const Mat3> R(y.data() + 3);
+  const Vec3 n = y.segment<3>(12), m = y.segment<3>(15);
+  const double stretch = 1.0 + ((R.transpose() * n).z() + a.axialForce) / rod.section.EA;
+  const Vec3 mLocal = R.transpose() * m + a.moment;
+  const Vec3 u(mLocal.x() / rod.section.EI1, mLocal.y() / rod.section.EI2, mLocal.z() / rod.section.GJ);
+  Mat3 uHat;
+  uHat << 0.0, -u.z(), u.y(), u.z(), 0.0, -u.x(), -u.y(), u.x(), 0.0;
+  const Vec3 dp = d.segment<3>(0);
+  for (int c = 0; c < 6; ++c) {
+    const double* col = dy.col(c).data();
+    const Eigen::Map<const Mat3> dR(col + 3);
+    const Vec3 dn(col[12], col[13], col[14]), dm(col[15], col[16], col[17]);
+    const double dStretch = (dR.col(2).dot(n) + R.col(2).dot(dn)) / rod.section.EA;  // δ(Rᵀn).z
+    const Vec3 dmLocal = dR.transpose() * m + R.transpose() * dm;
+    const Vec3 du(dmLocal.x() / rod.section.EI1, dmLocal.y() / rod.section.EI2, dmLocal.z() / rod.section.GJ);
+    Mat3 duHat;
+    duHat << 0.0, -du.z(), du.y(), du.z(), 0.0, -du.x(), -du.y(), du.x(), 0.0;
+    const Vec3 ddp = dR.col(2) * stretch + R.col(2) * dStretch;
+    dd.block<3, 1>(0, c) = ddp;
+    Eigen::Map<Mat3>(dd.col(c).data() + 3) = dR * uHat + R * duHat;
+    dd.block<3, 1>(12, c).setZero();  // the distributed load does not depend on the state
+    dd.block<3, 1>(15, c) = -(ddp.cross(n) + dp.cross(dn));
+  }
+}
+
 RodNode nodeOf(const State<double>& y, double s) {
   RodNode node;
   node.s = s;
@@ -97,31 +128,36 @@ RodNode integrateRod(const Rod& rod, const RodActuation& a, const Vec3& n0, cons
 }
 
 RodTipJacobian integrateRodWithJacobian(const Rod& rod, const RodActuation& a, const Vec3& n0, const Vec3& m0) {
-  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-  V3<Ad> n, m;
-  for (int k = 0; k < 3; ++k) {
-    n[k] = Ad(n0[k], 6, k);
-    m[k] = Ad(m0[k], 6, 3 + k);
-  }
+  // The state and its derivatives with respect to (n0, m0), by RK4 on the rod's equations
+  // and their variational equations together: the value is integrateRod's, bit for bit.
   const int steps = std::max(1, rod.segments);
   const double h = rod.length / steps;
-  State<Ad> y = initialState<Ad>(rod, n, m);
-  for (int k = 0; k < steps; ++k) y = rk4Step(rod, a, y, h);
+  State<double> y = initialState<double>(rod, n0, m0);
+  Tangent Y = Tangent::Zero();
+  for (int k = 0; k < 6; ++k) Y(12 + k, k) = 1.0;
+  State<double> k1, k2, k3, k4;
+  Tangent K1, K2, K3, K4;
+  for (int k = 0; k < steps; ++k) {
+    rateWithTangent(rod, a, y, Y, k1, K1);
+    rateWithTangent(rod, a, State<double>(y + (0.5 * h) * k1), Tangent(Y + (0.5 * h) * K1), k2, K2);
+    rateWithTangent(rod, a, State<double>(y + (0.5 * h) * k2), Tangent(Y + (0.5 * h) * K2), k3, K3);
+    rateWithTangent(rod, a, State<double>(y + h * k3), Tangent(Y + h * K3), k4, K4);
+    y = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    Y = Y + (h / 6.0) * (K1 + 2.0 * K2 + 2.0 * K3 + K4);
+  }
 
   RodTipJacobian out;
-  State<double> value;
-  for (int i = 0; i < 18; ++i) value[i] = y[i].value();
-  out.tip = nodeOf(value, rod.length);
+  out.tip = nodeOf(y, rod.length);
   const Mat3 R = out.tip.frame;
   for (int c = 0; c < 6; ++c) {
     Mat3 dR;
-    for (int i = 0; i < 9; ++i) dR.data()[i] = y[3 + i].derivatives()[c];
+    for (int i = 0; i < 9; ++i) dR.data()[i] = Y(3 + i, c);
     // dR R^T is skew to first order; its axial vector is the world-axes rotation.
     const Mat3 W = dR * R.transpose();
-    for (int i = 0; i < 3; ++i) out.d(i, c) = y[i].derivatives()[c];
+    for (int i = 0; i < 3; ++i) out.d(i, c) = Y(i, c);
     out.d.block<3, 1>(3, c) = 0.5 * Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1));
-    for (int i = 0; i < 3; ++i) out.d(6 + i, c) = y[12 + i].derivatives()[c];
-    for (int i = 0; i < 3; ++i) out.d(9 + i, c) = y[15 + i].derivatives()[c];
+    for (int i = 0; i < 3; ++i) out.d(6 + i, c) = Y(12 + i, c);
+    for (int i = 0; i < 3; ++i) out.d(9 + i, c) = Y(15 + i, c);
   }
   return out;
 }

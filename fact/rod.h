@@ -68,8 +68,10 @@ RodNode integrateRod(const Rod& rod, const RodActuation& a, const Vec3& n0, cons
 
 /// The tip and its derivatives with respect to (n0, m0): rows are the tip position (3), the
 /// tip frame's rotation in world axes (3: dR R^T = [dphi]x), the tip force (3) and the tip
-/// moment (3); columns are n0 (3) then m0 (3). Exact (forward-mode automatic differentiation
-/// of the RK4 steps), so Newton's method on a shooting residual converges quadratically.
+/// moment (3); columns are n0 (3) then m0 (3). Exact for the discrete RK4 map (the rod's
+/// variational equations integrated by the same RK4 steps, which is what forward-mode
+/// automatic differentiation of those steps computes), so Newton's method on a shooting
+/// residual converges quadratically.
 struct RodTipJacobian {
   RodNode tip;
   Eigen::Matrix<double, 12, 6> d;

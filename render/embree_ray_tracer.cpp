@@ -195,6 +195,7 @@ std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const Camera
   alignas(64) RTCRay16 shadow, occlusion;
   alignas(64) int alive[kPacket];  // Embree wants 16-wide valid masks on 64 bytes
   alignas(64) int hit[kPacket];
+  alignas(64) int lit[kPacket];  // hit, and facing the key light: a shadow ray can change the pixel
   alignas(64) float ox[kPacket], oy[kPacket], oz[kPacket], dx[kPacket], dy[kPacket], dz[kPacket];
   alignas(64) float nx[kPacket], ny[kPacket], nz[kPacket], px[kPacket], py[kPacket], pz[kPacket];
   alignas(64) float r[kPacket] = {}, g[kPacket] = {}, b[kPacket] = {}, transmit[kPacket];
@@ -291,19 +292,23 @@ std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const Camera
       shadow.tnear[i] = occlusion.tnear[i] = 0.0f, shadow.time[i] = occlusion.time[i] = 0.0f;
       shadow.mask[i] = occlusion.mask[i] = ~0u, shadow.id[i] = occlusion.id[i] = 0, shadow.flags[i] = occlusion.flags[i] = 0;
       shadow.tfar[i] = 1e30f, occlusion.tfar[i] = reach;
+      lit[i] = h & (mx * kx + my * ky + mz * kz > 0.0f) ? -1 : 0;
     }
+    int lits = 0;
+    for (int i = 0; i < kPacket; ++i) lits += lit[i] != 0;
     RTCIntersectContext coherent, incoherent;
     rtcInitIntersectContext(&coherent);
     rtcInitIntersectContext(&incoherent);
     coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // all toward the key light
     incoherent.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     if (log) {
-      record(log, true, true, hit, shadow.org_x, shadow.org_y, shadow.org_z, shadow.dir_x, shadow.dir_y, shadow.dir_z, shadow.tfar);
+      if (lits > 0) record(log, true, true, lit, shadow.org_x, shadow.org_y, shadow.org_z, shadow.dir_x, shadow.dir_y, shadow.dir_z, shadow.tfar);
       record(log, true, false, hit, occlusion.org_x, occlusion.org_y, occlusion.org_z, occlusion.dir_x, occlusion.dir_y, occlusion.dir_z, occlusion.tfar);
     }
-    rtcOccluded16(hit, opaque, &coherent, &shadow);
+    // A surface turned from the key light is unlit whatever stands between: no shadow ray.
+    if (lits > 0) rtcOccluded16(lit, opaque, &coherent, &shadow);
     rtcOccluded16(hit, opaque, &incoherent, &occlusion);
-    rays += 2 * static_cast<std::uint64_t>(hits);
+    rays += static_cast<std::uint64_t>(lits + hits);
     for (int i = 0; i < kPacket; ++i) {
       const bool h = hit[i] != 0;
       const unsigned id = h ? rh.hit.geomID[i] : 0u;

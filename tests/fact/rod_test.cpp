@@ -130,7 +130,7 @@ TEST_CASE("The rod's shooting Jacobian agrees with finite differences") {
     fd << (p.position - q.position) / (2 * h), 0.5 * Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)),
         (p.force - q.force) / (2 * h), (p.moment - q.moment) / (2 * h);
     CAPTURE(c);
-    CHECK((fd - J.d.col(c)).norm() <= 1e-6 * J.d.col(c).norm());
+    CHECK((fd - J.d.col(c)).norm() <= 1e-8 * J.d.col(c).norm());  // central differences: O(h^2) and round-off only
   }
 }
 
