@@ -4,14 +4,16 @@
 //
 // Samples come in passes of four. Each sample's pixel position, shadow cone and occlusion
 // direction are drawn from scrambled (0,2)-sequences, so any four, eight or sixteen of a
-// pixel's samples are stratified over each pair of dimensions. After each pass a pixel whose
-// estimated error is below RenderSettings::noiseThreshold, and whose neighbours' are too,
-// stops: the white background after four samples, smooth surfaces soon after, edges and
-// penumbrae only at samplesPerPixel. Rays are traced sixteen at a time (Embree packets).
+// pixel's samples are stratified over each pair of dimensions. After each pass a pixel stops
+// once its estimated error is below RenderSettings::noiseThreshold and its neighbours' in its
+// tile are too: the white background after four samples, surfaces once they are smooth
+// enough (ambient-occlusion noise keeps most of them to samplesPerPixel). Rays are traced
+// sixteen at a time (Embree packets) by a module opened at the first RayTracer, so that
+// programs that never ray-trace never load Embree (docs/rendering.md).
 //
 // The same scene and settings give the same image, whatever the number of threads: every
 // sample's random numbers depend only on its pixel, its index and the seed, and which pixels
-// go on is decided between passes, from whole passes.
+// go on is decided by each tile from its own sums, after whole passes.
 
 #include <cstdint>
 #include <functional>
@@ -30,7 +32,8 @@ struct RenderSettings {
   int height = 600;
   int samplesPerPixel = 16;  ///< the most samples a pixel takes
   /// Adaptive sampling: a pixel stops once the standard error of its mean brightness (linear,
-  /// 0..1) is below this, and its eight neighbours' too. 0 gives every pixel samplesPerPixel.
+  /// 0..1) is below this, and its neighbours' in its tile too; a pixel that saw anything takes
+  /// at least eight. 0 gives every pixel samplesPerPixel.
   double noiseThreshold = kDefaultNoiseThreshold;
   static constexpr double kDefaultNoiseThreshold = 0.004;
   int threads = 0;  ///< 0: every core
