@@ -292,7 +292,7 @@ std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const Camera
       shadow.tnear[i] = occlusion.tnear[i] = 0.0f, shadow.time[i] = occlusion.time[i] = 0.0f;
       shadow.mask[i] = occlusion.mask[i] = ~0u, shadow.id[i] = occlusion.id[i] = 0, shadow.flags[i] = occlusion.flags[i] = 0;
       shadow.tfar[i] = 1e30f, occlusion.tfar[i] = reach;
-      lit[i] = h & (mx * kx + my * ky + mz * kz > 0.0f) ? -1 : 0;
+      lit[i] = (h & (mx * kx + my * ky + mz * kz > 0.0f)) ? -1 : 0;
     }
     int lits = 0;
     for (int i = 0; i < kPacket; ++i) lits += lit[i] != 0;
@@ -321,7 +321,7 @@ std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const Camera
       r[i] += w * lr * light, g[i] += w * lg * light, b[i] += w * lb * light;
       transmit[i] *= 1.0f - opacity;
       ox[i] = px[i] + dx[i] * eps, oy[i] = py[i] + dy[i] * eps, oz[i] = pz[i] + dz[i] * eps;
-      alive[i] = h & (transmit[i] > 1e-3f) ? -1 : 0;
+      alive[i] = (h & (transmit[i] > 1e-3f)) ? -1 : 0;
     }
   }
   for (int i = 0; i < count; ++i) {
