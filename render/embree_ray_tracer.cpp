@@ -34,10 +34,11 @@ inline void packetPoints(const std::uint32_t* key, const std::uint32_t* k, std::
 
 // A unit vector's orthonormal complement without a square root or a branch on its size
 // (Duff et al., "Building an orthonormal basis, revisited", JCGT 2017).
-void basisAround(const V3& n, V3& a, V3& b) {
-  const float sign = std::copysign(1.0f, n.z()), p = -1.0f / (sign + n.z()), q = n.x() * n.y() * p;
-  a = V3(1.0f + sign * n.x() * n.x() * p, sign * q, -sign * n.x());
-  b = V3(q, sign + n.y() * n.y() * p, -n.y());
+// Scalar in and out, so that the shading loop over a packet still vectorises.
+inline void basisAround(float nx, float ny, float nz, float a[3], float b[3]) {
+  const float sign = nz >= 0.0f ? 1.0f : -1.0f, p = -1.0f / (sign + nz), q = nx * ny * p;
+  a[0] = 1.0f + sign * nx * nx * p, a[1] = sign * q, a[2] = -sign * nx;
+  b[0] = q, b[1] = sign + ny * ny * p, b[2] = -ny;
 }
 
 // Runs job(tile) for every tile on `threads` threads (as many as can be had). An exception
@@ -159,7 +160,9 @@ class EmbreeTracer final : public RayTracerBackend {
       const fact::Vec3 right = forward.cross(cam.up).normalized(), up = right.cross(forward);
       key = (-forward + 0.9 * up - 0.7 * right).normalized().cast<float>();  // upper left, behind the viewer
       fill = (-forward + 0.2 * up + 0.9 * right).normalized().cast<float>();
-      basisAround(key, keyAcross1, keyAcross2);
+      float a[3], b[3];
+      basisAround(key.x(), key.y(), key.z(), a, b);
+      keyAcross1 = V3(a[0], a[1], a[2]), keyAcross2 = V3(b[0], b[1], b[2]);
     }
   };
 
@@ -278,9 +281,9 @@ std::uint64_t EmbreeTracer::shade(const Sample* samples, int count, const Camera
       kx *= kinv, ky *= kinv, kz *= kinv;
       // Ambient occlusion: one cosine-weighted ray of limited reach, in a basis around the
       // normal (Duff et al. 2017); unit length by construction.
-      const float sign = mz >= 0.0f ? 1.0f : -1.0f, pp = -1.0f / (sign + mz), q = mx * my * pp;
-      const float ax = 1.0f + sign * mx * mx * pp, ay = sign * q, az = -sign * mx;
-      const float bx = q, by = sign + my * my * pp, bz = -my;
+      float across[3], along[3];
+      basisAround(mx, my, mz, across, along);
+      const float ax = across[0], ay = across[1], az = across[2], bx = along[0], by = along[1], bz = along[2];
       float s2, c2;
       sinCosTurn(u[i], s2, c2);
       const float radial = std::sqrt(v[i]), up = std::sqrt(1.0f - v[i]);
