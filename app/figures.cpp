@@ -4,9 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
 
 #include "app/motions.h"
 #include "geometry/mesh_import.h"
+#include "geometry/part_frames.h"
 #include "render/rasterizer.h"
 #include "render/annotation.h"
 
@@ -36,21 +42,71 @@ geometry::ExtentBox extentFor(const Scene& scene, const ViewSpec& view) {
 }
 
 namespace {
+
+// A mesh file as read, in metres, kept for the process: animations and turntables draw the
+// same parts in every frame. Keyed by the file's size and time too, for `watch`.
 geometry::TriangleMesh imported(const MeshRef& ref) {
   if (ref.empty()) return {};
+  static std::mutex lock;
+  static std::map<std::string, geometry::TriangleMesh> cache;
+  std::error_code ec;
+  const std::string file = geometry::splitMeshSpec(ref.spec).first;
+  const auto time = std::filesystem::last_write_time(file, ec).time_since_epoch().count();
+  const std::string key = fmt::format("{}|{:.17g}|{}|{}", ref.spec, ref.scaleToSi, std::filesystem::file_size(file, ec), time);
+  {
+    const std::lock_guard<std::mutex> hold(lock);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  geometry::TriangleMesh mesh;
   try {
-    return geometry::importMesh(ref.spec, ref.scaleToSi);
+    mesh = geometry::importMesh(ref.spec, ref.scaleToSi);
   } catch (const geometry::MeshImportError& e) {
     throw SceneError(ref.where, "mesh", e.what());
   }
+  const std::lock_guard<std::mutex> hold(lock);
+  return cache.emplace(key, std::move(mesh)).first->second;
 }
+
+// The mesh in its part's frame: the file's points through `mesh_origin`.
+geometry::TriangleMesh inFrame(const MeshRef& ref) { return geometry::transformed(imported(ref), ref.rotation, ref.offset); }
+
+// Says once per leg and file when a leg mesh does not fit its leg (a mesh drawn in world
+// coordinates, or in other units, lands somewhere else than the leg it stands for).
+void warnOnce(const std::string& text) {
+  static std::mutex lock;
+  static std::set<std::string> said;
+  const std::lock_guard<std::mutex> hold(lock);
+  if (said.insert(text).second) std::cerr << "warning: " << text << "\n";
+}
+
 }  // namespace
+
+std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene) {
+  std::vector<geometry::TriangleMesh> legs;
+  for (std::size_t i = 0; i < scene.constraintMeshes.size() && i < scene.mechanism.constraints.size(); ++i) {
+    const MeshRef& ref = scene.constraintMeshes[i];
+    if (ref.empty()) {
+      legs.emplace_back();
+      continue;
+    }
+    const fact::Constraint& c = scene.mechanism.constraints[i];
+    const double radius = 2.0 * std::sqrt(c.section.EI1 / c.section.EA);  // a round section: EI / EA = d^2 / 16
+    geometry::PlacedLeg placed = geometry::placeLegMesh(inFrame(ref), c, radius);
+    if (!placed.mismatch.empty())
+      warnOnce(fmt::format("{}:{}: constraints[{}].mesh: the mesh does not fit leg '{}' ({}). A leg mesh is drawn in the leg's own frame: "
+                           "z along the leg from its `from`, x its TCA frame's n1 (docs/scene-files.md, Meshes).",
+                           ref.where.file, ref.where.line, i, c.name, placed.mismatch));
+    legs.push_back(std::move(placed.mesh));
+  }
+  return legs;
+}
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame) {
   geometry::DrawOptions o;
-  o.stageMesh = imported(scene.stageMesh);
-  o.groundMesh = imported(scene.groundMesh);
-  for (const MeshRef& ref : scene.constraintMeshes) o.legMeshes.push_back(imported(ref));
+  // The stage frame: X'Y'Z' at the reference point, carried with the stage as it moves.
+  o.stageMesh = geometry::transformed(inFrame(scene.stageMesh), fact::Mat3::Identity(), scene.mechanism.referencePoint);
+  o.groundMesh = inFrame(scene.groundMesh);
+  o.legMeshes = legMeshesOf(scene);
   for (std::size_t i = 0; i < scene.tcas.size(); ++i) {
     const TcaSpec& t = scene.tcas[i];
     std::optional<geometry::ChamberLayout> layout;

@@ -34,6 +34,10 @@ struct FrameState {
 };
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);
+/// The scene's leg meshes placed on their legs at rest (world, metres; empty where a leg
+/// has none), each in its leg's frame (geometry::placeLegMesh). Warns on stderr, once,
+/// about a mesh that does not fit its leg.
+std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene);
 /// The view's camera, or one that frames the extent box from the front-left and above.
 render::Camera cameraFor(const Scene& scene, const ViewSpec& view);
 /// The camera a view is drawn with: cameraFor's, moved along and across its line of sight

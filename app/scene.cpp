@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -25,11 +27,38 @@ namespace {
 
 using detail::Reader;
 
-// A `mesh:` entry with its optional `mesh_scale:` (mesh units per scene length unit).
+// `mesh_origin: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}` or `{xyz: ..., rotation: [[row], [row], [row]]}`:
+// where a mesh's own axes sit in its part's frame. rpy as URDF's: fixed axes x, then y, then z.
+void meshOrigin(const Reader& rd, const YAML::Node& n, const std::string& field, const UnitSystem& U, MeshRef& ref) {
+  rd.expectMap(n, field, {"xyz", "rpy", "rotation"});
+  if (n["xyz"]) ref.offset = rd.vec3(n["xyz"], field + ".xyz", Dimension::Length, U);
+  if (n["rpy"] && n["rotation"]) rd.fail(n["rotation"], field + ".rotation", "give rpy or rotation, not both");
+  if (n["rpy"]) {
+    const fact::Vec3 a = rd.vec3(n["rpy"], field + ".rpy", Dimension::Angle, U);
+    ref.rotation = (Eigen::AngleAxisd(a.z(), fact::Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), fact::Vec3::UnitY()) *
+                    Eigen::AngleAxisd(a.x(), fact::Vec3::UnitX())).toRotationMatrix();
+  }
+  if (const YAML::Node r = n["rotation"]) {
+    const std::string f = field + ".rotation";
+    if (!r.IsSequence() || r.size() != 3) rd.fail(r, f, "expected three rows [[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]]");
+    fact::Mat3 R;
+    for (std::size_t i = 0; i < 3; ++i) R.row(static_cast<Eigen::Index>(i)) = rd.vec3(r[i], Reader::index(f, i), Dimension::Number, U).transpose();
+    // A mirror or a shear would turn the part inside out or distort it: only a rotation.
+    const double orthogonality = (R.transpose() * R - fact::Mat3::Identity()).cwiseAbs().maxCoeff();
+    if (!(orthogonality <= 1e-6) || !(R.determinant() > 0))
+      rd.fail(r, f, fmt::format("not a rotation: its rows must be orthonormal with determinant +1 (R^T R differs from I by {:.3g}, det R = {:.6g})",
+                                orthogonality, R.determinant()));
+    ref.rotation = R;
+  }
+}
+
+// A `mesh:` entry with its optional `mesh_scale:` (mesh units per scene length unit) and
+// `mesh_origin:`.
 MeshRef meshRef(const Reader& rd, const YAML::Node& parent, const std::string& field, const std::string& scenePath, const UnitSystem& U) {
   MeshRef ref;
   if (!parent["mesh"]) {
-    if (parent["mesh_scale"]) rd.fail(parent["mesh_scale"], field + ".mesh_scale", "mesh_scale needs a mesh");
+    for (const char* key : {"mesh_scale", "mesh_units", "mesh_origin"})
+      if (parent[key]) rd.fail(parent[key], field + "." + key, std::string(key) + " needs a mesh");
     return ref;
   }
   const std::string spec = rd.string(parent["mesh"], field + ".mesh");
@@ -37,13 +66,24 @@ MeshRef meshRef(const Reader& rd, const YAML::Node& parent, const std::string& f
   std::filesystem::path file = hash == std::string::npos ? spec : spec.substr(0, hash);
   if (file.is_relative()) file = std::filesystem::path(scenePath).parent_path() / file;
   if (!std::filesystem::exists(file)) rd.fail(parent["mesh"], field + ".mesh", "no such mesh file '" + file.string() + "'");
+  if (std::filesystem::is_directory(file)) rd.fail(parent["mesh"], field + ".mesh", "'" + file.string() + "' is a folder, not a mesh file");
   ref.spec = file.string() + (hash == std::string::npos ? "" : spec.substr(hash));
   double scale = 1.0;
+  if (parent["mesh_scale"] && parent["mesh_units"]) rd.fail(parent["mesh_units"], field + ".mesh_units", "give mesh_units or mesh_scale, not both");
   if (parent["mesh_scale"]) {
     scale = rd.quantity(parent["mesh_scale"], field + ".mesh_scale", Dimension::Number, U);
     if (!(scale > 0)) rd.fail(parent["mesh_scale"], field + ".mesh_scale", "must be positive");
   }
   ref.scaleToSi = scale * U.metresPerLength;
+  if (const YAML::Node mu = parent["mesh_units"]) {  // the file's own length unit, e.g. mm for most CAD
+    const std::string unit = rd.string(mu, field + ".mesh_units");
+    try {
+      ref.scaleToSi = parseQuantity("1 " + unit, Dimension::Length, U);
+    } catch (const UnitError& e) {
+      rd.fail(mu, field + ".mesh_units", "expected a length unit such as mm or in (" + std::string(e.what()) + ")");
+    }
+  }
+  if (parent["mesh_origin"]) meshOrigin(rd, parent["mesh_origin"], field + ".mesh_origin", U, ref);
   ref.where = rd.at(parent["mesh"]);
   return ref;
 }
@@ -262,7 +302,7 @@ Scene readScene(const std::string& text, const std::string& path) {
   }
 
   if (const YAML::Node st = root["stage"]) {
-    rd.expectMap(st, "stage", {"reference_point", "mesh", "mesh_scale", "mass", "centre_of_mass"});
+    rd.expectMap(st, "stage", {"reference_point", "mesh", "mesh_scale", "mesh_units", "mesh_origin", "mass", "centre_of_mass"});
     if (st["reference_point"]) s.mechanism.referencePoint = rd.vec3(st["reference_point"], "stage.reference_point", Dimension::Length, U);
     s.mechanism.stageCentreOfMass = s.mechanism.referencePoint;
     if (st["mass"]) {
@@ -273,7 +313,7 @@ Scene readScene(const std::string& text, const std::string& path) {
     s.stageMesh = meshRef(rd, st, "stage", path, U);
   }
   if (const YAML::Node gr = root["ground"]) {
-    rd.expectMap(gr, "ground", {"mesh", "mesh_scale"});
+    rd.expectMap(gr, "ground", {"mesh", "mesh_scale", "mesh_units", "mesh_origin"});
     s.groundMesh = meshRef(rd, gr, "ground", path, U);
   }
   if (const YAML::Node rp = root["report"]) {
@@ -293,7 +333,7 @@ Scene readScene(const std::string& text, const std::string& path) {
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const YAML::Node c = cs[i];
     const std::string field = Reader::index("constraints", i);
-    rd.expectMap(c, field, {"name", "kind", "from", "to", "diameter", "material", "active", "loads", "mesh", "mesh_scale", "chambers", "calibration", "operating_pressure"});
+    rd.expectMap(c, field, {"name", "kind", "from", "to", "diameter", "material", "active", "loads", "mesh", "mesh_scale", "mesh_units", "mesh_origin", "chambers", "calibration", "operating_pressure"});
     fact::Constraint k;
     k.name = rd.string(rd.require(c, "name", field), field + ".name");
     if (byName.count(k.name)) rd.fail(c["name"], field + ".name", "duplicate constraint name '" + k.name + "'");

@@ -91,10 +91,14 @@ struct MeasuredMotion {
 };
 
 /// A mesh named by the scene: "file" or "file#node", resolved against the scene's folder,
-/// with the factor that takes its coordinates to metres.
+/// with the factor that takes its coordinates to metres, and where the mesh sits in its
+/// part's frame (`mesh_origin:`, as URDF's <origin>): a point p of the file is at
+/// rotation * (scaleToSi * p) + offset in the frame of the stage, the ground or its leg.
 struct MeshRef {
   std::string spec;
   double scaleToSi = 1.0;
+  fact::Mat3 rotation = fact::Mat3::Identity();
+  fact::Vec3 offset = fact::Vec3::Zero();  ///< SI
   SceneLocation where;
   bool empty() const { return spec.empty(); }
 };

@@ -198,7 +198,12 @@ class Loop {
       publish();
       return;
     }
+    // The scene may name mesh files this pass has not watched yet: they join the baseline as
+    // they are now, beside the scene as this pass read it (a save since then still counts).
+    const Stamp sceneRead = baseline_.front();
     files_ = watchedFiles(o_.scenePath, &scene);
+    baseline_ = stampsOf(files_);
+    baseline_.front() = sceneRead;
     section_.error.clear();
     section_.title = scene.name;
     section_.description = scene.description;

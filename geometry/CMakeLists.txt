@@ -2,10 +2,11 @@
 # FACT spaces, and mesh import through assimp.
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(fmt REQUIRED)
 
-add_library(geometry extent.cpp mesh.cpp figure.cpp module.cpp mesh_import.cpp mesh_file_checks.cpp isolated_import.cpp tca_mesh_cgal.cpp)
+add_library(geometry extent.cpp mesh.cpp part_frames.cpp figure.cpp module.cpp mesh_import.cpp mesh_file_checks.cpp isolated_import.cpp tca_mesh_cgal.cpp)
 add_library(fact::geometry ALIAS geometry)
-target_link_libraries(geometry PUBLIC fact::fact PRIVATE CGAL::CGAL ${CMAKE_DL_LIBS} fact_warnings)
+target_link_libraries(geometry PUBLIC fact::fact PRIVATE CGAL::CGAL fmt::fmt ${CMAKE_DL_LIBS} fact_warnings)
 target_compile_definitions(geometry PRIVATE FACT_MODULE_BUILD_DIR="${PROJECT_BINARY_DIR}/lib/factstudio")
 
 # assimp is a module opened at the first mesh import (module.h): scenes without meshes never

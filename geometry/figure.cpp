@@ -9,6 +9,7 @@
 #include "fact/rigid_transform.h"
 #include "fact/screw.h"
 #include "fact/tca.h"
+#include "geometry/part_frames.h"
 #include "geometry/tca_mesh.h"
 
 namespace geometry {
@@ -351,6 +352,12 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
           if (!shape) return bentTube(c.groundEnd + offset, c.stageEnd + offset, radius, tipMove, tipTurn, 24, segments);
           return rodTube(*shape, offset, radius, segments);
         };
+        // An imported leg: carried along the same centre line.
+        const TriangleMesh* imported = i < o.legMeshes.size() && !o.legMeshes[i].empty() ? &o.legMeshes[i] : nullptr;
+        const auto legSolid = [&](double radius) {
+          if (!imported) return legTube(Vec3::Zero(), radius, 20);
+          return bentAlong(*imported, c, shape ? *shape : beamCentreLine(c.groundEnd, c.stageEnd, tipMove, tipTurn, 24));
+        };
         const bool chambers = i < o.chamberHeat.size() && o.chamberHeat[i] && i < o.chamberLayouts.size() && o.chamberLayouts[i];
         if (chambers) {
           // The chambers, each tinted by its own pressure, seen through a translucent wall.
@@ -366,11 +373,12 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
           look = style::kTca;
           look.opacity = 0.35f;
         }
-        fig.add(c.name, legTube(Vec3::Zero(), std::max(0.5 * d, 1.5 * s.line), 20), look);
+        fig.add(c.name, legSolid(std::max(0.5 * d, 1.5 * s.line)), look);
         continue;
       }
       if (i < o.legMeshes.size() && !o.legMeshes[i].empty()) {
-        fig.add(c.name, o.legMeshes[i], look);
+        const bool cut = o.cutaway && c.kind == fact::ConstraintKind::Tca;  // its own chambers show, as a generated TCA's
+        fig.add(c.name, cut ? cutAway(o.legMeshes[i], c.groundEnd, c.stageEnd, o.viewer) : o.legMeshes[i], look);
         continue;
       }
       // A round section has EI / EA = d^2 / 16; draw legs at their diameter, never thinner
@@ -466,7 +474,8 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
         const double radius = std::max(0.5 * 4.0 * std::sqrt(c.section.EI1 / c.section.EA), 1.5 * s.line);
         Appearance leg = c.kind == fact::ConstraintKind::Tca ? style::kTca : style::kWire;
         leg.opacity = 0.45f;
-        fig.add(mo.name + " " + c.name + " solved shape", rodTube(mo.legShapes[i], Vec3::Zero(), radius, 16), leg);
+        const bool imported = i < o.legMeshes.size() && !o.legMeshes[i].empty();
+        fig.add(mo.name + " " + c.name + " solved shape", imported ? bentAlong(o.legMeshes[i], c, mo.legShapes[i]) : rodTube(mo.legShapes[i], Vec3::Zero(), radius, 16), leg);
       }
     }
   }

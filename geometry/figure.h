@@ -87,7 +87,9 @@ struct ShownMotion {
 };
 
 struct DrawOptions {
-  /// Imported meshes that replace the generated stage, ground and legs (empty: generate).
+  /// Imported meshes that replace the generated stage, ground and legs (empty: generate),
+  /// in world coordinates with the robot at rest. A leg mesh bends with its leg's centre
+  /// line when the stage moves (part_frames.h), and a TCA's is cut away as a generated one.
   TriangleMesh stageMesh, groundMesh;
   std::vector<TriangleMesh> legMeshes;  ///< by constraint index
   /// Chamber layouts of TCAs (by constraint index; missing: proportioned to the diameter).

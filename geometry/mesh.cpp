@@ -1,5 +1,7 @@
 #include "geometry/mesh.h"
 
+#include "geometry/part_frames.h"
+
 #include <cmath>
 
 #include "fact/stiffness.h"
@@ -105,33 +107,14 @@ TriangleMesh tube(const std::vector<fact::Vec3>& centres, const std::vector<fact
 
 TriangleMesh bentTube(const fact::Vec3& a, const fact::Vec3& b, double radius, const fact::Vec3& tipDisplacement, const fact::Vec3& tipRotation,
                       int stations, int segments) {
-  const fact::Vec3 axis = b - a;
-  const double l = axis.norm();
-  if (l <= 0.0 || stations < 2 || segments < 3) return {};
-  const fact::Vec3 t = axis / l;
-  const fact::Mat3 frame = fact::frameAroundAxis(t);
-  // Transverse tip displacement and tip slope in each bending direction, and the stretch.
-  const fact::Vec3 slope = tipRotation.cross(t);
-  const double stretch = tipDisplacement.dot(t);
-  const auto centre = [&](double x) {  // x in [0, 1] along the beam
-    const double h1 = 3 * x * x - 2 * x * x * x, h2 = l * (x * x * x - x * x);  // Hermite: w(1) = d, w'(1) l = slope l
-    fact::Vec3 p = a + t * (x * (l + stretch));
-    for (int i = 0; i < 2; ++i) p += frame.col(i) * (h1 * tipDisplacement.dot(frame.col(i)) + h2 * slope.dot(frame.col(i)));
-    return p;
-  };
+  if (segments < 3) return {};
   std::vector<fact::Vec3> centres;
   std::vector<fact::Mat3> sections;
-  for (int s = 0; s < stations; ++s) {
-    const double x = double(s) / (stations - 1);
-    const fact::Vec3 tangent = (centre(std::min(1.0, x + 1e-3)) - centre(std::max(0.0, x - 1e-3))).normalized();
-    fact::Vec3 u = frame.col(0) - tangent * tangent.dot(frame.col(0));
-    u.normalize();
-    fact::Mat3 sec;
-    sec << u, tangent.cross(u), tangent;
-    centres.push_back(centre(x));
-    sections.push_back(sec);
+  for (const fact::RodNode& n : beamCentreLine(a, b, tipDisplacement, tipRotation, stations)) {
+    centres.push_back(n.position);
+    sections.push_back(n.frame);
   }
-  return tube(centres, sections, radius, segments);
+  return centres.empty() ? TriangleMesh{} : tube(centres, sections, radius, segments);
 }
 
 TriangleMesh sphere(const fact::Vec3& c, double radius, int segments) {

@@ -26,6 +26,12 @@ struct ChamberLayout {
 TriangleMesh tcaMesh(const fact::Vec3& groundEnd, const fact::Vec3& stageEnd, double outerDiameter, const ChamberLayout& chambers,
                      bool cutaway, const fact::Vec3& viewer = fact::Vec3(1e3, 0, 0), int segments = 40);
 
+/// `leg` (a solid along groundEnd -> stageEnd, e.g. an imported TCA) with the quarter that
+/// faces `viewer` cut away along its length, as tcaMesh's cut-away: by CGAL's boolean
+/// difference when `leg` is a closed solid, so the cut faces are closed; otherwise, the
+/// triangles inside that quarter are dropped and what is behind them shows.
+TriangleMesh cutAway(const TriangleMesh& leg, const fact::Vec3& groundEnd, const fact::Vec3& stageEnd, const fact::Vec3& viewer);
+
 /// The volume enclosed by a closed, outward-oriented mesh (divergence theorem).
 double enclosedVolume(const TriangleMesh& m);
 

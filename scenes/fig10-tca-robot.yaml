@@ -24,15 +24,18 @@ calibrations:
       - {pressure: 9.3 psi, match_rotation: 0.3693}
 stage:
   reference_point: [0, 0, 4.88]              # top surface of the stage: origin of X'Y'Z'
+  mesh: ../assets/fig10/stage.glb             # built from its OpenSCAD source beside it (assets/build.sh)
+  mesh_units: mm
+ground: {mesh: ../assets/fig10/base.obj, mesh_units: mm}
 report:
   axis_plane: y=0                            # Table 2 reports c where the axis crosses y = 0
 constraints:
   - {name: leg1, kind: tca, from: [1.5574, 0, 0], to: [1.5574, 0, 4.75], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea}
+     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg2, kind: tca, from: [-0.7787, 1.348748, 0], to: [-0.7787, 1.348748, 4.75], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea}
+     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg3, kind: tca, from: [-0.7787, -1.348748, 0], to: [-0.7787, -1.348748, 4.75], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea}
+     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
 measured_motions:
   # Table 3: FEA positions of the tops of posts 1-3 for pressures in all chambers of leg 1.
   - name: FEA 5 psi (Table 3)

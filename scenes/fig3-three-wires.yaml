@@ -8,10 +8,12 @@ materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:
   reference_point: [0, 0, 50]
+  mesh: ../assets/wire-flexure/fig3-stage.stl             # built from its OpenSCAD source beside it (assets/build.sh)
+ground: {mesh: ../assets/wire-flexure/fig3-base.stl}
 constraints:
-  - {name: wire1, from: [25, 0, 0], to: [25, 0, 50], diameter: 1, material: wire}
-  - {name: wire2, from: [-12.5, 21.650635, 0], to: [-12.5, 21.650635, 50], diameter: 1, material: wire}
-  - {name: wire3, from: [-12.5, -21.650635, 0], to: [-12.5, -21.650635, 50], diameter: 1, material: wire}
+  - {name: wire1, from: [25, 0, 0], to: [25, 0, 50], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire2, from: [-12.5, 21.650635, 0], to: [-12.5, 21.650635, 50], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire3, from: [-12.5, -21.650635, 0], to: [-12.5, -21.650635, 50], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
 actuation:
   - {name: wire1 pulls with 1 N (Fig. 5a), constraint: wire1, force: 1 N}
 views:

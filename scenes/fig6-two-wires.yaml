@@ -7,9 +7,11 @@ materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:
   reference_point: [0, 0, 40]
+  mesh: ../assets/wire-flexure/fig6-stage.stl             # built from its OpenSCAD source beside it (assets/build.sh)
+ground: {mesh: ../assets/wire-flexure/fig6-base.stl}
 constraints:
-  - {name: wire1, from: [15, 0, 0], to: [15, 0, 40], diameter: 0.8, material: wire}
-  - {name: wire2, from: [-15, 0, 0], to: [-15, 0, 40], diameter: 0.8, material: wire}
+  - {name: wire1, from: [15, 0, 0], to: [15, 0, 40], diameter: 0.8, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire2, from: [-15, 0, 0], to: [-15, 0, 40], diameter: 0.8, material: wire, mesh: ../assets/wire-flexure/wire.obj}
 actuation:
   - {name: wire1 pulls with 0.5 N, constraint: wire1, force: 0.5 N}
 views:

@@ -8,13 +8,15 @@ materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:
   reference_point: [0, 0, 45]
+  mesh: ../assets/wire-flexure/fig7-stage.stl             # built from its OpenSCAD source beside it (assets/build.sh)
+ground: {mesh: ../assets/wire-flexure/fig7-base.stl}
 constraints:
-  - {name: wire1, from: [38.6370, -10.3528, 0.0000], to: [17.6777, -17.6777, 45.0000], diameter: 1, material: wire}
-  - {name: wire2, from: [38.6370, 10.3528, 0.0000], to: [17.6777, 17.6777, 45.0000], diameter: 1, material: wire}
-  - {name: wire3, from: [-10.3528, 38.6370, 0.0000], to: [6.4705, 24.1481, 45.0000], diameter: 1, material: wire}
-  - {name: wire4, from: [-28.2843, 28.2843, 0.0000], to: [-24.1481, 6.4705, 45.0000], diameter: 1, material: wire}
-  - {name: wire5, from: [-28.2843, -28.2843, 0.0000], to: [-24.1481, -6.4705, 45.0000], diameter: 1, material: wire}
-  - {name: wire6, from: [-10.3528, -38.6370, 0.0000], to: [6.4705, -24.1481, 45.0000], diameter: 1, material: wire}
+  - {name: wire1, from: [38.6370, -10.3528, 0.0000], to: [17.6777, -17.6777, 45.0000], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire2, from: [38.6370, 10.3528, 0.0000], to: [17.6777, 17.6777, 45.0000], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire3, from: [-10.3528, 38.6370, 0.0000], to: [6.4705, 24.1481, 45.0000], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire4, from: [-28.2843, 28.2843, 0.0000], to: [-24.1481, 6.4705, 45.0000], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire5, from: [-28.2843, -28.2843, 0.0000], to: [-24.1481, -6.4705, 45.0000], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  - {name: wire6, from: [-10.3528, -38.6370, 0.0000], to: [6.4705, -24.1481, 45.0000], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
 actuation:
   - {name: wire1 pulls with 1 N, constraint: wire1, force: 1 N}
 views:

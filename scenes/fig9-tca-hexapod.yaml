@@ -25,19 +25,22 @@ calibrations:
 operating_point: {pressure: 7 psi}
 stage:
   reference_point: [0, 0, 4.75]
+  mesh: ../assets/hexapod/stage.glb             # built from its OpenSCAD source beside it (assets/build.sh)
+  mesh_units: mm
+ground: {mesh: ../assets/hexapod/base.obj, mesh_units: mm}
 constraints:
   - {name: leg1, kind: tca, from: [2.4148, -0.6470, 0.0000], to: [1.1314, -1.1314, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
+     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg2, kind: tca, from: [2.4148, 0.6470, 0.0000], to: [1.1314, 1.1314, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
+     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg3, kind: tca, from: [-0.6470, 2.4148, 0.0000], to: [0.4141, 1.5455, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
+     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg4, kind: tca, from: [-1.7678, 1.7678, 0.0000], to: [-1.5455, 0.4141, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
+     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg5, kind: tca, from: [-1.7678, -1.7678, 0.0000], to: [-1.5455, -0.4141, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
+     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
   - {name: leg6, kind: tca, from: [-0.6470, -2.4148, 0.0000], to: [0.4141, -1.5455, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca}
+     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
 actuation:
   # Fig. 9: three rotations about axes through the stage centre and three translations,
   # each driven by the chamber pressures that Eq. (16) finds, as changes from the

@@ -326,7 +326,7 @@ TEST_CASE("A module that cannot be found is an error naming it and where it was 
   testing::TempDir tmp;
   const Run r = factstudio("render " + source("scenes/fig3-three-wires.yaml") + " --size 32x24 -q -o " + tmp.file("r.png"), "FACTSTUDIO_MODULE_DIR=" + tmp.file("none"));
   CHECK(r.exitCode == 2);
-  CHECK_THAT(r.err, Contains("libfactstudio_embree.so") && Contains(tmp.file("none")));
+  CHECK_THAT(r.err, Contains("libfactstudio_assimp.so") && Contains(tmp.file("none")));  // its meshes are read first
   CHECK_FALSE(std::filesystem::exists(tmp.file("r.png")));
 }
 

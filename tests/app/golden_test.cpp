@@ -60,11 +60,9 @@ TEST_CASE("figures: every view matches its golden image", "[golden]") {
 
 TEST_CASE("figures: moving one leg by 1 mm fails the comparison and writes a heat map", "[golden]") {
   testing::TempDir tmp;
-  std::ifstream in(source("scenes/fig3-three-wires.yaml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string moved = std::regex_replace(ss.str(), std::regex(R"(from: \[25, 0, 0\], to: \[25, 0, 50\])"), "from: [26, 0, 0], to: [26, 0, 50]");
-  REQUIRE(moved != ss.str());
+  const std::string shipped = testing::shippedScene("scenes/fig3-three-wires.yaml");
+  const std::string moved = std::regex_replace(shipped, std::regex(R"(from: \[25, 0, 0\], to: \[25, 0, 50\])"), "from: [26, 0, 0], to: [26, 0, 50]");
+  REQUIRE(moved != shipped);
   const std::string scene = tmp.write("fig3-three-wires.yaml", moved);
   REQUIRE(factstudio("render " + scene + " --view fig3c-constraints -o " + tmp.file("moved.png") + kSettings, tmp).exitCode == 0);
   const std::string golden = source("tests/golden/fig3-three-wires-fig3c-constraints.png");

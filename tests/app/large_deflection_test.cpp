@@ -90,7 +90,7 @@ TEST_CASE("analyze --model large: the Fig. 10 robot beside the linear model and 
 TEST_CASE("analyze --model large is deterministic", "[large]") {
   // The hexapod from rest, chambers pushing only.
   testing::TempDir tmp;
-  std::string text = testing::slurp(source("scenes/fig9-tca-hexapod.yaml"));
+  std::string text = testing::shippedScene("scenes/fig9-tca-hexapod.yaml");
   text.erase(text.find("operating_point: {pressure: 7 psi}\n"), std::string("operating_point: {pressure: 7 psi}\n").size());
   const std::string args = "analyze " + tmp.write("hexapod.yaml", text) + " --model large --json";
   const Run a = factstudio(args), b = factstudio(args);
@@ -131,7 +131,7 @@ TEST_CASE("Bad model choices fail with exit 2 and name the field", "[large]") {
   CHECK(seg.exitCode == 2);
   CHECK_THAT(seg.err, Contains("--segments"));
 
-  const std::string base = testing::slurp(fig10);
+  const std::string base = testing::shippedScene("scenes/fig10-tca-robot.yaml");
   std::string huge = base;
   huge.replace(huge.find("model: large"), std::string("model: large").size(), "model: huge");
   const Run s = factstudio("analyze " + tmp.write("bad.yaml", huge));
@@ -168,7 +168,7 @@ TEST_CASE("animate --model large: solved poses, both models in the plot", "[larg
 
 TEST_CASE("Gravity: the legs' and the stage's weight in the large model, motions measured from the sag", "[large]") {
   testing::TempDir tmp;
-  std::string scene = testing::slurp(source("scenes/fig10-tca-robot.yaml"));
+  std::string scene = testing::shippedScene("scenes/fig10-tca-robot.yaml");
   scene.replace(scene.find("silicone: {E: 316 kPa, G: 117.55 kPa}"), std::string("silicone: {E: 316 kPa, G: 117.55 kPa}").size(),
                 "silicone: {E: 316 kPa, G: 117.55 kPa, density: 1070 kg/m^3}");
   scene.replace(scene.find("stage:\n"), std::string("stage:\n").size(), "gravity: [0, 0, -1 g0]\nstage:\n  mass: 20 g\n");

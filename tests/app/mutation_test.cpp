@@ -102,7 +102,7 @@ std::string mutate(const std::string& text, std::mt19937& rng) {
 TEST_CASE("Mutated scenes give a report or a located error, never an internal error", "[robust][mutation]") {
   std::vector<std::string> scenes;
   for (const auto& e : std::filesystem::directory_iterator(testing::source("scenes")))
-    if (e.path().extension() == ".yaml") scenes.push_back(testing::slurp(e.path().string()));
+    if (e.path().extension() == ".yaml") scenes.push_back(testing::shippedScene("scenes/" + e.path().filename().string()));
   std::sort(scenes.begin(), scenes.end());
   REQUIRE(scenes.size() >= 5);
   std::mt19937 rng(11);

@@ -41,7 +41,7 @@ const geometry::Part* partNamed(const geometry::Figure& f, const std::string& na
 }
 
 std::string withoutOperatingPoint(const std::string& scene) {
-  std::string text = testing::slurp(scene);
+  std::string text = testing::shippedScene(scene);
   const auto at = text.find("operating_point: {pressure: 7 psi}\n");
   REQUIRE(at != std::string::npos);
   return text.erase(at, std::string("operating_point: {pressure: 7 psi}\n").size());
@@ -96,7 +96,7 @@ TEST_CASE("Fig. 9 hexapod at its operating point: all six motions, both ways, wi
 
 TEST_CASE("Fig. 9 hexapod from rest: a motion out of reach is drawn as the nearest reachable one, titled and captioned so", "[tca][operating]") {
   testing::TempDir tmp;
-  const std::string path = tmp.write("hexapod.yaml", withoutOperatingPoint(testing::source("scenes/fig9-tca-hexapod.yaml")));
+  const std::string path = tmp.write("hexapod.yaml", withoutOperatingPoint("scenes/fig9-tca-hexapod.yaml"));
   const app::Scene scene = app::loadScene(path);
   const fact::Analysis a = fact::analyze(scene.mechanism);
   const app::SceneMotions motions = app::computeMotions(scene, a);
@@ -133,18 +133,18 @@ TEST_CASE("Fig. 9 hexapod from rest: a motion out of reach is drawn as the neare
 
 TEST_CASE("operating_point: checked where it is read", "[tca][operating][robust]") {
   testing::TempDir tmp;
-  const std::string shipped = testing::slurp(testing::source("scenes/fig9-tca-hexapod.yaml"));
+  const std::string shipped = testing::shippedScene("scenes/fig9-tca-hexapod.yaml");
   std::string outside = shipped;
   outside.replace(outside.find("{pressure: 7 psi}"), 17, "{pressure: 12 psi}");
   const testing::Run r = testing::factstudio("analyze " + tmp.write("outside.yaml", outside));
   CHECK(r.exitCode == 2);
   CHECK_THAT(r.err, Contains("outside.yaml:") && Contains("operating_point.pressure") && Contains("within calibration 'tca' (0 to 9.3 psi)"));
   std::string perLeg = shipped;
-  perLeg.replace(perLeg.find("calibration: tca}"), 17, "calibration: tca, operating_pressure: 10 psi}");
+  perLeg.replace(perLeg.find("calibration: tca,"), 17, "calibration: tca, operating_pressure: 10 psi,");
   const testing::Run r2 = testing::factstudio("analyze " + tmp.write("leg.yaml", perLeg));
   CHECK(r2.exitCode == 2);
   CHECK_THAT(r2.err, Contains("constraints[0].operating_pressure"));
-  std::string wires = testing::slurp(testing::source("scenes/fig3-three-wires.yaml"));
+  std::string wires = testing::shippedScene("scenes/fig3-three-wires.yaml");
   wires.replace(wires.find("stage:"), 6, "operating_point: {pressure: 3 psi}\nstage:");
   const testing::Run r4 = testing::factstudio("analyze " + tmp.write("wires.yaml", wires));
   CHECK(r4.exitCode == 2);

@@ -24,7 +24,7 @@ namespace {
 
 // The Fig. 3 scene with `from` replaced by `to` (once).
 std::string fig3With(const std::string& from, const std::string& to) {
-  std::string s = testing::slurp(source("scenes/fig3-three-wires.yaml"));
+  std::string s = testing::shippedScene("scenes/fig3-three-wires.yaml");
   const auto at = s.find(from);
   REQUIRE(at != std::string::npos);
   return s.replace(at, from.size(), to);
@@ -46,31 +46,31 @@ TEST_CASE("Numbers that are not finite or not physical are refused where they ar
   // A modulus of 1e-300 Pa once gave NaN and infinite twists with exit 0.
   rejected(factstudio("analyze " + tmp.write("soft.yaml", fig3With("E: 68 GPa", "E: 1e-300 Pa"))), "soft.yaml:8:13: materials.wire.E: Young's modulus must be at least 1 Pa");
   // A leg end at 1e200 was accepted, and the robot silently lost a DOF.
-  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("from: [25, 0, 0]", "from: [1e200, 0, 0]"))), "far.yaml:12:26: constraints[0].from[0]");
+  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("from: [25, 0, 0]", "from: [1e200, 0, 0]"))), "far.yaml:14:26: constraints[0].from[0]");
   // A ten-million-digit number: a short message, not a 10 MB one.
   const Run huge = factstudio("analyze " + tmp.write("digits.yaml", fig3With("diameter: 1,", "diameter: " + std::string(10'000'000, '9') + ",")));
   CHECK(huge.exitCode == 2);
   CHECK(huge.err.size() < 1000);
-  CHECK_THAT(huge.err, Contains("digits.yaml:12:") && Contains("constraints[0].diameter"));
+  CHECK_THAT(huge.err, Contains("digits.yaml:14:") && Contains("constraints[0].diameter"));
 }
 
 TEST_CASE("User mistakes in the YAML are exit 2 with file:line, never an internal error", "[robust]") {
   testing::TempDir tmp;
   // A complex key once gave "yaml-cpp: bad conversion" and exit 3.
-  rejected(factstudio("analyze " + tmp.write("complex.yaml", "? {k: v}\n: 1\n" + testing::slurp(source("scenes/fig3-three-wires.yaml")))),
+  rejected(factstudio("analyze " + tmp.write("complex.yaml", "? {k: v}\n: 1\n" + testing::shippedScene("scenes/fig3-three-wires.yaml"))),
            "complex.yaml:1:3: a key must be plain text");
   // Latin-1 bytes in a name once killed the JSON writer (exit 3) and watch.
   rejected(factstudio("analyze " + tmp.write("latin1.yaml", fig3With("name: Three parallel wires", "name: Caf\xe9 wires")) + " --json"),
            "latin1.yaml:5:10: the scene file is not UTF-8 text");
   // Keys are unique: a second `name:` is a typo to point at, not a value to drop.
-  rejected(factstudio("analyze " + tmp.write("twice.yaml", "name: first\n" + testing::slurp(source("scenes/fig3-three-wires.yaml")))), "twice.yaml:");
+  rejected(factstudio("analyze " + tmp.write("twice.yaml", "name: first\n" + testing::shippedScene("scenes/fig3-three-wires.yaml"))), "twice.yaml:");
   CHECK_THAT(factstudio("analyze " + tmp.file("twice.yaml")).err, Contains("name: this key appears twice"));
 }
 
 TEST_CASE("A calibration table that starts above 0 psi is used within its range", "[robust][tca]") {
   // Once exit 3: "force 0 N lies outside the calibration table".
   testing::TempDir tmp;
-  std::string s = testing::slurp(source("scenes/fig9-tca-hexapod.yaml"));
+  std::string s = testing::shippedScene("scenes/fig9-tca-hexapod.yaml");
   const std::string zero = "      - {pressure: 0 psi, force: 0}\n";
   REQUIRE(s.find(zero) != std::string::npos);
   s.replace(s.find(zero), zero.size(), "      - {pressure: 1 psi, force: 0.00002 lbf, blocked_force: 0.003 lbf}\n");
@@ -138,7 +138,7 @@ TEST_CASE("A render killed part way leaves nothing at its target", "[robust][out
 TEST_CASE("An ill-conditioned stiffness is reported as such", "[robust]") {
   testing::TempDir tmp;
   // Fig. 3 with wires 1e5 times thinner (10 nm): axial stiffness over bending 1e10 times larger.
-  std::string s = testing::slurp(source("scenes/fig3-three-wires.yaml"));
+  std::string s = testing::shippedScene("scenes/fig3-three-wires.yaml");
   for (std::size_t at = s.find("diameter: 1,"); at != std::string::npos; at = s.find("diameter: 1,", at)) s.replace(at, 12, "diameter: 0.00001,");
   // Without its actuation and views, whose solves so thin a robot rightly refuses.
   s.erase(s.find("actuation:"));

@@ -110,7 +110,7 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report; a broken va
           "[cli][watch]") {
   testing::TempDir tmp;
   const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
-  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  tmp.write("robot.yaml", testing::shippedScene("scenes/fig3-three-wires.yaml"));
   Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--size", "64x48", "--spp", "1", "--preview-size", "64x48", "--interval", "50"}, log);
   REQUIRE(watch.started());
   const std::string analysis = out + "/analysis.json", page = out + "/index.html", status = out + "/status.js", preview = out + "/preview.png";
@@ -171,7 +171,7 @@ TEST_CASE("watchScene: no save is lost, however soon after a pass it lands", "[w
   // Saves made the moment a pass finishes (or while it draws) each bring a new preview.
   testing::TempDir tmp;
   const std::string scene = tmp.file("robot.yaml");
-  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  tmp.write("robot.yaml", testing::shippedScene("scenes/fig3-three-wires.yaml"));
   app::WatchOptions o;
   o.scenePath = scene;
   o.outDir = tmp.file("out");
@@ -204,7 +204,7 @@ TEST_CASE("watchScene: no save is lost, however soon after a pass it lands", "[w
 TEST_CASE("factstudio watch: a removed output folder is made again, and the loop lives on", "[cli][watch][robust]") {
   testing::TempDir tmp;
   const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
-  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  tmp.write("robot.yaml", testing::shippedScene("scenes/fig3-three-wires.yaml"));
   Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--no-ray", "--no-animations", "--preview-size", "64x48", "--interval", "50", "-q"}, log);
   REQUIRE(watch.started());
   const std::string analysis = out + "/analysis.json";
@@ -228,7 +228,7 @@ TEST_CASE("factstudio watch: a scene that is not there fails at once with exit 2
 TEST_CASE("factstudio watch: a save that truncates the file and then writes it gives no error", "[cli][watch][robust]") {
   testing::TempDir tmp;
   const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
-  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  tmp.write("robot.yaml", testing::shippedScene("scenes/fig3-three-wires.yaml"));
   Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--no-ray", "--no-animations", "--preview-size", "64x48", "--interval", "50"}, log);
   REQUIRE(watch.started());
   const std::string analysis = out + "/analysis.json", page = out + "/index.html";
@@ -248,7 +248,7 @@ TEST_CASE("factstudio watch: a save that truncates the file and then writes it g
 TEST_CASE("factstudio watch: images older than the scene are marked stale until they are redrawn", "[cli][watch]") {
   testing::TempDir tmp;
   const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
-  std::filesystem::copy_file(testing::source("scenes/fig3-three-wires.yaml"), scene);
+  tmp.write("robot.yaml", testing::shippedScene("scenes/fig3-three-wires.yaml"));
   Child watch({FACTSTUDIO_BIN, "watch", scene, "-o", out, "--size", "240x180", "--spp", "8", "--no-animations", "--preview-size", "64x48", "--interval", "50", "-q"}, log);
   REQUIRE(watch.started());
   const std::string page = out + "/index.html";

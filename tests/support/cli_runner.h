@@ -35,4 +35,13 @@ inline Run factstudio(const std::string& args, const std::string& environment = 
 /// A file of the source tree.
 inline std::string source(const std::string& rel) { return std::string(FACT_SOURCE_DIR) + "/" + rel; }
 
+/// The text of a shipped scene (e.g. "scenes/fig3-three-wires.yaml") to write elsewhere:
+/// its meshes, named relative to scenes/, named by their place in the source tree instead.
+inline std::string shippedScene(const std::string& rel) {
+  std::string text = slurp(source(rel));
+  const std::string from = "../assets/", to = source("assets/");
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
 }  // namespace testing
