@@ -175,4 +175,24 @@ std::string sweepCsv(const Scene& scene, const PressureSweep& sweep) {
   return csv;
 }
 
+FrameState sweepFrame(const Scene& scene, const PressureSweep& sweep, std::size_t k, double exaggeration) {
+  FrameState state;
+  const AnimationFrame& af = sweep.frames.at(k);
+  state.stageMotion = af.twist;
+  state.exaggeration = exaggeration;
+  if (af.large) {
+    // The solved pose and leg shapes as they are: nothing to exaggerate.
+    state.stageMotion = af.large->screw;
+    state.exaggeration = 1.0;
+    for (const fact::LegEquilibrium& leg : af.large->equilibrium.legs) state.legShapes.push_back(leg.nodes);
+  }
+  state.legHeat.assign(scene.mechanism.constraints.size(), 0.0);
+  state.legHeat[sweep.constraint] = sweep.maxPressure > 0 ? af.pressure / sweep.maxPressure : 0.0;
+  state.chamberHeat.assign(scene.mechanism.constraints.size(), std::nullopt);
+  std::array<double, 3> heat{};
+  for (std::size_t c = 0; c < 3; ++c) heat[c] = sweep.maxPressure > 0 ? af.chamberPressures[c] / sweep.maxPressure : 0.0;
+  state.chamberHeat[sweep.constraint] = heat;
+  return state;
+}
+
 }  // namespace app

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/motions.h"
+#include "app/figures.h"
 #include "app/scene.h"
 #include "render/plot.h"
 
@@ -35,6 +36,11 @@ struct PressureSweep {
 /// the large-deflection model, warm-started from the one before. Throws SceneError /
 /// UnitError with a clear reason.
 PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const std::string& target, double p0, double p1, int frames);
+
+/// Frame k of a sweep as a figure draws it: the stage moved by the frame's twist (times
+/// `exaggeration`), or by its solved pose and with its solved legs at large deflection
+/// (never exaggerated), and the swept TCA and its chambers tinted by pressure.
+FrameState sweepFrame(const Scene& scene, const PressureSweep& sweep, std::size_t k, double exaggeration);
 
 /// "0:10psi", "2 psi:9.3 psi", "0:70 kPa": a pressure range; bare numbers take the unit
 /// given on the other side, else the scene's pressure unit.

@@ -91,10 +91,10 @@ std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene) {
     }
     const fact::Constraint& c = scene.mechanism.constraints[i];
     const double radius = 2.0 * std::sqrt(c.section.EI1 / c.section.EA);  // a round section: EI / EA = d^2 / 16
-    geometry::PlacedLeg placed = geometry::placeLegMesh(inFrame(ref), c, radius);
+    geometry::PlacedLeg placed = geometry::placeLegMesh(inFrame(ref), c, radius, {scene.units.metresPerLength, scene.units.length});
     if (!placed.mismatch.empty())
-      warnOnce(fmt::format("{}:{}: constraints[{}].mesh: the mesh does not fit leg '{}' ({}). A leg mesh is drawn in the leg's own frame: "
-                           "z along the leg from its `from`, x its TCA frame's n1 (docs/scene-files.md, Meshes).",
+      warnOnce(fmt::format("{}:{}: constraints[{}].mesh: the mesh does not fit leg '{}': {}. A leg mesh is modelled in its leg's frame, "
+                           "z along the leg from 0 at its `from` (docs/scene-files.md, Meshes).",
                            ref.where.file, ref.where.line, i, c.name, placed.mismatch));
     legs.push_back(std::move(placed.mesh));
   }

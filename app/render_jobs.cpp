@@ -77,22 +77,7 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   const auto [p0, p1] = parseSweep(sweepText, scene.units);
   const PressureSweep sweep = sweepPressures(scene, a, actuation, p0, p1, frames);
   const auto figureOf = [&](int k) {
-    FrameState state;
-    const AnimationFrame& af = sweep.frames[static_cast<std::size_t>(k)];
-    state.stageMotion = af.twist;
-    state.exaggeration = exaggeration > 0 ? exaggeration : view.exaggeration;
-    if (af.large) {
-      // The solved pose and leg shapes as they are: nothing to exaggerate.
-      state.stageMotion = af.large->screw;
-      state.exaggeration = 1.0;
-      for (const fact::LegEquilibrium& leg : af.large->equilibrium.legs) state.legShapes.push_back(leg.nodes);
-    }
-    state.legHeat.assign(scene.mechanism.constraints.size(), 0.0);
-    state.legHeat[sweep.constraint] = af.pressure / sweep.maxPressure;
-    state.chamberHeat.assign(scene.mechanism.constraints.size(), std::nullopt);
-    std::array<double, 3> heat{};
-    for (std::size_t c = 0; c < 3; ++c) heat[c] = af.chamberPressures[c] / sweep.maxPressure;
-    state.chamberHeat[sweep.constraint] = heat;
+    const FrameState state = sweepFrame(scene, sweep, static_cast<std::size_t>(k), exaggeration > 0 ? exaggeration : view.exaggeration);
     return figureFor(scene, a, view, &state);
   };
   // One camera for the whole sweep, framing its first and its last pose.

@@ -25,7 +25,7 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Mat3& rotation, const V
   return out;
 }
 
-PlacedLeg placeLegMesh(const TriangleMesh& local, const fact::Constraint& leg, double legRadius) {
+PlacedLeg placeLegMesh(const TriangleMesh& local, const fact::Constraint& leg, double legRadius, const LengthUnit& unit) {
   PlacedLeg placed;
   const LegFrame f = legFrame(leg);
   if (local.positions.empty() || !(f.length > 0)) return placed;
@@ -42,14 +42,15 @@ PlacedLeg placeLegMesh(const TriangleMesh& local, const fact::Constraint& leg, d
   placed.mesh = transformed(stretched, f.axes, f.origin);
 
   std::vector<std::string> why;
+  const auto len = [&](double metres) { return fmt::format("{:.4g} {}", metres / unit.metres, unit.name); };
   const double centreOff = std::hypot(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()));
   if (!(modelled > 0) || std::abs(lo.z()) > 0.02 * std::abs(modelled))
-    why.push_back(fmt::format("it runs from z = {:.4g} to {:.4g} m in the leg frame, where a leg mesh starts at z = 0 (the leg's `from`)", lo.z(), hi.z()));
+    why.push_back(fmt::format("it runs from z = {} to {} in the leg frame, where a leg mesh starts at z = 0 (the leg's `from`)", len(lo.z()), len(hi.z())));
   else if (placed.stretch > 2.0 || placed.stretch < 0.5)
-    why.push_back(fmt::format("it is {:.4g} m long and is stretched {:.3g}x to the leg's {:.4g} m", modelled, placed.stretch, f.length));
-  if (centreOff > 0.5 * legRadius) why.push_back(fmt::format("its middle is {:.4g} m off the leg's axis", centreOff));
+    why.push_back(fmt::format("it is {} long and is stretched {:.3g}x to the leg's {}", len(modelled), placed.stretch, len(f.length)));
+  if (centreOff > 0.5 * legRadius) why.push_back(fmt::format("its middle is {} off the leg's axis", len(centreOff)));
   else if (radial > 3.0 * legRadius || radial < legRadius / 3.0)
-    why.push_back(fmt::format("it reaches {:.4g} m from the axis, where the leg's radius is {:.4g} m", radial, legRadius));
+    why.push_back(fmt::format("it reaches {} from the axis, where the leg's radius is {}", len(radial), len(legRadius)));
   for (std::size_t k = 0; k < why.size(); ++k) placed.mismatch += (k ? "; " : "") + why[k];
   return placed;
 }

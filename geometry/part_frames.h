@@ -30,12 +30,17 @@ TriangleMesh transformed(const TriangleMesh& mesh, const fact::Mat3& rotation, c
 /// does not fit a leg of radius `legRadius` (empty when it does): not starting at z = 0,
 /// off the axis, much wider or narrower than the leg, or stretched by more than 2x either
 /// way (a file in the wrong units, or in world coordinates).
+/// How `mismatch` states lengths: in the scene's own unit.
+struct LengthUnit {
+  double metres = 1.0;
+  std::string name = "m";
+};
 struct PlacedLeg {
   TriangleMesh mesh;  ///< in world coordinates, the leg at rest
   double stretch = 1.0;
   std::string mismatch;
 };
-PlacedLeg placeLegMesh(const TriangleMesh& local, const fact::Constraint& leg, double legRadius);
+PlacedLeg placeLegMesh(const TriangleMesh& local, const fact::Constraint& leg, double legRadius, const LengthUnit& unit = {});
 
 /// The centre line of a leg clamped at `a` (along b - a there) whose far end moved by
 /// `tipDisplacement` and turned by the small rotation `tipRotation`: the cubic Hermite beam

@@ -28,11 +28,12 @@ fact_test_suite(fact_tests LIBS fact::fact SOURCES
   fact/large_deflection_test.cpp
   fact/fact_type_geometry_test.cpp)
 
-fact_test_suite(geometry_tests LIBS fact::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/isolated_import_test.cpp geometry/tca_mesh_test.cpp)
+fact_test_suite(geometry_tests LIBS fact::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/isolated_import_test.cpp geometry/tca_mesh_test.cpp geometry/part_frames_test.cpp)
 fact_test_suite(render_tests LIBS fact::render SOURCES render/image_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp render/plot_test.cpp render/sample_sequence_test.cpp render/video_test.cpp)
 
 fact_test_suite(app_tests LIBS fact::app SOURCES
   app/units_test.cpp
+  app/parts_test.cpp
   app/scene_test.cpp
   app/cli_test.cpp
   app/golden_test.cpp
