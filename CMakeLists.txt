@@ -33,6 +33,7 @@ add_subdirectory(fact)
 add_subdirectory(geometry)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(web)
 
 if(FACT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(app_core units.cpp scene.cpp motions.cpp report.cpp points_file.cpp figures.cpp animate.cpp synthesize.cpp render_jobs.cpp gallery.cpp watch.cpp)
+add_library(app_core units.cpp scene.cpp motions.cpp report.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp render_jobs.cpp gallery.cpp watch.cpp)
 add_library(fact::app ALIAS app_core)
 target_link_libraries(app_core PUBLIC fact::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt fact_warnings)
 

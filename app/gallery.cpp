@@ -91,6 +91,10 @@ a { color: #1f5fbf; }
 figure { margin: 0; background: #fff; border: 1px solid #e1e1e6; border-radius: 6px; padding: 8px; }
 figure img, figure video { width: 100%; height: auto; display: block; }
 figcaption { font-size: 0.86em; color: #333; margin-top: 6px; }
+.viewer3d { margin-top: 6px; }
+.viewer3d canvas { width: 100%; height: auto; display: block; border: 1px solid #ddd; border-radius: 4px; touch-action: none; }
+.viewer3d .families { font-size: 0.82em; margin-top: 4px; display: flex; flex-wrap: wrap; gap: 4px 12px; }
+.viewer3d .hint { font-size: 0.78em; color: #666; margin: 2px 0 0; }
 figcaption b { display: block; color: #111; }
 .table { overflow-x: auto; max-width: 100%; margin: 6px 0 14px; }
 table { border-collapse: collapse; font-size: 0.88em; background: #fff; overflow-wrap: normal; }
@@ -317,8 +321,12 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
         else
           // Full size on a click; for a reader who cannot see it, the alt text says what it shows.
           h << "<a href=\"" << htmlEscape(it.file) << "\"><img src=\"" << src << "\" alt=\"" << htmlEscape(it.caption.empty() ? it.title : it.caption) << "\"></a>";
+        if (o.viewer && !it.model.empty())
+          h << "<div class=\"viewer3d\" data-id=\"" << htmlEscape(it.model) << "\" data-model=\"" << htmlEscape(it.model) << ".js" << bust
+            << "\"><button type=\"button\">3D view</button></div>";
         h << "<figcaption><b>" << htmlEscape(it.title) << "</b><span class=\"caption\">" << htmlEscape(it.caption) << "</span>";
         for (const auto& [text, href] : it.links) h << " <a href=\"" << htmlEscape(href) << "\">" << htmlEscape(text) << "</a>";
+        if (!it.model.empty()) h << " <a href=\"" << htmlEscape(it.model) << "\">glTF</a>";
         h << "</figcaption></figure>\n";
       }
       h << "</div>\n";
@@ -330,6 +338,7 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
        "units, as its tables say. Equation numbers refer to &ldquo;Synthesis and Analysis of Soft Parallel Robots Comprised of Active "
        "Constraints&rdquo;.</footer>\n";
   h << "<script>" << kImageCheck << "</script>\n";
+  if (o.viewer) h << "<script src=\"factstudio-viewer.js" << bust << "\"></script>\n";
   if (o.live) {
     std::string live = kLiveReload;
     live.replace(live.find("FACT_PAGE_VERSION"), 17, std::to_string(o.version));

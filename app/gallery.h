@@ -19,6 +19,7 @@ struct GalleryItem {
   Kind kind = Kind::Image;
   std::vector<std::pair<std::string, std::string>> links = {};  ///< text, relative href (e.g. the plot's data)
   bool stale = false;  ///< drawn from an earlier version of the scene (watch), being redrawn
+  std::string model = {};  ///< the figure as glTF (.glb, with its .glb.js beside it): shown in the 3D viewer
 };
 
 struct GallerySection {
@@ -37,6 +38,8 @@ struct PageOptions {
   /// Watch mode: the page polls `status.js` and reloads when its version differs.
   bool live = false;
   long version = 0;
+  /// factstudio-viewer.js is beside the page: items with a model get a 3D view.
+  bool viewer = false;
 };
 
 std::string htmlEscape(const std::string& text);

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "app/animate.h"
+#include "app/export.h"
 #include "app/figures.h"
 #include "app/gallery.h"
 #include "app/points_file.h"
@@ -188,6 +189,16 @@ int main(int argc, char** argv) {
   renderFlags(animateCmd);
   rendererFlag(animateCmd);
 
+  std::string animationName;
+  CLI::App* exportCmd = cli.add_subcommand("export", "write the 3D figure of a view, or a scene animation, as glTF (.glb or .gltf) for Blender and three.js");
+  addModelOptions(exportCmd);
+  exportCmd->add_option("scene", scenePath, "scene file (YAML)")->required();
+  exportCmd->add_option("--view", viewName, "view name (default: the scene's first view)");
+  exportCmd->add_option("--animation", animationName, "an entry of the scene's animations: the stage's motion and the legs' bending as glTF animation");
+  exportCmd->add_option("-o,--output", outPath, "FIG.glb (binary) or FIG.gltf (JSON)")->required();
+  exportCmd->add_flag("-q,--quiet", quiet, "no progress on stderr");
+  exportCmd->get_option("--animation")->excludes(exportCmd->get_option("--view"));
+
   CLI::App* figuresCmd = cli.add_subcommand("figures", "render every view of every scene in a folder");
   addModelOptions(figuresCmd);
   figuresCmd->add_option("-o,--output", outDir, "output folder (default figures)");
@@ -284,6 +295,16 @@ int main(int argc, char** argv) {
       std::cerr << "factstudio: " << scenePath << ": " << outs.stopped << " (the frames below it are written)\n";
       return kExitNotReachable;
     }
+    if (*exportCmd) {
+      const std::filesystem::path out(outPath);
+      if (out.extension() != ".glb" && out.extension() != ".gltf") throw app::UnitError("--output: " + outPath + ": a glTF file ends in .glb or .gltf");
+      const app::Scene scene = loadSceneWithModel(scenePath, modelOverride);
+      const fact::Analysis a = fact::analyze(scene.mechanism);
+      if (!animationName.empty()) app::exportAnimation(scene, a, animationName, outPath);
+      else app::exportView(scene, a, viewName.empty() ? app::viewsOf(scene).front() : app::findView(scene, viewName), outPath);
+      if (!quiet) std::cerr << "wrote " << outPath << "\n";
+      return 0;
+    }
     if (*figuresCmd) {
       std::vector<std::filesystem::path> files;
       if (!std::filesystem::is_directory(scenesDir)) throw app::UnitError(scenesDir + ": no such folder of scenes");
@@ -298,6 +319,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(std::filesystem::path(outDir) / "scenes");
       int count = 0;
       bool incomplete = false;  // a large-deflection solve stopped short somewhere
+      const bool viewer = app::installViewer(outDir);
       std::vector<app::GallerySection> sections;
       for (const app::Scene& scene : scenes) {
         const fact::Analysis a = fact::analyze(scene.mechanism);
@@ -324,6 +346,10 @@ int main(int argc, char** argv) {
           const std::string file = stem + "-" + view.name + ".png";
           app::renderView(scene, a, view, ro, (std::filesystem::path(outDir) / file).string());
           sec.items.push_back({file, view.name, app::viewCaption(scene, view, report), app::GalleryItem::Kind::Image});
+          if (viewer) {
+            sec.items.back().model = stem + "-" + view.name + ".glb";
+            app::exportViewForGallery(scene, a, view, outDir, sec.items.back().model);
+          }
           ++count;
         }
         for (const app::Scene::AnimationSpec& an : scene.animations) {
@@ -366,6 +392,7 @@ int main(int argc, char** argv) {
         sections.push_back(sec);
       }
       app::PageOptions page;
+      page.viewer = viewer;
       page.intro = fmt::format("Figures and FACT analyses of {} scenes: each figure ray-traced with {} samples per pixel; the tables are the analysis of the scene file "
                                "linked beside them.", scenes.size(), ro.spp);
       app::writeFileAtomically((std::filesystem::path(outDir) / "index.html").string(), app::pageHtml(sections, page));

@@ -1,5 +1,7 @@
 #include "app/watch.h"
 
+#include "app/export.h"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -126,6 +128,7 @@ class Loop {
     page.intro = "Live view of " + o_.scenePath + ": this page reloads itself when the scene is saved and new output is written.";
     page.live = true;
     page.version = version_;
+    page.viewer = viewer_;
     writeFileAtomically(out("index.html"), pageHtml({section_}, page));
     writeFileAtomically(out("status.js"), fmt::format("window.factWatch = {{version: {}, ok: {}}};\n", version_, section_.error.empty() ? "true" : "false"));
   }
@@ -144,7 +147,10 @@ class Loop {
     const std::vector<ViewSpec> views = viewsOf(scene);
     items.push_back(item("preview.png", "preview: " + views.front().name + " (raster)", viewCaption(scene, views.front(), report), GalleryItem::Kind::Image));
     for (const ViewSpec& v : views)
-      if (fs::exists(out("view-" + v.name + ".png"))) items.push_back(item("view-" + v.name + ".png", v.name, viewCaption(scene, v, report), GalleryItem::Kind::Image));
+      if (fs::exists(out("view-" + v.name + ".png"))) {
+        items.push_back(item("view-" + v.name + ".png", v.name, viewCaption(scene, v, report), GalleryItem::Kind::Image));
+        if (fs::exists(out("view-" + v.name + ".glb.js"))) items.back().model = "view-" + v.name + ".glb";
+      }
     for (const Scene::AnimationSpec& an : scene.animations)
       for (const char* ext : {".gif", ".mp4"})
         if (fs::exists(out("anim-" + an.name + ext))) {
@@ -165,6 +171,10 @@ class Loop {
     try {
       std::error_code ec;
       fs::create_directories(o_.outDir, ec);
+      if (!viewerMissing_ && !fs::exists(out("factstudio-viewer.js"), ec)) {  // again if the folder was removed
+        viewer_ = installViewer(o_.outDir);
+        viewerMissing_ = !viewer_;
+      }
       pass();
     } catch (const std::exception& e) {
       std::cerr << "factstudio watch: " << e.what() << "\n";
@@ -234,6 +244,7 @@ class Loop {
         for (std::size_t k = 0; k < views.size(); ++k) {
           if (superseded()) return;
           render::writePng(renderFigure(scene, a, views[k], settingsFor(views[k], ro), false), out("view-" + views[k].name + ".png"), ro.alpha);
+          if (viewer_) exportViewForGallery(scene, a, views[k], o_.outDir, "view-" + views[k].name + ".glb");
           drawnIn_["view-" + views[k].name + ".png"] = pass_;
           listItems(scene, report);
           section_.note = fmt::format("Ray-traced {} of {} views.", k + 1, views.size());
@@ -283,6 +294,8 @@ class Loop {
   std::vector<Stamp> baseline_;
   Clock::time_point lastCheck_{};
   GallerySection section_;
+  bool viewer_ = false;         ///< the 3D viewer's script is beside the page
+  bool viewerMissing_ = false;  ///< this installation has none (said once)
   long version_ = 0;
   long pass_ = 0;                      ///< the pass drawing now: one per version of the scene read
   std::map<std::string, long> drawnIn_;  ///< output file -> the pass that wrote it

@@ -5,10 +5,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Freetype REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
-add_library(render image.cpp png.cpp output_file.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp plot.cpp ray_tracer.cpp osmesa_rasterizer.cpp)
+add_library(render image.cpp png.cpp output_file.cpp gltf.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp plot.cpp ray_tracer.cpp osmesa_rasterizer.cpp)
 add_library(fact::render ALIAS render)
-target_link_libraries(render PUBLIC fact::geometry PRIVATE Freetype::Freetype PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} fact_warnings)
+target_link_libraries(render PUBLIC fact::geometry PRIVATE Freetype::Freetype PNG::PNG nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} fact_warnings)
 
 # The Embree tracer is a module opened at the first RayTracer (geometry/module.h), so that
 # commands that never ray-trace never load Embree and TBB. It carries its own copies of the

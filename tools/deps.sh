@@ -18,6 +18,7 @@ FACT_PACKAGES=(
   libfreetype-dev fonts-dejavu-core    # render: labels and legends
   ffmpeg                 # render: turntable and animation videos
   chromium               # tests: the HTML gallery and watch page in a real browser
+  nodejs                 # web/: the 3D viewer's bundle (three.js, esbuild) and its tests
 )
 
 # Only tools/fuzz.sh needs these: clang with libFuzzer and the sanitizer runtimes.
@@ -34,12 +35,29 @@ fact_install_missing() {
   for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
-  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ ${#missing[@]} -eq 0 ]; then
+    fact_install_web
+    return 0
+  fi
   echo "Installing missing packages: ${missing[*]}" >&2
   local sudo=""
   [ "$(id -u)" -ne 0 ] && sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  fact_install_web
+}
+
+# The npm packages of web/ (package-lock.json), when they are missing or older than the lock.
+fact_install_web() {
+  if ! command -v npm >/dev/null; then
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm >&2
+  fi
+  if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+    echo "Installing the npm packages of web/ (package-lock.json)" >&2
+    npm ci --prefix web --no-audit --no-fund --loglevel=error >&2
+  fi
 }
 
 fact_build() {
