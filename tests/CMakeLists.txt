@@ -34,6 +34,7 @@ fact_test_suite(render_tests LIBS fact::render SOURCES render/image_test.cpp ren
 fact_test_suite(app_tests LIBS fact::app SOURCES
   app/units_test.cpp
   app/parts_test.cpp
+  app/export_test.cpp
   app/scene_test.cpp
   app/cli_test.cpp
   app/golden_test.cpp

@@ -94,7 +94,8 @@ TEST_CASE("The gallery: offline, every link resolves, and Chromium loads every i
   }
 
   SECTION("every image's alt text is its caption, never its file or view name") {
-    const std::regex figure("<img src=\"([^\"]*)\" alt=\"([^\"]*)\"></a><figcaption><b>([^<]*)</b><span class=\"caption\">([^<]*)</span>");
+    const std::regex figure("<img src=\"([^\"]*)\" alt=\"([^\"]*)\"></a>(?:<div class=\"viewer3d\"[^>]*><button type=\"button\">3D view</button></div>)?"
+                            "<figcaption><b>([^<]*)</b><span class=\"caption\">([^<]*)</span>");
     int images = 0;
     for (auto it = std::sregex_iterator(html.begin(), html.end(), figure); it != std::sregex_iterator(); ++it, ++images) {
       const std::string src = (*it)[1], alt = (*it)[2], title = (*it)[3], caption = (*it)[4];
@@ -138,7 +139,7 @@ TEST_CASE("The gallery: offline, every link resolves, and Chromium loads every i
       colours.insert(static_cast<std::uint32_t>(png.rgba[k]) << 16 | static_cast<std::uint32_t>(png.rgba[k + 1]) << 8 | png.rgba[k + 2]);
     CHECK(colours.size() > 200);  // text, tables and rendered figures, not a blank page
 
-    const std::size_t images = attributeValues(html, "src").size();
+    const std::size_t images = attributeValues(html, "src").size() - attributeValues(html, "<script src").size();  // images and videos
     const std::string dump = chromium(tmp) + " --virtual-time-budget=5000 --dump-dom file://" + page;
     const auto [loaded, broken] = imageCounts(shell(dump, tmp).out);
     CHECK(loaded == static_cast<int>(images));
