@@ -254,6 +254,10 @@ TEST_CASE("factstudio watch: images older than the scene are marked stale until 
   const std::string page = out + "/index.html";
   REQUIRE(waitFor([&] { return testing::slurp(page).find("Up to date") != std::string::npos; }));
   CHECK(testing::slurp(page).find("class=\"stale\"") == std::string::npos);
+  // Each ray-traced view has its 3D view beside it, from the glTF written with it.
+  CHECK_THAT(testing::slurp(page), Contains("<script src=\"factstudio-viewer.js") && Contains("data-model=\"view-fig3c-constraints.glb.js"));
+  CHECK(std::filesystem::exists(out + "/view-fig3c-constraints.glb"));
+  CHECK(std::filesystem::exists(out + "/factstudio-viewer.js"));
   replaceInFile(scene, "from: [25, 0, 0], to: [25, 0, 50]", "from: [26, 0, 0], to: [26, 0, 50]");
   // While the views are ray traced again, the last save's images carry the mark...
   REQUIRE(waitFor([&] { return testing::slurp(page).find("class=\"stale\"") != std::string::npos; }));
