@@ -22,7 +22,8 @@ for h in scene points units mesh; do
   corpus="build-fuzz/corpus/$h" findings="build-fuzz/findings/$h"
   mkdir -p "$corpus" "$findings"
   case $h in
-    scene) cp scenes/*.yaml "$corpus"/ ;;
+    # The paper's scenes, their meshes named by absolute path (the harness reads from memory).
+    scene) for f in scenes/*.yaml; do sed "s|\.\./assets/|$PWD/assets/|g" "$f" >"$corpus/$(basename "$f")"; done ;;
     points) cp tests/data/*.csv "$corpus"/ ;;
   esac
   seeds=(tests/fuzz/regressions/$h)
