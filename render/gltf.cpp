@@ -110,6 +110,19 @@ bool samePositions(const geometry::TriangleMesh& a, const geometry::TriangleMesh
   return sameShape(a, b) && std::equal(a.positions.begin(), a.positions.end(), b.positions.begin());
 }
 
+// A material is named for what its colour means in the paper's drawings, else for the
+// first part that wears it.
+std::string materialName(const Part& p) {
+  namespace st = geometry::style;
+  const std::pair<geometry::Appearance, const char*> roles[] = {
+      {st::kRotation, "rotation (red)"}, {st::kTranslation, "translation (black)"}, {st::kScrew, "screw (green)"},
+      {st::kScrewStripe, "screw stripe"}, {st::kConstraint, "constraint line (blue)"}, {st::kAfsPlane, "AFS plane (translucent red)"},
+      {st::kStage, "stage"}, {st::kGround, "ground"}, {st::kWire, "wire"}, {st::kTca, "TCA silicone"}, {st::kOutline, "outline"}};
+  for (const auto& [look, name] : roles)
+    if (look.r == p.look.r && look.g == p.look.g && look.b == p.look.b && look.opacity == p.look.opacity) return name;
+  return p.name;
+}
+
 }  // namespace
 
 std::string base64(const std::string& bytes) {
@@ -137,7 +150,7 @@ std::string gltfBytes(const geometry::Figure& figure, const std::string& title, 
     if (const auto it = materialOf.find(key); it != materialOf.end()) return it->second;
     // The figure's colours are linear RGB, as glTF's base colour is. Matte and not metal,
     // as the ray tracer draws them; translucent ones blend and show both faces.
-    Json m = {{"name", familyOf(p.name) == "mechanism" ? p.name : p.name.substr(0, p.name.find(" (")) + " material"},
+    Json m = {{"name", materialName(p)},
               {"pbrMetallicRoughness", {{"baseColorFactor", {p.look.r, p.look.g, p.look.b, p.look.opacity}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.7}}}};
     if (p.look.opacity < 1.0f) m["alphaMode"] = "BLEND", m["doubleSided"] = true;
     materials.push_back(m);

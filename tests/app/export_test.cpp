@@ -221,24 +221,28 @@ TEST_CASE("The gallery's 3D viewer in headless Chromium: offline from file://, t
   REQUIRE(fs::exists(tmp.file("out/factstudio-viewer.js")));
   const std::string page = testing::slurp(tmp.file("out/index.html"));
   CHECK(std::regex_search(page, std::regex("class=\"viewer3d\" data-id=\"robot-fig10-robot.glb\"")));
-  for (const std::string& view : {std::string("fig10-robot"), std::string("fig11a-twists")}) {
+  const testing::Run r = shell("node " + testing::source("tests/web/viewer-check.mjs") + " " + tmp.file("out/index.html") +
+                                   " robot-fig10-robot.glb robot-fig11a-twists.glb", tmp);
+  INFO(r.out << r.err);
+  REQUIRE(r.exitCode == 0);
+  const Json j = Json::parse(r.out);
+  CHECK(j["errors"].empty());
+  CHECK(j["requests"].size() >= 4);  // the page, its images, the viewer, the models
+  for (const Json& url : j["requests"]) CHECK_THAT(url.get<std::string>(), Catch::StartsWith("file://"));
+  for (const std::string view : {"fig10-robot", "fig11a-twists"}) {
     INFO(view);
-    const testing::Run r = shell("node " + testing::source("tests/web/viewer-check.mjs") + " " + tmp.file("out/index.html") + " robot-" + view + ".glb", tmp);
-    INFO(r.out << r.err);
-    REQUIRE(r.exitCode == 0);
-    const Json j = Json::parse(r.out);
-    CHECK(j["errors"].empty());
-    CHECK(j["ready"] == "true");
-    for (const Json& url : j["requests"]) CHECK_THAT(url.get<std::string>(), Catch::StartsWith("file://"));
-    const Json& n = j["before"];
+    REQUIRE(j["viewers"].contains("robot-" + view + ".glb"));
+    const Json& v = j["viewers"]["robot-" + view + ".glb"];
+    CHECK(v["ready"] == "true");
+    const Json& n = v["before"];
     CHECK(n["drawn"].get<double>() > 0.05 * n["pixels"].get<double>());  // not blank
     if (view == "fig10-robot") CHECK(n["blue"] > 200);  // constraint lines
     if (view == "fig11a-twists") {
       CHECK(n["red"] > 100);    // the analytical twist axis
       CHECK(n["green"] > 100);  // the FEA axes' blue-greens
     }
-    CHECK(j["orbitChanged"] > 0.02);
-    CHECK(j["toggleChanged"] > 0.02);
-    CHECK(j["families"][0] == "mechanism");
+    CHECK(v["orbitChanged"] > 0.02);
+    CHECK(v["toggleChanged"] > 0.02);
+    CHECK(v["families"][0] == "mechanism");
   }
 }

@@ -1,22 +1,32 @@
 // Opens a gallery page in headless Chromium (Debian's, WebGL on SwiftShader), opens the 3D
-// viewer of one figure, and reports on stdout as JSON what a test needs to judge it: the
-// colours on its canvas, how much of it an orbit by mouse and a family switch change, any
-// page errors, and every URL the page asked for.
-//   node viewer-check.mjs PAGE.html MODEL.glb
+// viewer of each figure named, and reports on stdout as JSON what a test needs to judge
+// them: the colours on each canvas, how much of it an orbit by mouse and a family switch
+// change, any page errors, and every URL the page asked for.
+//   node viewer-check.mjs PAGE.html MODEL.glb...
 import { chromium } from '../../web/node_modules/playwright-core/index.mjs';
 
-const [page, model] = process.argv.slice(2);
+const [page, ...models] = process.argv.slice(2);
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
   args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
 });
-const result = { requests: [], errors: [] };
+const result = { requests: [], errors: [], viewers: {} };
 try {
   const tab = await browser.newPage({ viewport: { width: 1200, height: 900 } });
   tab.on('request', (r) => result.requests.push(r.url()));
   tab.on('pageerror', (e) => result.errors.push(String(e)));
   tab.on('console', (m) => { if (m.type() === 'error') result.errors.push(m.text()); });
   await tab.goto('file://' + page);
+  for (const model of models) result.viewers[model] = await check(tab, model);
+} catch (e) {
+  result.errors.push(String(e));
+} finally {
+  await browser.close();
+}
+console.log(JSON.stringify(result));
+
+async function check(tab, model) {
+  const result = {};
   const box = tab.locator(`.viewer3d[data-id="${model}"]`);
   await box.scrollIntoViewIfNeeded();
   await box.locator('button').click();
@@ -66,9 +76,5 @@ try {
   const hidden = await census();
   result.withoutMechanism = hidden.n;
   result.toggleChanged = changed(after.pixels, hidden.pixels);
-} catch (e) {
-  result.errors.push(String(e));
-} finally {
-  await browser.close();
+  return result;
 }
-console.log(JSON.stringify(result));
