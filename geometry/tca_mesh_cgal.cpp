@@ -94,8 +94,12 @@ TriangleMesh cutAway(const TriangleMesh& leg, const fact::Vec3& a, const fact::V
   SurfaceMesh solid = toCgal(joined);
   const bool closed = solid.number_of_faces() == joined.triangles.size() && CGAL::is_closed(solid) && !PMP::does_self_intersect(solid);
   if (closed) {
-    SurfaceMesh quarter = toCgal(quarterFacing(a, b, 1.01 * R, viewer)), result;
-    if (PMP::corefine_and_compute_difference(solid, quarter, result)) return fromCgal(result);
+    try {
+      SurfaceMesh quarter = toCgal(quarterFacing(a, b, 1.01 * R, viewer)), result;
+      if (PMP::corefine_and_compute_difference(solid, quarter, result)) return fromCgal(result);
+    } catch (const std::exception&) {
+      // A mesh CGAL finds degenerate after all: cut it the simple way below.
+    }
   }
   // Not a solid CGAL can cut: leave out the triangles whose centres lie in the quarter.
   const fact::Mat3 frame = fact::chamberFrame(t);
