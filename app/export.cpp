@@ -38,8 +38,8 @@ void exportAnimation(const Scene& scene, const fact::Analysis& a, const std::str
   render::writeGltf(anim.frames.front(), scene.name + ": " + spec->name, &anim, path);
 }
 
-void exportViewForGallery(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const std::string& dir, const std::string& file) {
-  const std::string bytes = render::gltfBytes(figureFor(scene, a, view), scene.name + ": " + view.name, nullptr, true);
+void exportViewForGallery(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const std::string& dir, const std::string& file) {
+  const std::string bytes = render::gltfBytes(figure, scene.name + ": " + view.name, nullptr, true);
   const std::filesystem::path at = std::filesystem::path(dir) / file;
   render::writeFileAtomically(at.string(), bytes);
   render::writeFileAtomically(at.string() + ".js", "factModel(\"" + file + "\", \"" + render::base64(bytes) + "\");\n");

@@ -79,8 +79,8 @@ void warnOnce(const std::string& text) {
   if (said.insert(text).second) std::cerr << "warning: " << text << "\n";
 }
 
-}  // namespace
-
+// The scene's leg meshes placed on their legs at rest (world, metres; empty where a leg has
+// none), each in its leg's frame; a mesh that does not fit its leg is said once.
 std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene) {
   std::vector<geometry::TriangleMesh> legs;
   for (std::size_t i = 0; i < scene.constraintMeshes.size() && i < scene.mechanism.constraints.size(); ++i) {
@@ -100,6 +100,8 @@ std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene) {
   }
   return legs;
 }
+
+}  // namespace
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame) {
   geometry::DrawOptions o;
@@ -241,7 +243,11 @@ render::Camera framedCamera(const Scene& scene, const ViewSpec& view, const geom
 
 render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
                            const render::Progress& progress, render::Annotations* annotations) {
-  const geometry::Figure figure = figureFor(scene, a, view);
+  return renderFigure(scene, view, figureFor(scene, a, view), settings, raster, progress, annotations);
+}
+
+render::Image renderFigure(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const render::RenderSettings& settings, bool raster,
+                           const render::Progress& progress, render::Annotations* annotations) {
   const render::Camera camera = framedCamera(scene, view, figure, settings.width, settings.height);
   render::Image img = raster ? render::Rasterizer(figure).render(camera, settings) : render::RayTracer(figure).render(camera, settings, progress);
   const render::Annotations placed = render::annotate(img, figure, camera, render::Font());

@@ -34,10 +34,6 @@ struct FrameState {
 };
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);
-/// The scene's leg meshes placed on their legs at rest (world, metres; empty where a leg
-/// has none), each in its leg's frame (geometry::placeLegMesh). Warns on stderr, once,
-/// about a mesh that does not fit its leg.
-std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene);
 /// The view's camera, or one that frames the extent box from the front-left and above.
 render::Camera cameraFor(const Scene& scene, const ViewSpec& view);
 /// The camera a view is drawn with: cameraFor's, moved along and across its line of sight
@@ -49,6 +45,9 @@ render::Camera framedCamera(const Scene& scene, const ViewSpec& view, const geom
 /// One view drawn and labelled: ray-traced, or rasterized with OSMesa when `raster`.
 /// `annotations` receives where its labels and key went.
 render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
+                           const render::Progress& progress = {}, render::Annotations* annotations = nullptr);
+/// The same for `figure`, already made from the view (figureFor), when it is wanted again.
+render::Image renderFigure(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const render::RenderSettings& settings, bool raster,
                            const render::Progress& progress = {}, render::Annotations* annotations = nullptr);
 
 /// Images side by side on white, each with its caption underneath (a figure panel).

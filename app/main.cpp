@@ -344,11 +344,11 @@ int main(int argc, char** argv) {
         sec.links = {{"scene file", sceneCopy}, {"analysis (JSON)", stem + "-analysis.json"}, {"analysis (text)", stem + "-analysis.txt"}};
         for (const app::ViewSpec& view : app::viewsOf(scene)) {
           const std::string file = stem + "-" + view.name + ".png";
-          app::renderView(scene, a, view, ro, (std::filesystem::path(outDir) / file).string());
+          const geometry::Figure drawn = app::renderView(scene, a, view, ro, (std::filesystem::path(outDir) / file).string());
           sec.items.push_back({file, view.name, app::viewCaption(scene, view, report), app::GalleryItem::Kind::Image});
           if (viewer) {
             sec.items.back().model = stem + "-" + view.name + ".glb";
-            app::exportViewForGallery(scene, a, view, outDir, sec.items.back().model);
+            app::exportViewForGallery(scene, view, drawn, outDir, sec.items.back().model);
           }
           ++count;
         }

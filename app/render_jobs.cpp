@@ -62,12 +62,14 @@ render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o)
   return rs;
 }
 
-void renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out) {
+geometry::Figure renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out) {
   const render::RenderSettings rs = settingsFor(view, o);
   const std::string label = std::filesystem::path(scene.path).stem().string() + " " + view.name;
-  const render::Image img = renderFigure(scene, a, view, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
+  geometry::Figure figure = figureFor(scene, a, view);
+  const render::Image img = renderFigure(scene, view, figure, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
   render::writePng(img, out, o.alpha);
   if (!o.quiet) std::cerr << "wrote " << out << "\n";
+  return figure;
 }
 
 SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std::string& viewName, const std::string& actuation, const std::string& sweepText,

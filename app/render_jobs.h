@@ -8,6 +8,7 @@
 
 #include "app/scene.h"
 #include "fact/analysis.h"
+#include "geometry/figure.h"
 #include "render/ray_tracer.h"
 
 namespace app {
@@ -33,8 +34,9 @@ render::Progress progressPrinter(const std::string& what, bool quiet);
 /// The view's settings overridden by the options (RenderError for bad values).
 render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o);
 
-/// Renders one view of a loaded scene to the PNG `out` (written atomically).
-void renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out);
+/// Renders one view of a loaded scene to the PNG `out` (written atomically), and returns
+/// the figure it drew (for its glTF, say).
+geometry::Figure renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out);
 
 struct SweepOutputs {
   std::string animation;  ///< the .gif/.mp4, or the folder of frames

@@ -243,8 +243,9 @@ class Loop {
         ro.cancelled = [this] { return superseded(); };
         for (std::size_t k = 0; k < views.size(); ++k) {
           if (superseded()) return;
-          render::writePng(renderFigure(scene, a, views[k], settingsFor(views[k], ro), false), out("view-" + views[k].name + ".png"), ro.alpha);
-          if (viewer_) exportViewForGallery(scene, a, views[k], o_.outDir, "view-" + views[k].name + ".glb");
+          const geometry::Figure figure = figureFor(scene, a, views[k]);
+          render::writePng(renderFigure(scene, views[k], figure, settingsFor(views[k], ro), false), out("view-" + views[k].name + ".png"), ro.alpha);
+          if (viewer_) exportViewForGallery(scene, views[k], figure, o_.outDir, "view-" + views[k].name + ".glb");
           drawnIn_["view-" + views[k].name + ".png"] = pass_;
           listItems(scene, report);
           section_.note = fmt::format("Ray-traced {} of {} views.", k + 1, views.size());
