@@ -6,6 +6,7 @@
 
 #include "app/animate.h"
 #include "app/figures.h"
+#include "geometry/module.h"
 #include "render/gltf.h"
 #include "render/output_file.h"
 
@@ -48,10 +49,9 @@ void exportViewForGallery(const Scene& scene, const ViewSpec& view, const geomet
 bool installViewer(const std::string& dir) {
   // Beside the modules: share/factstudio next to bin/, installed or in the build tree.
   std::vector<std::filesystem::path> places;
-  if (const char* env = std::getenv("FACTSTUDIO_SHARE_DIR")) places.emplace_back(env);
+  if (const char* env = std::getenv("FACTSTUDIO_SHARE_DIR"); env && *env) places.emplace_back(env);
+  if (const std::filesystem::path prefix = geometry::installPrefix(); !prefix.empty()) places.push_back(prefix / "share" / "factstudio");
   std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) places.push_back(exe.parent_path().parent_path() / "share" / "factstudio");
   std::string tried;
   for (const std::filesystem::path& p : places) {
     if (std::filesystem::is_regular_file(p / "viewer.js", ec)) {

@@ -19,9 +19,7 @@ namespace {
 std::vector<fs::path> moduleDirectories() {
   if (const char* dir = std::getenv("FACTSTUDIO_MODULE_DIR"); dir && *dir) return {dir};
   std::vector<fs::path> dirs;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "lib" / "factstudio");
+  if (const fs::path prefix = installPrefix(); !prefix.empty()) dirs.push_back(prefix / "lib" / "factstudio");
 #ifdef FACT_MODULE_BUILD_DIR
   dirs.emplace_back(FACT_MODULE_BUILD_DIR);
 #endif
@@ -29,6 +27,12 @@ std::vector<fs::path> moduleDirectories() {
 }
 
 }  // namespace
+
+fs::path installPrefix() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path().parent_path();
+}
 
 void* moduleSymbol(const std::string& name, const char* symbol) {
   static std::mutex mutex;

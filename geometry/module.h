@@ -4,6 +4,7 @@
 // command that never renders or imports never pays to load them. They live in
 // lib/factstudio/ beside the bin/ of the executable, in the build tree as when installed.
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -19,5 +20,10 @@ class ModuleError : public std::runtime_error {
 /// else in ../lib/factstudio/ from the running executable. Throws ModuleError naming what
 /// was tried.
 void* moduleSymbol(const std::string& name, const char* symbol);
+
+/// The folder that holds the running executable's bin/ (an installation's prefix; the
+/// build tree has the same layout, with app/ for bin/), where lib/factstudio and
+/// share/factstudio are. Empty when the executable cannot be found.
+std::filesystem::path installPrefix();
 
 }  // namespace geometry
