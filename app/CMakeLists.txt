@@ -3,10 +3,50 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+fact_record_version(yaml-cpp "${yaml-cpp_VERSION}")
+fact_record_version(nlohmann_json "${nlohmann_json_VERSION}")
+fact_record_version(fmt "${fmt_VERSION}")
+fact_record_version(CLI11 "${CLI11_VERSION}")
 
-add_library(app_core units.cpp scene.cpp motions.cpp report.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp render_jobs.cpp gallery.cpp watch.cpp)
-add_library(fact::app ALIAS app_core)
-target_link_libraries(app_core PUBLIC fact::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt fact_warnings)
+get_property(versions GLOBAL PROPERTY FACT_LIBRARY_VERSIONS)
+set(FACT_LIBRARY_VERSION_LINES "")
+foreach(entry IN LISTS versions)
+  string(REPLACE "=" ";" pair "${entry}")
+  list(GET pair 0 name)
+  list(LENGTH pair n)
+  set(version "(version unknown)")
+  if(n GREATER 1)
+    list(GET pair 1 version)
+  endif()
+  string(APPEND FACT_LIBRARY_VERSION_LINES "    {\"${name}\", \"${version}\"},\n")
+endforeach()
+configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_info.h @ONLY)
+
+add_library(factstudio_app units.cpp scene.cpp scene_override.cpp motions.cpp report.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp
+            render_jobs.cpp gallery.cpp watch.cpp)
+add_library(FactStudio::app ALIAS factstudio_app)
+target_link_libraries(factstudio_app PUBLIC FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)
+
+# The commands, one file each (commands/table.cpp lists them), and main, which dispatches.
+add_library(factstudio_commands STATIC
+  commands/common.cpp commands/table.cpp commands/help.cpp commands/version.cpp
+  commands/analyze.cpp commands/loads.cpp commands/points_twist.cpp commands/render.cpp commands/turntable.cpp
+  commands/animate.cpp commands/export.cpp commands/figures.cpp commands/watch.cpp commands/synthesize.cpp commands/diff.cpp)
+target_include_directories(factstudio_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(factstudio_commands PUBLIC factstudio_app CLI11::CLI11 PRIVATE fmt::fmt factstudio_warnings)
 
 add_executable(factstudio main.cpp)
-target_link_libraries(factstudio PRIVATE app_core CLI11::CLI11 fmt::fmt fact_warnings)
+target_link_libraries(factstudio PRIVATE factstudio_commands factstudio_warnings)
+
+# The man page and the bash and zsh completions, written by the program from its command
+# table, so that they always list the commands and options it has.
+set(FACT_GENERATED_DOCS ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1 ${PROJECT_BINARY_DIR}/share/completion/factstudio
+                        ${PROJECT_BINARY_DIR}/share/completion/_factstudio)
+add_custom_command(OUTPUT ${FACT_GENERATED_DOCS}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/man/man1 ${PROJECT_BINARY_DIR}/share/completion
+                   COMMAND factstudio help --format man > ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1
+                   COMMAND factstudio help --format bash > ${PROJECT_BINARY_DIR}/share/completion/factstudio
+                   COMMAND factstudio help --format zsh > ${PROJECT_BINARY_DIR}/share/completion/_factstudio
+                   DEPENDS factstudio
+                   COMMENT "Writing the man page and shell completions")
+add_custom_target(factstudio_docs ALL DEPENDS ${FACT_GENERATED_DOCS})

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -179,9 +180,10 @@ MotionModel modelName(const Reader& rd, const YAML::Node& n, const std::string& 
 }  // namespace
 
 namespace {
-Scene readScene(const std::string& text, const std::string& path) {
+Scene readScene(const std::string& text, const std::string& path, const std::vector<SceneOverride>& overrides) {
   Reader rd(path);
-  const YAML::Node root = detail::parseYaml(text, path, "scene file");
+  YAML::Node root = detail::parseYaml(text, path, "scene file");
+  for (const SceneOverride& o : overrides) detail::applyOverride(root, o, path);
   rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions", "report", "views", "animations", "turntables", "model", "large_deflection", "gravity", "operating_point"});
 
   Scene s;
@@ -680,15 +682,35 @@ Scene readScene(const std::string& text, const std::string& path) {
 
 }  // namespace
 
-Scene parseScene(const std::string& text, const std::string& path) {
+Scene parseScene(const std::string& text, const std::string& path, const std::vector<SceneOverride>& overrides) {
   try {
-    return readScene(text, path);
+    return readScene(text, path, overrides);
   } catch (const YAML::Exception& e) {
     // Whatever yaml-cpp still objects to is the file's, at its line: never an internal error.
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);
   }
 }
 
-Scene loadScene(const std::string& path) { return parseScene(detail::readTextFile(path, "scene file"), path); }
+bool looksLikeScene(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return !root.IsMap() || root["constraints"];
+  } catch (const YAML::Exception&) {
+    return true;
+  }
+}
+
+Scene loadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
+  if (path == "-") {
+    std::ostringstream text;
+    text << std::cin.rdbuf();
+    if (!std::cin.good() && !std::cin.eof()) throw SceneError({"<stdin>", 0, 0}, "", "cannot read the scene from standard input");
+    return parseScene(text.str(), "<stdin>", overrides);
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError({path, 0, 0}, "", "this is a folder, not a scene file (`figures --scenes " + path + "` renders every scene in a folder)");
+  return parseScene(detail::readTextFile(path, "scene file"), path, overrides);
+}
 
 }  // namespace app

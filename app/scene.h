@@ -190,11 +190,26 @@ struct Scene {
   ModelOptions model;         ///< the scene's own choice of model
 };
 
-/// Reads and validates a scene. Throws SceneError (file, line, field) for any problem,
-/// including mechanisms the analysis cannot accept (zero-length legs, bad stiffness).
-Scene loadScene(const std::string& path);
-/// The same from text; `path` only labels errors.
-Scene parseScene(const std::string& text, const std::string& path);
+/// A scene value given on the command line, `--set constraints[0].diameter=0.6`: the value
+/// (YAML: `0.6 in`, `[0, 0, 1]`) replaces the one at the path, or adds the path's last key.
+struct SceneOverride {
+  std::string path;   ///< keys and indices, e.g. "materials.silicone.E", "constraints[2].from"
+  std::string value;  ///< YAML text
+};
+/// Parses "PATH=VALUE". Throws UnitError.
+SceneOverride parseSceneOverride(const std::string& text);
+
+/// Reads and validates a scene; "-" reads it from standard input (meshes are then found from
+/// the current folder). The overrides are applied in order before anything is read. Throws
+/// SceneError (file, line, field) for any problem, including mechanisms the analysis cannot
+/// accept (zero-length legs, bad stiffness), and for a folder given as a scene.
+Scene loadScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
+/// Whether the file is meant as a scene: a YAML mapping with `constraints`. A motions file
+/// is not; a file that is not YAML at all is taken as a broken scene (true), so that its
+/// error is reported.
+bool looksLikeScene(const std::string& path);
+/// The same from text; `path` only labels errors and places relative mesh paths.
+Scene parseScene(const std::string& text, const std::string& path, const std::vector<SceneOverride>& overrides = {});
 
 /// Parses "y=0", "x = 1.5", "z=-2 in" into a plane (offset in SI). Throws UnitError.
 fact::Plane parsePlane(const std::string& text, const UnitSystem& units);

@@ -14,6 +14,11 @@
 
 namespace app::detail {
 
+/// Applies one `--set PATH=VALUE` to a scene's YAML tree (scene_override.cpp). The new value
+/// carries no line: errors about it name the file and the field. Throws UnitError for a
+/// path the scene does not have.
+void applyOverride(YAML::Node& root, const SceneOverride& o, const std::string& file);
+
 // Walks the YAML tree with the file name and a field path, so every error can say where.
 class Reader {
  public:

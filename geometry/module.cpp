@@ -14,14 +14,18 @@ namespace fs = std::filesystem;
 namespace {
 
 // Where the modules are: $FACTSTUDIO_MODULE_DIR, else ../lib/factstudio from the
-// executable (bin/ and lib/ side by side, installed or in the build tree), else the build
-// tree this was compiled in (programs built deeper in it, like the fuzzers).
+// executable (bin/ and lib/ side by side, installed or in the build tree), else, for a
+// program that runs from inside the build tree it was compiled in (the fuzzers, deeper
+// in it), that tree's lib/factstudio. An installed program never looks in the build tree.
 std::vector<fs::path> moduleDirectories() {
   if (const char* dir = std::getenv("FACTSTUDIO_MODULE_DIR"); dir && *dir) return {dir};
   std::vector<fs::path> dirs;
   if (const fs::path prefix = installPrefix(); !prefix.empty()) dirs.push_back(prefix / "lib" / "factstudio");
-#ifdef FACT_MODULE_BUILD_DIR
-  dirs.emplace_back(FACT_MODULE_BUILD_DIR);
+#ifdef FACT_BUILD_DIR
+  std::error_code exeError, buildError;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", exeError);
+  const std::string build = fs::weakly_canonical(FACT_BUILD_DIR, buildError).string() + "/";
+  if (!exeError && !buildError && exe.string().compare(0, build.size(), build) == 0) dirs.push_back(fs::path(FACT_BUILD_DIR) / "lib" / "factstudio");
 #endif
   return dirs;
 }

@@ -2,18 +2,18 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # One Catch2 main, compiled once and shared by every suite.
-add_library(test_main OBJECT support/test_main.cpp)
-target_link_libraries(test_main PUBLIC Catch2::Catch2)
+add_library(factstudio_test_main OBJECT support/test_main.cpp)
+target_link_libraries(factstudio_test_main PUBLIC Catch2::Catch2)
 
 function(fact_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} $<TARGET_OBJECTS:test_main> ${ARG_SOURCES})
+  add_executable(${name} $<TARGET_OBJECTS:factstudio_test_main> ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} fact_warnings)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} factstudio_warnings)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-fact_test_suite(fact_tests LIBS fact::fact SOURCES
+fact_test_suite(fact_tests LIBS FactStudio::fact_static SOURCES
   fact/twist_test.cpp
   fact/screw_test.cpp
   fact/stiffness_test.cpp
@@ -28,10 +28,10 @@ fact_test_suite(fact_tests LIBS fact::fact SOURCES
   fact/large_deflection_test.cpp
   fact/fact_type_geometry_test.cpp)
 
-fact_test_suite(geometry_tests LIBS fact::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/isolated_import_test.cpp geometry/tca_mesh_test.cpp geometry/part_frames_test.cpp)
-fact_test_suite(render_tests LIBS fact::render SOURCES render/image_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp render/plot_test.cpp render/sample_sequence_test.cpp render/video_test.cpp)
+fact_test_suite(geometry_tests LIBS FactStudio::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/isolated_import_test.cpp geometry/tca_mesh_test.cpp geometry/part_frames_test.cpp)
+fact_test_suite(render_tests LIBS FactStudio::render SOURCES render/image_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp render/plot_test.cpp render/sample_sequence_test.cpp render/video_test.cpp)
 
-fact_test_suite(app_tests LIBS fact::app SOURCES
+fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/units_test.cpp
   app/parts_test.cpp
   app/export_test.cpp

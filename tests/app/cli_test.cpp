@@ -127,8 +127,8 @@ TEST_CASE("factstudio loads: a twist outside the AFS exits 1 and says so", "[cli
 }
 
 TEST_CASE("factstudio points-twist: Table 3's points give Table 2's FEA columns", "[cli][paper]") {
-  const Run r = factstudio("points-twist --before " + source("tests/data/table3-0psi.csv") + " --after " +
-                           source("tests/data/table3-9.3psi.csv") + " --plane y=0 --reference 0,0,4.88 --json");
+  const Run r = factstudio("points-twist --before " + source("scenes/measured/table3-0psi.csv") + " --after " +
+                           source("scenes/measured/table3-9.3psi.csv") + " --plane y=0 --reference 0,0,4.88 --json");
   REQUIRE(r.exitCode == 0);
   const Json t = Json::parse(r.out)["twist"];
   CHECK_THAT(t["c"][0].get<double>(), WithinAbs(-0.4142, kPrinted4));
@@ -141,8 +141,8 @@ TEST_CASE("factstudio points-twist: Table 3's points give Table 2's FEA columns"
   CHECK_THAT(t["at_reference"]["translation"][2].get<double>(), WithinAbs(0.1530, kPrinted4));
   CHECK(Json::parse(r.out)["exact_finite_screw"]["source"] == "measured (exact finite screw)");
 
-  const Run text = factstudio("points-twist --before " + source("tests/data/table3-0psi.csv") + " --after " +
-                              source("tests/data/table3-5psi.csv") + " --plane y=0 --reference 0,0,4.88");
+  const Run text = factstudio("points-twist --before " + source("scenes/measured/table3-0psi.csv") + " --after " +
+                              source("scenes/measured/table3-5psi.csv") + " --plane y=0 --reference 0,0,4.88");
   REQUIRE(text.exitCode == 0);
   CHECK_THAT(text.out, Contains("c = (-0.7608, 0.0000, 2.3551) in") && Contains("-0.07553"));
 }

@@ -82,7 +82,7 @@ TEST_CASE("A calibration table that starts above 0 psi is used within its range"
 TEST_CASE("points-twist names the file whose points are collinear", "[robust]") {
   testing::TempDir tmp;
   const std::string line = tmp.write("line.csv", "0,0,0\n1,0,0\n2,0,0\n");
-  rejected(factstudio("points-twist --before " + source("tests/data/table3-0psi.csv") + " --after " + line), line + ": the three stage points are collinear");
+  rejected(factstudio("points-twist --before " + source("scenes/measured/table3-0psi.csv") + " --after " + line), line + ": the three stage points are collinear");
 }
 
 TEST_CASE("A report that cannot be written whole is an error, not a success", "[robust]") {

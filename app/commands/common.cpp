@@ -1,0 +1,103 @@
+// Options several commands share, and the helpers every command's report goes through.
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+
+#include "app/commands/command.h"
+#include "app/units.h"
+#include "fact/mechanism.h"
+#include "render/png.h"
+#include "render/ray_tracer.h"
+
+#include <filesystem>
+
+namespace app::commands {
+
+namespace {
+std::string gLoadedScene;  // the last scene read, to name a mechanism the analysis rejects
+}
+
+Scene SceneArgument::load() const {
+  std::vector<SceneOverride> overrides;
+  for (const std::string& s : sets) overrides.push_back(parseSceneOverride(s));
+  Scene scene = loadScene(path, overrides);
+  gLoadedScene = scene.path;
+  model.applyTo(scene.model);
+  return scene;
+}
+
+void addModelOptions(CLI::App& cli, ModelOverride& model) {
+  cli.add_option("--model", model.model, "linear (FACT, small motions; default) or large (every leg a geometrically exact rod, beside the linear model)");
+  cli.add_option("--active-legs", model.activeLegs, "large model: auto (TCAs as rods, wires as ideal actuators; default), rod or actuator");
+  cli.add_option("--segments", model.segments, "large model: RK4 steps per rod (default: the scene's, else 24)");
+}
+
+void addSceneArgument(CLI::App& cli, SceneArgument& scene) {
+  cli.add_option("scene", scene.path, "scene file (YAML); - reads it from standard input")->required();
+  cli.add_option("--set", scene.sets,
+                 "PATH=VALUE: replace a scene value before it is read, e.g. --set constraints[0].diameter=0.6 "
+                 "or --set 'materials.silicone.E=70 kPa' (repeatable)");
+  addModelOptions(cli, scene.model);
+}
+
+void addRenderOptions(CLI::App& cli, RenderOptions& ro) {
+  cli.add_option("--size", ro.size, "image size WIDTHxHEIGHT (default: the view's, else 960x720)");
+  cli.add_option("--spp", ro.spp, "the most samples a pixel takes (default 16)");
+  cli.add_option("--noise", ro.noise,
+                 "adaptive sampling: a pixel stops once the standard error of its brightness (0..1) is below this, and its neighbours' too "
+                 "(default " + std::to_string(render::RenderSettings::kDefaultNoiseThreshold).substr(0, 5) + "; 0: every pixel takes --spp)");
+  cli.add_option("--threads", ro.threads, "rendering threads (default: every core)");
+  cli.add_option("--seed", ro.seed, "sampling seed (default 1)");
+  cli.add_flag("--alpha", ro.alpha, "keep a transparent background (RGBA PNG)");
+  cli.add_flag("-q,--quiet", ro.quiet, "no progress on stderr");
+}
+
+void addRendererOption(CLI::App& cli, RenderOptions& ro) {
+  cli.add_option("--renderer", ro.renderer, "ray (Embree ray tracer, default) or raster (OSMesa preview)")->check(CLI::IsMember({"ray", "raster"}));
+}
+
+void printReport(const Json& j, bool json, const std::string& text) {
+  const std::string checked = jsonText(j);  // every number checked before anything is written
+  std::cout << (json ? checked + "\n" : text) << std::flush;
+  if (!std::cout) throw std::runtime_error("could not write the report to standard output (" + std::string(std::strerror(errno)) + ")");
+}
+
+std::optional<std::string> userError(const std::exception& e) {
+  if (dynamic_cast<const fact::MechanismError*>(&e)) return (gLoadedScene.empty() ? "" : gLoadedScene + ": ") + e.what();
+  if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const UnitError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e) ||
+      dynamic_cast<const render::ImageError*>(&e) || dynamic_cast<const render::RenderError*>(&e) ||
+      dynamic_cast<const std::filesystem::filesystem_error*>(&e))
+    return std::string(e.what());
+  return std::nullopt;
+}
+
+std::string closest(const std::string& typed, const std::vector<std::string>& candidates) {
+  // Damerau-Levenshtein distance (optimal string alignment): a swapped pair of letters,
+  // the commonest slip, costs one.
+  const auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    return d[a.size()][b.size()];
+  };
+  std::string best;
+  std::size_t bestDistance = std::max<std::size_t>(1, typed.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t dist = distance(typed, c);
+    if (dist < bestDistance) {
+      bestDistance = dist;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace app::commands

@@ -1,0 +1,183 @@
+// factstudio figures: every view, animation and turntable of every scene in a folder, and
+// the gallery page that shows them. A batch keeps going: a file that is not a scene is
+// skipped with a note, a scene that fails is reported (file:line) at the end and in the
+// gallery, and the others are still drawn.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "app/commands/command.h"
+#include "app/commands/table.h"
+#include "app/export.h"
+#include "app/figures.h"
+#include "app/gallery.h"
+#include "app/motions.h"
+#include "app/render_jobs.h"
+#include "app/report.h"
+#include "app/units.h"
+#include "fact/analysis.h"
+
+namespace app::commands {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Batch {
+  fs::path outDir;
+  RenderOptions ro;
+  bool sppGiven = false, viewer = false;
+  int count = 0;
+  bool incomplete = false;  // a large-deflection solve stopped short somewhere
+};
+
+// The scene's figures, animations and turntables into the batch's folder, and its section.
+void drawScene(const Scene& scene, Batch& b, GallerySection& sec) {
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  const std::string stem = fs::path(scene.path).stem().string();
+  const SceneMotions motions = computeMotions(scene, a);
+  const Json report = analysisJson(scene, a, motions);
+  for (const std::string& f : motions.failures()) {
+    std::cerr << "factstudio: " << scene.path << ": large deflection: " << f << "\n";
+    b.incomplete = true;
+  }
+  sec.analysis = report;
+  // The page links only to files inside the output folder, so the folder can be published
+  // or opened from file:// as it is.
+  const std::string sceneCopy = "scenes/" + fs::path(scene.path).filename().string();
+  fs::copy_file(scene.path, b.outDir / sceneCopy, fs::copy_options::overwrite_existing);
+  writeFileAtomically((b.outDir / (stem + "-analysis.json")).string(), jsonText(report) + "\n");
+  writeFileAtomically((b.outDir / (stem + "-analysis.txt")).string(), analysisText(report));
+  sec.links = {{"scene file", sceneCopy}, {"analysis (JSON)", stem + "-analysis.json"}, {"analysis (text)", stem + "-analysis.txt"}};
+  for (const ViewSpec& view : viewsOf(scene)) {
+    const std::string file = stem + "-" + view.name + ".png";
+    const geometry::Figure drawn = renderView(scene, a, view, b.ro, (b.outDir / file).string());
+    sec.items.push_back({file, view.name, viewCaption(scene, view, report), GalleryItem::Kind::Image});
+    if (b.viewer) {
+      sec.items.back().model = stem + "-" + view.name + ".glb";
+      exportViewForGallery(scene, view, drawn, b.outDir.string(), sec.items.back().model);
+    }
+    ++b.count;
+  }
+  const auto rel = [&](const std::string& f) { return fs::relative(f, b.outDir).string(); };
+  for (const Scene::AnimationSpec& an : scene.animations) {
+    RenderOptions aro = b.ro;
+    if (!b.sppGiven) aro.spp = 4;
+    const std::string base = stem + "-" + an.name;
+    const std::string target = (b.outDir / base).string() + (an.format == "frames" ? "" : "." + an.format);
+    Scene own = scene;  // the animation may ask for its own model
+    own.model = scene.model.with(an.model);
+    const SweepOutputs outs = animateSweep(own, a, an.view, an.actuation, an.sweep, an.frames, an.exaggeration, aro, target);
+    if (!outs.stopped.empty()) {
+      std::cerr << "factstudio: " << scene.path << ": animation " << an.name << ": " << outs.stopped << "\n";
+      b.incomplete = true;
+    }
+    const bool large = own.model.model == MotionModel::Large;
+    sec.items.push_back({rel(outs.animation), an.name,
+                         "Chamber pressures of '" + an.actuation + "' swept over " + an.sweep +
+                             (large ? ": the stage and legs stand at each pressure's solved large-deflection pose and shapes (not exaggerated), the swept chambers are tinted by pressure."
+                                    : ": the stage moves by the predicted small-motion twist (exaggerated), the swept chambers are tinted by pressure."),
+                         GalleryItem::Kind::Animation});
+    sec.items.push_back({rel(outs.plot), an.name + " (plot)",
+                         std::string("Rotation and reference-point displacement against chamber pressure") +
+                             (large ? ", by the linear model (red) and the large-deflection model (blue, dashed)" : "") + "; dots are the scene's measured points.",
+                         GalleryItem::Kind::Plot,
+                         {{"data (CSV)", rel(fs::path(outs.plot).replace_extension(".csv").string())},
+                          {"PNG", rel(fs::path(outs.plot).replace_extension(".png").string())}}});
+    ++b.count;
+  }
+  for (const Scene::TurntableSpec& tt : scene.turntables) {
+    RenderOptions tro = b.ro;
+    if (!b.sppGiven) tro.spp = 4;
+    const ViewSpec view = tt.view.empty() ? viewsOf(scene).front() : findView(scene, tt.view);
+    const std::string target = (b.outDir / (stem + "-" + tt.name)).string() + (tt.format == "frames" ? "" : "." + tt.format);
+    const std::string written = renderSceneTurntable(scene, a, view, tt.frames, tro, target);
+    sec.items.push_back({rel(written), tt.name, fmt::format("The camera orbits view {} once in {} frames. ", view.name, tt.frames) + viewCaption(scene, view, report),
+                         GalleryItem::Kind::Animation});
+    ++b.count;
+  }
+}
+
+}  // namespace
+
+Command figuresCommand() {
+  return {"figures",
+          "render every view of every scene in a folder, and the gallery page that shows them",
+          {{"factstudio figures -o figures", "every shipped scene; then open figures/index.html"},
+           {"factstudio figures --scenes scenes -o small --size 160x120 --spp 2", "a quick gallery of small images"}},
+          "a scene failed (each is named, file:line, at the end) or a large-deflection solve stopped short; the others are drawn",
+          [](CLI::App& cli) {
+            struct Options {
+              std::string scenes = "scenes", out = "figures";
+              ModelOverride model;
+              RenderOptions ro;
+            };
+            auto o = std::make_shared<Options>();
+            addModelOptions(cli, o->model);
+            cli.add_option("-o,--output", o->out, "output folder (default figures)");
+            cli.add_option("--scenes", o->scenes, "folder of scene files (default scenes)");
+            addRenderOptions(cli, o->ro);
+            addRendererOption(cli, o->ro);
+            return [o, &cli]() {
+              if (!fs::is_directory(o->scenes)) throw UnitError(o->scenes + ": no such folder of scenes");
+              std::vector<fs::path> files;
+              for (const auto& e : fs::directory_iterator(o->scenes))
+                if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
+              std::sort(files.begin(), files.end());
+              if (files.empty()) throw UnitError(o->scenes + ": no .yaml scene files");
+              o->model.applyTo(*std::make_unique<ModelOptions>());  // a bad --model fails now, not once per scene
+
+              Batch b;
+              b.outDir = o->out;
+              b.ro = o->ro;
+              b.sppGiven = cli.count("--spp") > 0;
+              fs::create_directories(b.outDir / "scenes");
+              b.viewer = installViewer(o->out);
+              std::vector<GallerySection> sections;
+              std::vector<std::string> failures;
+              int scenesDrawn = 0;
+              for (const fs::path& f : files) {
+                if (!looksLikeScene(f.string())) {
+                  if (!o->ro.quiet) std::cerr << "figures: skipping " << f.string() << ": not a scene (it has no constraints)\n";
+                  continue;
+                }
+                GallerySection sec;
+                sec.id = f.stem().string();
+                sec.title = f.filename().string();
+                try {
+                  Scene scene = loadScene(f.string());
+                  o->model.applyTo(scene.model);
+                  sec.title = scene.name;
+                  sec.description = scene.description;
+                  drawScene(scene, b, sec);
+                  ++scenesDrawn;
+                } catch (const std::exception& e) {
+                  const std::optional<std::string> why = userError(e);
+                  if (!why) throw;  // a failure of FACT Studio itself ends the batch (exit 3)
+                  // A scene's own errors name their file; others get it here.
+                  failures.push_back(why->rfind(f.string(), 0) == 0 ? *why : f.string() + ": " + *why);
+                  sec.error = failures.back();
+                }
+                sections.push_back(sec);
+              }
+              PageOptions page;
+              page.viewer = b.viewer;
+              page.intro = fmt::format("Figures and FACT analyses of {} scenes: each figure ray-traced with {} samples per pixel; the tables are the analysis of the "
+                                       "scene file linked beside them.",
+                                       scenesDrawn, o->ro.spp);
+              if (!failures.empty()) page.intro += fmt::format(" {} of {} scenes failed; their errors are shown in their sections.", failures.size(), sections.size());
+              writeFileAtomically((b.outDir / "index.html").string(), pageHtml(sections, page));
+              if (!o->ro.quiet)
+                std::cerr << "figures: " << b.count << " images and animations in " << o->out << ", gallery " << (b.outDir / "index.html").string() << "\n";
+              for (const std::string& f : failures) std::cerr << "factstudio: failed: " << f << "\n";
+              return failures.empty() && !b.incomplete ? 0 : kExitNotReachable;
+            };
+          }};
+}
+
+}  // namespace app::commands

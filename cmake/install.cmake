@@ -1,0 +1,64 @@
+# What `cmake --install` puts where, the CMake package and pkg-config file of the FACT core,
+# and the Debian package (CPack). The layout under the prefix:
+#   bin/factstudio                     lib/factstudio/*.so (its modules, found from bin/)
+#   <libdir>/libfact.{a,so}            include/factstudio/fact/*.h
+#   <libdir>/cmake/FactStudio/         <libdir>/pkgconfig/factstudio.pc
+#   share/factstudio/viewer.js         share/factstudio/examples/{scenes,assets}
+#   share/man/man1/factstudio.1        bash and zsh completion
+#   share/doc/factstudio/              README, LICENSE, CHANGELOG, docs/
+include(CMakePackageConfigHelpers)
+
+set(FACT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/FactStudio)
+install(TARGETS factstudio_fact_shared factstudio_fact_static EXPORT FactStudioTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/factstudio)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/fact/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/factstudio/fact
+        COMPONENT library FILES_MATCHING PATTERN "*.h")
+install(EXPORT FactStudioTargets NAMESPACE FactStudio:: DESTINATION ${FACT_CMAKE_DIR} COMPONENT library)
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/FactStudioConfig.cmake.in ${PROJECT_BINARY_DIR}/FactStudioConfig.cmake
+                              INSTALL_DESTINATION ${FACT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/FactStudioConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/FactStudioConfig.cmake ${PROJECT_BINARY_DIR}/FactStudioConfigVersion.cmake
+        DESTINATION ${FACT_CMAKE_DIR} COMPONENT library)
+configure_file(${CMAKE_CURRENT_LIST_DIR}/factstudio.pc.in ${PROJECT_BINARY_DIR}/factstudio.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/factstudio.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT library)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+if(FACT_BUILD_APP)
+  install(TARGETS factstudio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # Fixed at lib/factstudio (not the multiarch libdir): the program finds them from its bin/.
+  install(TARGETS factstudio_embree factstudio_assimp LIBRARY DESTINATION lib/factstudio)
+  install(FILES ${PROJECT_BINARY_DIR}/share/factstudio/viewer.js DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio)
+  install(FILES ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${PROJECT_BINARY_DIR}/share/completion/factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+  install(FILES ${PROJECT_BINARY_DIR}/share/completion/_factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio/examples/scenes)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio/examples/assets
+          PATTERN "build.sh" EXCLUDE)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+endif()
+
+# The Debian package: `cpack -G DEB` in the build folder (tools/package.sh).
+set(CPACK_PACKAGE_NAME factstudio)
+set(CPACK_PACKAGE_VENDOR "FACT Studio")
+set(CPACK_PACKAGE_CONTACT "FACT Studio maintainers <maintainers@factstudio.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "design studio for soft parallel robots (FACT analysis)")
+set(CPACK_PACKAGE_DESCRIPTION "FACT Studio analyses and designs soft parallel robots made of active
+constraints: the freedom and constraint topology (FACT) analysis, synthesis of
+topologies from desired motions, a large-deflection rod model of every leg, and
+paper-quality figures, animations and glTF models rendered headless.")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+# The dependencies are the Debian packages of the libraries it links (dpkg-shlibdeps), the
+# module libraries included, and the programs it runs.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev")
+include(CPack)
