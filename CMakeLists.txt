@@ -24,6 +24,7 @@ if(FACT_TOP_LEVEL)
     set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
   endif()
 endif()
+set(CMAKE_INSTALL_DOCDIR share/doc/factstudio CACHE PATH "Documentation (README, LICENSE, docs/)")
 include(GNUInstallDirs)
 
 # Warnings live in one INTERFACE target that every module links privately.

@@ -21,6 +21,8 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/FactStudioConfig.cmake.i
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/FactStudioConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/FactStudioConfig.cmake ${PROJECT_BINARY_DIR}/FactStudioConfigVersion.cmake
         DESTINATION ${FACT_CMAKE_DIR} COMPONENT library)
+file(RELATIVE_PATH FACT_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" FACT_PC_TO_PREFIX "${FACT_PC_TO_PREFIX}")
 configure_file(${CMAKE_CURRENT_LIST_DIR}/factstudio.pc.in ${PROJECT_BINARY_DIR}/factstudio.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/factstudio.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT library)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md

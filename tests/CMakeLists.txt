@@ -52,3 +52,13 @@ target_compile_definitions(app_tests PRIVATE
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests factstudio)
 add_subdirectory(fuzz)
+
+# The installation: files, FACT-only consumers (CMake package, pkg-config, subproject), and
+# the installed program through every documented example (tests/install/). Not in the
+# sanitizer build, whose instrumented libfact a plain consumer cannot link.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME "install: a prefix, its consumers, and every documented example"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  set_tests_properties("install: a prefix, its consumers, and every documented example" PROPERTIES TIMEOUT 900)
+endif()

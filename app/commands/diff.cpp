@@ -14,7 +14,7 @@ namespace app::commands {
 Command diffCommand() {
   return {"diff",
           "compare two PNG images (exit 0 within tolerance, 1 outside, 2 on error)",
-          {{"factstudio diff tests/golden/fig3-three-wires-fig5b-afs.png tests/golden/fig3-three-wires-fig5b-afs.png", "an image against itself: within tolerance"}},
+          {{"factstudio diff robot.png robot.png --heatmap robot-diff.png", "render's second example against itself: within tolerance, and a heat map of the differences"}},
           "the images differ by more than the tolerance",
           [](CLI::App& cli) {
             struct Options {

@@ -108,8 +108,7 @@ void drawScene(const Scene& scene, Batch& b, GallerySection& sec) {
 Command figuresCommand() {
   return {"figures",
           "render every view of every scene in a folder, and the gallery page that shows them",
-          {{"factstudio figures -o figures", "every shipped scene; then open figures/index.html"},
-           {"factstudio figures --scenes scenes -o small --size 160x120 --spp 2", "a quick gallery of small images"}},
+          {{"factstudio figures --scenes scenes -o small --size 160x120 --spp 2", "a quick gallery of small images; then open small/index.html"}},
           "a scene failed (each is named, file:line, at the end) or a large-deflection solve stopped short; the others are drawn",
           [](CLI::App& cli) {
             struct Options {

@@ -45,7 +45,7 @@ Command loadsCommand() {
   return {"loads",
           "Eq. (16): load magnitudes, or TCA chamber pressures, that drive a desired twist",
           {{"factstudio loads scenes/fig3-three-wires.yaml --twist \"0 0 0 0 0 1\"", "the wire forces that translate the stage along z"},
-           {"factstudio loads scenes/fig10-tca-robot.yaml --twist \"0 0 0.01 0 0 0\" --pressures", "chamber pressures for a small rotation about z"}},
+           {"factstudio loads scenes/fig10-tca-robot.yaml --twist \"0 0 0 0 0 0.01\" --pressures", "chamber pressures that lift the stage 0.01 in"}},
           "the twist is not in the AFS, or the chambers cannot reach it",
           [](CLI::App& cli) {
             struct Options {
