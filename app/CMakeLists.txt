@@ -40,11 +40,12 @@ target_link_libraries(factstudio PRIVATE factstudio_commands factstudio_warnings
 
 # The man page and the bash and zsh completions, written by the program from its command
 # table, so that they always list the commands and options it has.
-set(FACT_GENERATED_DOCS ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1 ${PROJECT_BINARY_DIR}/share/completion/factstudio
+set(FACT_GENERATED_DOCS ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1.gz ${PROJECT_BINARY_DIR}/share/completion/factstudio
                         ${PROJECT_BINARY_DIR}/share/completion/_factstudio)
 add_custom_command(OUTPUT ${FACT_GENERATED_DOCS}
                    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/man/man1 ${PROJECT_BINARY_DIR}/share/completion
                    COMMAND factstudio help --format man > ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1
+                   COMMAND gzip -9nf ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1
                    COMMAND factstudio help --format bash > ${PROJECT_BINARY_DIR}/share/completion/factstudio
                    COMMAND factstudio help --format zsh > ${PROJECT_BINARY_DIR}/share/completion/_factstudio
                    DEPENDS factstudio

@@ -25,7 +25,16 @@ file(RELATIVE_PATH FACT_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 string(REGEX REPLACE "/$" "" FACT_PC_TO_PREFIX "${FACT_PC_TO_PREFIX}")
 configure_file(${CMAKE_CURRENT_LIST_DIR}/factstudio.pc.in ${PROJECT_BINARY_DIR}/factstudio.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/factstudio.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT library)
+# Debian's documentation files too: copyright (the licence, machine-readable) and the
+# compressed Debian changelog.
+set(FACT_DEBIAN_CHANGELOG ${PROJECT_BINARY_DIR}/share/doc/changelog.gz)
+add_custom_command(OUTPUT ${FACT_DEBIAN_CHANGELOG}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/doc
+                   COMMAND gzip -9n -c ${CMAKE_CURRENT_LIST_DIR}/debian/changelog > ${FACT_DEBIAN_CHANGELOG}
+                   DEPENDS ${CMAKE_CURRENT_LIST_DIR}/debian/changelog)
+add_custom_target(factstudio_changelog ALL DEPENDS ${FACT_DEBIAN_CHANGELOG})
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+              ${CMAKE_CURRENT_LIST_DIR}/debian/copyright ${FACT_DEBIAN_CHANGELOG}
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(FACT_BUILD_APP)
@@ -33,7 +42,7 @@ if(FACT_BUILD_APP)
   # Fixed at lib/factstudio (not the multiarch libdir): the program finds them from its bin/.
   install(TARGETS factstudio_embree factstudio_assimp LIBRARY DESTINATION lib/factstudio)
   install(FILES ${PROJECT_BINARY_DIR}/share/factstudio/viewer.js DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio)
-  install(FILES ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   install(FILES ${PROJECT_BINARY_DIR}/share/completion/factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
   install(FILES ${PROJECT_BINARY_DIR}/share/completion/_factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio/examples/scenes)
@@ -42,7 +51,7 @@ if(FACT_BUILD_APP)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 endif()
 
-# The Debian package: `cpack -G DEB` in the build folder (tools/package.sh).
+# The Debian package: `cpack -G DEB` in the build folder.
 set(CPACK_PACKAGE_NAME factstudio)
 set(CPACK_PACKAGE_VENDOR "FACT Studio")
 set(CPACK_PACKAGE_CONTACT "FACT Studio maintainers <maintainers@factstudio.invalid>")
@@ -60,7 +69,12 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # The dependencies are the Debian packages of the libraries it links (dpkg-shlibdeps), the
 # module libraries included, and the programs it runs.
+# OSMesa is opened at run time and the labels' font is read, so neither is found by
+# dpkg-shlibdeps. libfact gets a shlibs file and the ldconfig trigger.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${CMAKE_CURRENT_LIST_DIR}/debian/triggers)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev")
 include(CPack)

@@ -62,3 +62,8 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
                    ${CMAKE_CURRENT_BINARY_DIR}/install-test)
   set_tests_properties("install: a prefix, its consumers, and every documented example" PROPERTIES TIMEOUT 900)
 endif()
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME "install: the Debian package, its contents and lintian"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb-test)
+  set_tests_properties("install: the Debian package, its contents and lintian" PROPERTIES TIMEOUT 300)
+endif()

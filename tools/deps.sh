@@ -20,6 +20,7 @@ FACT_PACKAGES=(
   chromium               # tests: the HTML gallery and watch page in a real browser
   nodejs                 # web/: the 3D viewer's bundle (three.js, esbuild) and its tests
   python3 man-db         # tests: the documented examples, the installed man page
+  dpkg-dev lintian       # the Debian package (CPack) and its check
 )
 
 # Only tools/fuzz.sh needs these: clang with libFuzzer and the sanitizer runtimes.

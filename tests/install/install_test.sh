@@ -13,7 +13,7 @@ fail() { echo "install test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >/dev/null
 for f in bin/factstudio lib/factstudio/libfactstudio_embree.so lib/factstudio/libfactstudio_assimp.so \
-         share/factstudio/viewer.js share/man/man1/factstudio.1 share/bash-completion/completions/factstudio \
+         share/factstudio/viewer.js share/man/man1/factstudio.1.gz share/bash-completion/completions/factstudio \
          share/zsh/vendor-completions/_factstudio share/factstudio/examples/scenes/fig10-tca-robot.yaml \
          share/factstudio/examples/scenes/measured/table3-5psi.csv share/factstudio/examples/assets/tca/leg.stl \
          lib/libfact.a lib/libfact.so include/factstudio/fact/analysis.h lib/cmake/FactStudio/FactStudioConfig.cmake \
@@ -26,13 +26,13 @@ echo "installed files: ok"
 commands=$("$prefix/bin/factstudio" help | sed -n '/^Commands:/,/^$/p' | awk 'NF > 1 {print $1}')
 [ -n "$commands" ] || fail "factstudio help lists no commands"
 for c in $commands; do
-  grep -qxF ".SS ${c//-/\\-}" "$prefix/share/man/man1/factstudio.1" || fail "the man page has no section for $c"
+  zcat "$prefix/share/man/man1/factstudio.1.gz" | grep -qxF ".SS ${c//-/\\-}" || fail "the man page has no section for $c"
   grep -q "^    $c) " "$prefix/share/bash-completion/completions/factstudio" || fail "the bash completion lacks $c"
   grep -q "^    '$c:" "$prefix/share/zsh/vendor-completions/_factstudio" || fail "the zsh completion lacks $c"
 done
 bash -c "source '$prefix/share/bash-completion/completions/factstudio'; COMP_WORDS=(factstudio ana); COMP_CWORD=1; _factstudio; [ \"\${COMPREPLY[*]}\" = analyze ]" ||
   fail "bash completion does not complete 'ana' to analyze"
-man -l "$prefix/share/man/man1/factstudio.1" >/dev/null 2>"$work/man.err" || fail "man cannot format the man page"
+man -l "$prefix/share/man/man1/factstudio.1.gz" >/dev/null 2>"$work/man.err" || fail "man cannot format the man page"
 [ ! -s "$work/man.err" ] || fail "man warns about the man page: $(cat "$work/man.err")"
 echo "man page and completions: ok"
 
