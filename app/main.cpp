@@ -40,6 +40,7 @@ std::string unknownOptionHint(const CLI::App& sub, int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace app::commands;
   CLI::App cli{"FACT Studio: analysis and synthesis of soft parallel robots made of active constraints"};
+  cli.name("factstudio");  // not argv[0]: usage lines read as a user types them
   cli.require_subcommand(1);
   cli.set_version_flag("-V,--version", versionText());
   cli.footer("\n`factstudio help COMMAND` shows a command's options, examples and exit codes.");

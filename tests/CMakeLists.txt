@@ -33,6 +33,7 @@ fact_test_suite(render_tests LIBS FactStudio::render SOURCES render/image_test.c
 
 fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/units_test.cpp
+  app/commands_test.cpp
   app/parts_test.cpp
   app/export_test.cpp
   app/scene_test.cpp

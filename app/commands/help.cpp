@@ -154,7 +154,11 @@ Command helpCommand() {
                 std::vector<std::string> names;
                 for (const Command& c : table()) {
                   if (c.name == o->command) {
-                    std::cout << root.get_subcommand(c.name)->help();
+                    // Unparsed, a subcommand's usage line lacks the program's name.
+                    std::string text = root.get_subcommand(c.name)->help();
+                    const std::string usage = "Usage: " + c.name + " ";
+                    if (const std::size_t at = text.find(usage); at != std::string::npos) text.replace(at, usage.size(), "Usage: factstudio " + c.name + " ");
+                    std::cout << text;
                     return 0;
                   }
                   names.push_back(c.name);

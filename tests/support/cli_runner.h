@@ -23,11 +23,11 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-/// `factstudio ARGS` with no standard input; stdout and stderr captured. `environment`
-/// ("NAME=value ...") is set for that run only.
-inline Run factstudio(const std::string& args, const std::string& environment = "") {
+/// `factstudio ARGS` with standard input from `input` (none by default); stdout and stderr
+/// captured. `environment` ("NAME=value ...") is set for that run only.
+inline Run factstudio(const std::string& args, const std::string& environment = "", const std::string& input = "/dev/null") {
   TempDir tmp;
-  const std::string cmd = (environment.empty() ? "" : "env " + environment + " ") + std::string(FACTSTUDIO_BIN) + " " + args + " >" + tmp.file("out") + " 2>" + tmp.file("err") + " </dev/null";
+  const std::string cmd = (environment.empty() ? "" : "env " + environment + " ") + std::string(FACTSTUDIO_BIN) + " " + args + " >" + tmp.file("out") + " 2>" + tmp.file("err") + " <" + input;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(tmp.file("out")), slurp(tmp.file("err"))};
 }

@@ -1,0 +1,157 @@
+// The command line as a user meets it: help, "did you mean", --version, --set, a scene
+// from standard input or a folder given as one, and a figures batch that keeps going.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <regex>
+
+#include "support/cli_runner.h"
+
+using Catch::Matchers::Contains;
+using Json = nlohmann::json;
+using testing::factstudio;
+using testing::Run;
+using testing::shippedScene;
+using testing::source;
+using testing::TempDir;
+
+namespace {
+const char* const kCommands[] = {"analyze", "loads", "points-twist", "render", "turntable", "animate", "export",
+                                 "figures", "watch", "synthesize", "diff", "help", "version"};
+}
+
+TEST_CASE("help lists every command, and help COMMAND shows its usage, examples and exit codes", "[cli][help]") {
+  const Run list = factstudio("help");
+  REQUIRE(list.exitCode == 0);
+  for (const char* c : kCommands) CHECK_THAT(list.out, Contains(std::string("\n  ") + c + " "));
+  CHECK_THAT(list.out, Contains("Exit codes:"));
+  for (const char* c : kCommands) {
+    INFO(c);
+    const Run one = factstudio(std::string("help ") + c);
+    REQUIRE(one.exitCode == 0);
+    CHECK_THAT(one.out, Contains(std::string("factstudio ") + c));  // the usage line
+    CHECK_THAT(one.out, Contains("Examples:\n  factstudio " + std::string(c)));
+    CHECK_THAT(one.out, Contains("  2  bad input"));
+    CHECK(factstudio(std::string(c) + " --help").out == one.out);
+  }
+  CHECK_THAT(factstudio("help loads").out, Contains("Here, 1 means: the twist is not in the AFS"));
+}
+
+TEST_CASE("A misspelt command or option gets the nearest one, and exit 2", "[cli][help]") {
+  const Run command = factstudio("analyse " + source("scenes/fig10-tca-robot.yaml"));
+  CHECK(command.exitCode == 2);
+  CHECK_THAT(command.err, Contains("'analyse' is not a command; did you mean 'analyze'?"));
+  CHECK(command.out.empty());
+  CHECK_THAT(factstudio("sythesize --all").err, Contains("did you mean 'synthesize'?"));
+  CHECK_THAT(factstudio("rendr x.yaml").err, Contains("did you mean 'render'?"));
+  const Run far = factstudio("frobnicate");
+  CHECK(far.exitCode == 2);
+  CHECK_THAT(far.err, Contains("'frobnicate' is not a command (factstudio help lists them)"));
+
+  const Run option = factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --jsno");
+  CHECK(option.exitCode == 2);
+  CHECK_THAT(option.err, Contains("there is no option --jsno; did you mean --json?"));
+  CHECK_THAT(factstudio("render " + source("scenes/fig10-tca-robot.yaml") + " --szie 64x48").err, Contains("did you mean --size?"));
+  CHECK_THAT(factstudio("help analyse").err, Contains("did you mean 'analyze'?"));
+  CHECK(factstudio("help analyse").exitCode == 2);
+}
+
+TEST_CASE("The version (--version, -V) names FACT Studio's version and the libraries it was built with", "[cli][help]") {
+  for (const char* flag : {"--version", "-V", "version"}) {
+    const Run v = factstudio(flag);
+    INFO(flag);
+    REQUIRE(v.exitCode == 0);
+    CHECK(std::regex_search(v.out, std::regex("^factstudio [0-9]+\\.[0-9]+\\.[0-9]+\n")));
+    for (const char* lib : {"Eigen", "Embree", "assimp", "CGAL"})
+      CHECK(std::regex_search(v.out, std::regex(std::string("\n  ") + lib + " [0-9]+\\.[0-9]+(\\.[0-9]+)?\n")));
+  }
+}
+
+TEST_CASE("A value set with --set replaces a scene value as an edited file would", "[cli][set]") {
+  TempDir tmp;
+  std::string text = shippedScene("scenes/fig10-tca-robot.yaml");
+  const std::string scene = tmp.write("fig10.yaml", text);
+  const std::size_t at = text.find("diameter: 0.5298");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, std::string("diameter: 0.5298").size(), "diameter: 0.6");
+  const std::string edited = tmp.write("edited.yaml", text);
+
+  const Run set = factstudio("analyze " + scene + " --json --model linear --set constraints[0].diameter=0.6");
+  const Run file = factstudio("analyze " + edited + " --json --model linear");
+  const Run plain = factstudio("analyze " + scene + " --json --model linear");
+  REQUIRE(set.exitCode == 0);
+  REQUIRE(file.exitCode == 0);
+  const Json a = Json::parse(set.out), b = Json::parse(file.out), c = Json::parse(plain.out);
+  CHECK(a["stiffness"] == b["stiffness"]);
+  CHECK(a["afs"] == b["afs"]);
+  CHECK(a["stiffness"] != c["stiffness"]);
+
+  // A value with a unit, in a mapping; and a list.
+  const Run modulus = factstudio("analyze " + scene + " --json --model linear --set 'materials.silicone.E=632 kPa'");
+  REQUIRE(modulus.exitCode == 0);
+  CHECK(Json::parse(modulus.out)["stiffness"] != c["stiffness"]);
+  CHECK(factstudio("analyze " + scene + " --json --model linear --set 'constraints[1].to=[-0.7787, 1.348748, 5]'").exitCode == 0);
+
+  struct Bad {
+    const char* set;
+    const char* says;
+  };
+  for (const Bad& bad : {Bad{"constraints[7].diameter=1", "constraints in " }, Bad{"constraints[0].diameter=-1", "constraints[0].diameter: the diameter must be"},
+                         Bad{"nothing.here=1", "has no nothing"}, Bad{"constraints[0]diameter", "expected PATH=VALUE"},
+                         Bad{"constraints[x].diameter=1", "is not a list index"}, Bad{"constraints[0].colour=red", "constraints[0].colour: unknown field"},
+                         Bad{"name.first=1", "name in"}, Bad{"constraints[0].diameter=[1, 2", "is not YAML"}}) {
+    INFO(bad.set);
+    const Run r = factstudio("analyze " + scene + " --set '" + bad.set + "'");
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.err, Contains(bad.says));
+    CHECK(r.out.empty());
+  }
+}
+
+TEST_CASE("A scene from standard input; a folder given as a scene says so", "[cli][stdin]") {
+  TempDir tmp;
+  const std::string scene = tmp.write("fig3.yaml", shippedScene("scenes/fig3-three-wires.yaml"));
+  const Run piped = factstudio("analyze - --json", "", scene);
+  const Run file = factstudio("analyze " + scene + " --json");
+  REQUIRE(piped.exitCode == 0);
+  Json a = Json::parse(piped.out), b = Json::parse(file.out);
+  CHECK(a["scene"] == "<stdin>");
+  a.erase("scene");
+  b.erase("scene");
+  CHECK(a == b);
+
+  const Run broken = factstudio("analyze -", "", tmp.write("bad.yaml", "name: x\nconstraints: 3\n"));
+  CHECK(broken.exitCode == 2);
+  CHECK_THAT(broken.err, Contains("<stdin>:2:"));
+
+  for (const char* command : {"analyze", "render", "watch"}) {
+    const Run folder = factstudio(std::string(command) + " " + source("scenes"));
+    INFO(command);
+    CHECK(folder.exitCode == 2);
+    CHECK_THAT(folder.err, Contains("this is a folder, not a scene file"));
+  }
+}
+
+TEST_CASE("figures skips what is not a scene, draws the rest, and lists each failure with its line", "[cli][figures]") {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.file("scenes"));
+  tmp.write("scenes/a-three-wires.yaml", shippedScene("scenes/fig3-three-wires.yaml"));
+  tmp.write("scenes/b-motions.yaml", "motions:\n  - {rotation: {axis: [1, 0, 0], point: [0, 0, 0]}}\n");
+  std::string broken = shippedScene("scenes/fig6-two-wires.yaml");
+  broken.replace(broken.find("constraints:"), std::string("constraints:").size(), "constraints:\n  - {name: bad, kind: wire, from: [0, 0, 0], to: [0, 0, 0]}");
+  const std::string brokenPath = tmp.write("scenes/c-broken.yaml", broken);
+  tmp.write("scenes/d-not-yaml.yaml", "name: [unclosed\n");
+
+  const Run r = factstudio("figures --scenes " + tmp.file("scenes") + " -o " + tmp.file("out") + " --size 64x48 --spp 1 --renderer raster");
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Contains("skipping " + tmp.file("scenes/b-motions.yaml") + ": not a scene"));
+  CHECK(std::regex_search(r.err, std::regex("failed: " + brokenPath + ":[0-9]+:")));
+  CHECK_THAT(r.err, Contains("failed: " + tmp.file("scenes/d-not-yaml.yaml") + ":2:"));
+  CHECK(std::filesystem::exists(tmp.file("out/a-three-wires-fig3b-freedom-space.png")));
+  const std::string page = testing::slurp(tmp.file("out/index.html"));
+  CHECK_THAT(page, Contains("Three parallel wires"));
+  CHECK_THAT(page, Contains("c-broken.yaml"));
+  CHECK_THAT(page, Contains("2 of 3 scenes failed"));
+  CHECK(page.find("b-motions") == std::string::npos);
+}
