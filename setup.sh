@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages FACT Studio needs (those missing), builds it, and runs the
+# Installs the Debian packages FACT Studio needs (those missing), builds it, installs it
+# into ~/.local (the program, its man page and completions, the examples), and runs the
 # main jobs: the FACT analysis of the paper's three-legged TCA robot (Fig. 10), and the
 # figures of every scene under scenes/ (PNG files in figures/, with the gallery
 # figures/index.html).
@@ -8,5 +9,11 @@ cd "$(dirname "$0")"
 source tools/deps.sh
 fact_install_missing
 fact_build build
-./build/app/factstudio analyze scenes/fig10-tca-robot.yaml
-./build/app/factstudio figures -o figures
+cmake --install build --prefix "$HOME/.local" >/dev/null
+echo "installed factstudio in $HOME/.local/bin (man factstudio; examples in $HOME/.local/share/factstudio/examples)" >&2
+case ":$PATH:" in
+  *":$HOME/.local/bin:"*) ;;
+  *) echo "add it to PATH: export PATH=\"\$HOME/.local/bin:\$PATH\"" >&2 ;;
+esac
+"$HOME/.local/bin/factstudio" analyze scenes/fig10-tca-robot.yaml
+"$HOME/.local/bin/factstudio" figures -o figures

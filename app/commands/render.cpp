@@ -7,6 +7,7 @@
 #include "app/commands/table.h"
 #include "app/figures.h"
 #include "app/render_jobs.h"
+#include "app/units.h"
 #include "fact/analysis.h"
 
 namespace app::commands {
@@ -26,7 +27,7 @@ Command renderCommand() {
             auto o = std::make_shared<Options>();
             addSceneArgument(cli, o->scene);
             cli.add_option("--view", o->view, "view name (default: the scene's first view)");
-            cli.add_option("-o,--output", o->out, "output image; its extension chooses the format (default SCENE-VIEW.png)");
+            cli.add_option("-o,--output", o->out, "output PNG image, ending in .png (default SCENE-VIEW.png)");
             addRenderOptions(cli, o->ro);
             addRendererOption(cli, o->ro);
             return [o]() {
@@ -35,6 +36,10 @@ Command renderCommand() {
               const ViewSpec view = o->view.empty() ? viewsOf(scene).front() : findView(scene, o->view);
               const std::string out =
                   o->out.empty() ? std::filesystem::path(o->scene.path == "-" ? "scene" : o->scene.path).stem().string() + "-" + view.name + ".png" : o->out;
+              // The format follows the extension; PNG is the one written so far, so any
+              // other name is refused rather than given PNG bytes.
+              if (std::filesystem::path(out).extension() != ".png")
+                throw UnitError("--output: " + out + ": render writes PNG images, so the file must end in .png (export writes .glb/.gltf)");
               renderView(scene, a, view, o->ro, out);
               return 0;
             };

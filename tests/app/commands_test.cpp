@@ -155,3 +155,14 @@ TEST_CASE("figures skips what is not a scene, draws the rest, and lists each fai
   CHECK_THAT(page, Contains("2 of 3 scenes failed"));
   CHECK(page.find("b-motions") == std::string::npos);
 }
+
+TEST_CASE("render refuses an output name whose format it does not write", "[cli][render]") {
+  TempDir tmp;
+  for (const char* name : {"fig.svg", "fig.jpg", "fig", "fig.PNG.txt"}) {
+    INFO(name);
+    const Run r = factstudio("render " + source("scenes/fig3-three-wires.yaml") + " --size 32x24 --spp 1 -o " + tmp.file(name));
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.err, Contains("must end in .png"));
+    CHECK_FALSE(std::filesystem::exists(tmp.file(name)));
+  }
+}

@@ -106,7 +106,9 @@ TEST_CASE("Output files are all there or not there, and never written through wh
   REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
   rejected(factstudio("render " + scene + args + fifo), "will not replace it: it is a FIFO");
   CHECK(fs::is_fifo(fifo));
-  rejected(factstudio("render " + scene + args + "/dev/null"), "it is a device");
+  // (render refuses /dev/null by its name, which does not end in .png; diff's heat map is a PNG too.)
+  const std::string golden = source("tests/golden/fig3-three-wires-fig5b-afs.png");
+  rejected(factstudio("diff " + golden + " " + golden + " --heatmap /dev/null"), "it is a device");
   fs::create_directory(tmp.file("folder.png"));
   rejected(factstudio("render " + scene + args + tmp.file("folder.png")), "it is a folder");
   // A symbolic link at the target is replaced by the image; what it pointed to is left alone.
