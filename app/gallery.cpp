@@ -1,4 +1,5 @@
 #include "app/gallery.h"
+#include "app/number_text.h"
 
 #include "render/output_file.h"
 
@@ -14,17 +15,12 @@ namespace app {
 
 namespace {
 
-// Four decimals as the paper prints its tables; round-off far below that prints as 0.
-std::string fixed(double v) {
-  if (std::abs(v) < 5e-5) v = 0.0;
-  return fmt::format("{:.4f}", v);
-}
+// Four decimals as the paper prints its tables (app/number_text.h).
+std::string fixed(double v) { return decimalText(v); }
 
 std::string vecText(const Json& v) {
   if (!v.is_array()) return "&ndash;";
-  std::string out = "(";
-  for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + fixed(v[k].get<double>());
-  return out + ")";
+  return vectorText(v.get<std::vector<double>>());
 }
 
 std::string twistText(const Json& t) {

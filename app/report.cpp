@@ -1,4 +1,5 @@
 #include "app/report.h"
+#include "app/number_text.h"
 
 #include <fmt/format.h>
 
@@ -14,19 +15,13 @@ namespace {
 
 std::string fmtVec(const Json& v, int digits = 4) {
   if (v.is_null()) return "-";
-  std::string out = "(";
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const double x = v[i].get<double>();
-    out += fmt::format("{}{:.{}f}", i ? ", " : "", std::abs(x) < 0.5 * std::pow(10.0, -digits) ? 0.0 : x, digits);
-  }
-  return out + ")";
+  return vectorText(v.get<std::vector<double>>(), digits);
 }
 
 std::string fmtNum(const Json& x, int digits = 4) {
   if (x.is_null()) return "-";
   if (x.is_string()) return x.get<std::string>();
-  const double v = x.get<double>();
-  return fmt::format("{:.{}f}", std::abs(v) < 0.5 * std::pow(10.0, -digits) ? 0.0 : v, digits);
+  return decimalText(x.get<double>(), digits);
 }
 
 Json typeJson(const fact::FactType& t, const UnitSystem& u) {
@@ -77,6 +72,7 @@ Json unitsJson(const UnitSystem& u) {
               {"force", u.force},
               {"angle", "rad"},
               {"moment", u.label(Dimension::Moment)},
+              {"pressure", u.label(Dimension::Pressure)},
               {"modulus", u.label(Dimension::Pressure)},
               {"twist", "[rad, rad, rad, " + u.length + ", " + u.length + ", " + u.length + "]"},
               {"wrench", "[" + u.force + " x3, " + u.label(Dimension::Moment) + " x3]"}};

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -193,19 +194,23 @@ Scene readScene(const std::string& text, const std::string& path, const std::vec
   if (root["description"]) s.description = rd.string(root["description"], "description");
 
   if (const YAML::Node u = root["units"]) {
-    rd.expectMap(u, "units", {"length", "force"});
+    rd.expectMap(u, "units", {"length", "force", "pressure"});
     const std::string length = u["length"] ? rd.string(u["length"], "units.length") : "m";
     const std::string force = u["force"] ? rd.string(u["force"], "units.force") : "N";
-    try {
-      UnitSystem::make(length, "N");
-    } catch (const UnitError& e) {
-      rd.fail(u["length"], "units.length", e.what());
+    const std::string pressure = u["pressure"] ? rd.string(u["pressure"], "units.pressure") : "";
+    // Each name checked on its own, so the error points at the one that is wrong.
+    const std::pair<const char*, std::function<void()>> checks[] = {
+        {"length", [&] { UnitSystem::make(length, "N"); }},
+        {"force", [&] { UnitSystem::make("m", force); }},
+        {"pressure", [&] { UnitSystem::make("m", "N", pressure); }}};
+    for (const auto& [key, check] : checks) {
+      try {
+        check();
+      } catch (const UnitError& e) {
+        rd.fail(u[key], std::string("units.") + key, e.what());
+      }
     }
-    try {
-      s.units = UnitSystem::make(length, force);
-    } catch (const UnitError& e) {
-      rd.fail(u["force"], "units.force", e.what());
-    }
+    s.units = UnitSystem::make(length, force, pressure);
   }
   const UnitSystem& U = s.units;
 

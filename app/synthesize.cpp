@@ -313,7 +313,7 @@ std::string synthesizedScene(const fact::Synthesis& s, const fact::SynthesisCand
     << fmt::format("{:.3g}", c.residualAngle * 180.0 / M_PI) << " deg from the tuned AFS.\n";
   y << "name: " << quoted("Synthesized " + c.pfsName + " system") << "\n";
   y << "description: " << quoted("Wires along the constraint lines of a " + c.pfsName + " PFS, tuned so that the AFS holds the desired motions") << "\n";
-  y << "units: {length: " << u.length << ", force: " << u.force << "}\n";
+  y << "units: {length: " << u.length << ", force: " << u.force << ", pressure: GPa}  # moduli of metal wires read best in GPa\n";
   y << "materials:\n  wire: {E: " << num(r.options.youngsModulus / 1e9) << " GPa, G: " << num(r.options.shearModulus / 1e9) << " GPa}\n";
   y << "stage:\n  reference_point: " << list(s.center / L) << "\n";
   y << "constraints:\n";

@@ -82,21 +82,25 @@ std::string acceptedUnits(Dimension dim) {
   return out;
 }
 
-UnitSystem UnitSystem::make(const std::string& length, const std::string& force) {
+UnitSystem UnitSystem::make(const std::string& length, const std::string& force, const std::string& pressure) {
   const UnitDef* l = findUnit(length);
   if (!l || l->dim != Dimension::Length)
     throw UnitError("unknown length unit '" + length + "' (expected one of: " + acceptedUnits(Dimension::Length) + ")");
   const UnitDef* f = findUnit(force);
   if (!f || f->dim != Dimension::Force)
     throw UnitError("unknown force unit '" + force + "' (expected one of: " + acceptedUnits(Dimension::Force) + ")");
-  return UnitSystem{length, force, l->si, f->si};
+  const std::string p = !pressure.empty() ? pressure : force == "lbf" ? "psi" : "kPa";
+  const UnitDef* pd = findUnit(p);
+  if (!pd || pd->dim != Dimension::Pressure)
+    throw UnitError("unknown pressure unit '" + p + "' (expected one of: " + acceptedUnits(Dimension::Pressure) + ")");
+  return UnitSystem{length, force, p, l->si, f->si, pd->si};
 }
 
 double UnitSystem::toSi(double value, Dimension dim) const {
   switch (dim) {
     case Dimension::Length: return value * metresPerLength;
     case Dimension::Force: return value * newtonsPerForce;
-    case Dimension::Pressure: return value * newtonsPerForce / (metresPerLength * metresPerLength);
+    case Dimension::Pressure: return value * pascalsPerPressure;
     case Dimension::Angle: return value;
     case Dimension::Moment: return value * newtonsPerForce * metresPerLength;
     case Dimension::Number: return value;
@@ -111,10 +115,7 @@ std::string UnitSystem::label(Dimension dim) const {
   switch (dim) {
     case Dimension::Length: return length;
     case Dimension::Force: return force;
-    case Dimension::Pressure:
-      if (length == "in" && force == "lbf") return "psi";
-      if (length == "m" && force == "N") return "Pa";
-      return force + "/" + length + "^2";
+    case Dimension::Pressure: return pressure;
     case Dimension::Angle: return "rad";
     case Dimension::Moment: return force + "*" + length;
     case Dimension::Number: return "";

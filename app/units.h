@@ -12,16 +12,20 @@ namespace app {
 /// densities and masses must name their unit (kg/m^3, g, lb...).
 enum class Dimension { Length, Force, Pressure, Angle, Moment, Number, Acceleration, Density, Mass };
 
-/// A scene's length and force units; everything else derives from them (a bare modulus
-/// is force/length^2, e.g. psi for in and lbf).
+/// A scene's length, force and pressure units; the rest derives from them. Pressures and
+/// moduli are in the pressure unit: by default psi when the force is in lbf, else kPa (the
+/// units a soft roboticist reads chamber pressures and silicone moduli in).
 struct UnitSystem {
   std::string length = "m";
   std::string force = "N";
+  std::string pressure = "kPa";
   double metresPerLength = 1.0;
   double newtonsPerForce = 1.0;
+  double pascalsPerPressure = 1e3;
 
-  /// Throws UnitError for names that are not a length or a force unit.
-  static UnitSystem make(const std::string& length, const std::string& force);
+  /// Throws UnitError for names that are not a length, force or pressure unit. An empty
+  /// pressure takes the default for the force.
+  static UnitSystem make(const std::string& length, const std::string& force, const std::string& pressure = "");
   /// SI value of a bare number of `dim` in these units.
   double toSi(double value, Dimension dim) const;
   /// Value in these units of an SI quantity of `dim`.

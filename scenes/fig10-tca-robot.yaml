@@ -6,7 +6,7 @@ name: Three-legged TCA robot (Fig. 10)
 description: >
   Three trichamber actuators in parallel between a fixed base and a rigid stage. With all
   three chambers of a TCA pressurised alike, each TCA imparts a pure axial force.
-units: {length: in, force: lbf}
+units: {length: in, force: lbf, pressure: psi}
 # Motions by both models side by side: the linear FACT model of the paper, and beside it the
 # large-deflection model (every leg a rod; the TCAs driven from inside by their chambers).
 model: large

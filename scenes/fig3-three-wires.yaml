@@ -3,7 +3,7 @@
 # scene chooses its own: wires 50 mm long and 1 mm in diameter, standing vertically on a
 # circle of radius 25 mm at 0, 120 and 240 deg (an equilateral layout, as drawn).
 name: Three parallel wires (Figs. 3-5)
-units: {length: mm, force: N}
+units: {length: mm, force: N, pressure: GPa}   # moduli of metal wires read best in GPa
 materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:

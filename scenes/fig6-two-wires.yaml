@@ -2,7 +2,7 @@
 # a perpendicular translation. E = 68 GPa and G = 25 GPa as in the paper; the wires are
 # 40 mm long, 0.8 mm in diameter and 30 mm apart (dimensions chosen here).
 name: Two parallel wires (Fig. 6)
-units: {length: mm, force: N}
+units: {length: mm, force: N, pressure: GPa}   # moduli of metal wires read best in GPa
 materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:

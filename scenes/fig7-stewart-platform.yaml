@@ -3,7 +3,7 @@
 # chosen here: base joints on a 40 mm circle in pairs 30 deg apart around 0, 120, 240 deg,
 # stage joints on a 25 mm circle in pairs around 60, 180, 300 deg, 45 mm above the base.
 name: Stewart platform of six wires (Fig. 7)
-units: {length: mm, force: N}
+units: {length: mm, force: N, pressure: GPa}   # moduli of metal wires read best in GPa
 materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:

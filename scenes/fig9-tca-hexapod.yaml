@@ -4,7 +4,7 @@
 # circle around 60, 180, 300 deg, 4.75 in above the base. The TCAs are the Fig. 10 robot's
 # (0.5298 in, the silicone of Sec. 5.3, chambers 0.13 in off the axis).
 name: Six-TCA hexapod (Figs. 2 and 9)
-units: {length: in, force: lbf}
+units: {length: in, force: lbf, pressure: psi}
 materials:
   silicone: {E: 316 kPa, G: 117.55 kPa}
 calibrations:

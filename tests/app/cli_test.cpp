@@ -86,8 +86,10 @@ TEST_CASE("factstudio analyze --json: the Fig. 10 scene reproduces Table 2's ana
 TEST_CASE("factstudio analyze: the text report states units and the paper's quantities", "[cli]") {
   const Run r = factstudio("analyze " + source("scenes/fig10-tca-robot.yaml"));
   REQUIRE(r.exitCode == 0);
+  // The paper prints the 5 psi force as 0.0010 lbf, four decimals; the report keeps four
+  // significant digits of a value that small, so it is not read as 0.001.
   CHECK_THAT(r.out, Contains("Units: length in, force lbf") && Contains("3DOF Type 2") && Contains("c = (-0.7862, 0.0000, 2.3750) in") &&
-                        Contains("0.0010 lbf") && Contains("dtheta = 0.3693 rad"));
+                        Contains("= 9.556e-04 lbf") && Contains("dtheta = 0.3693 rad"));
   CHECK(r.err.empty());
 }
 

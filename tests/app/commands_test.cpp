@@ -100,7 +100,8 @@ TEST_CASE("A value set with --set replaces a scene value as an edited file would
   for (const Bad& bad : {Bad{"constraints[7].diameter=1", "constraints in " }, Bad{"constraints[0].diameter=-1", "constraints[0].diameter: the diameter must be"},
                          Bad{"nothing.here=1", "has no nothing"}, Bad{"constraints[0]diameter", "expected PATH=VALUE"},
                          Bad{"constraints[x].diameter=1", "is not a list index"}, Bad{"constraints[0].colour=red", "constraints[0].colour: unknown field"},
-                         Bad{"name.first=1", "name in"}, Bad{"constraints[0].diameter=[1, 2", "is not YAML"}}) {
+                         Bad{"name.first=1", "name in"}, Bad{"constraints[0].diameter=[1, 2", "is not YAML"},
+                         Bad{"units.pressure=bar", "units.pressure: unknown pressure unit 'bar'"}}) {
     INFO(bad.set);
     const Run r = factstudio("analyze " + scene + " --set '" + bad.set + "'");
     CHECK(r.exitCode == 2);
