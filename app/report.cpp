@@ -176,6 +176,7 @@ Json analysisJson(const Scene& scene, const fact::Analysis& a, const SceneMotion
   const UnitSystem& u = scene.units;
   const fact::Mechanism& mech = scene.mechanism;
   Json r;
+  r["schema_version"] = kReportSchemaVersion;
   r["scene"] = scene.path;
   r["name"] = scene.name;
   r["units"] = unitsJson(u);
@@ -476,7 +477,8 @@ Json loadsJson(const Scene& scene, const fact::Analysis& a, const fact::Twist& d
   std::string verdict = s.inSpace ? "the twist lies in the AFS: these loads produce it exactly (Eq. (16))"
                                   : fmt::format("the twist does NOT lie in the AFS (relative residual {:.3g}): the loads give the nearest reachable twist", s.relativeResidual);
   if (s.minimumNorm) verdict += "; the loads are redundant (dependent AFS twists), so the smallest such loads are given";
-  return Json{{"scene", scene.path},
+  return Json{{"schema_version", kReportSchemaVersion},
+              {"scene", scene.path},
               {"name", scene.name},
               {"units", unitsJson(u)},
               {"desired", twistJson(desired, u)},
@@ -525,7 +527,7 @@ Json pressuresJson(const Scene& scene, const fact::Analysis& a, const fact::Twis
                                     : fmt::format("OUT OF REACH with chambers that can only push up to their maximum pressure (relative residual {:.3g}); "
                                                   "the pressures shown give the nearest reachable twist",
                                                   s.relativeResidual);
-  return Json{{"scene", scene.path}, {"name", scene.name}, {"units", unitsJson(u)}, {"pressure_unit", u.label(Dimension::Pressure)},
+  return Json{{"schema_version", kReportSchemaVersion}, {"scene", scene.path}, {"name", scene.name}, {"units", unitsJson(u)}, {"pressure_unit", u.label(Dimension::Pressure)},
               {"desired", twistJson(desired, u)}, {"loads", cs.loads}, {"achieved", twistJson(s.achieved, u)},
               {"residual", twistJson(s.residual, u)}, {"relative_residual", s.relativeResidual}, {"reachable", s.reachable}, {"verdict", verdict}};
 }
@@ -605,7 +607,7 @@ Json pointsTwistJson(const fact::StagePoints& before, const fact::StagePoints& a
   Json exact = screwJson(fact::finiteScrewTwist(before, after), u, reference, plane, scale);
   exact["name"] = "exact finite screw";
   exact["source"] = "measured (exact finite screw)";
-  return Json{{"units", unitsJson(u)}, {"twist", small}, {"exact_finite_screw", exact}};
+  return Json{{"schema_version", kReportSchemaVersion}, {"units", unitsJson(u)}, {"twist", small}, {"exact_finite_screw", exact}};
 }
 
 std::string pointsTwistText(const Json& r) {

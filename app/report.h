@@ -12,6 +12,11 @@
 
 namespace app {
 
+/// The version of the JSON reports' layout (analyze, loads, points-twist, synthesize),
+/// written into each as `schema_version`; docs/schema/ holds their JSON Schemas. It goes up
+/// when a field is renamed, removed or changes meaning; new fields do not change it.
+constexpr int kReportSchemaVersion = 1;
+
 /// One motion as JSON in the scene's units: Eq. (17) decomposition, X'Y'Z' rotation and
 /// translation at the reference point (Table 2's rows), its loads, and beside them the
 /// large-deflection solution and the difference from a measured motion, where there are.

@@ -256,7 +256,8 @@ Json synthesisJson(const fact::Synthesis& s, const SynthesisRequest& r, const fa
     }
     cands.push_back(j);
   }
-  Json out{{"units", {{"length", u.length}, {"force", u.force}, {"angle", "deg"}}},
+  Json out{{"schema_version", kReportSchemaVersion},
+           {"units", {{"length", u.length}, {"force", u.force}, {"angle", "deg"}}},
            {"size", r.options.size / L},
            {"material", {{"E_GPa", r.options.youngsModulus / 1e9}, {"G_GPa", r.options.shearModulus / 1e9}}},
            {"angle_tolerance_deg", r.options.angleTolerance * 180.0 / M_PI},

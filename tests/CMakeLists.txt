@@ -68,3 +68,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb-test)
   set_tests_properties("install: the Debian package, its contents and lintian" PROPERTIES TIMEOUT 300)
 endif()
+
+# Every paper scene's JSON report against the schemas in docs/schema/ (Debian's python3-jsonschema).
+add_test(NAME "reports: JSON of every paper scene validates against docs/schema"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_reports.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)

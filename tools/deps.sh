@@ -20,6 +20,7 @@ FACT_PACKAGES=(
   chromium               # tests: the HTML gallery and watch page in a real browser
   nodejs                 # web/: the 3D viewer's bundle (three.js, esbuild) and its tests
   python3 man-db         # tests: the documented examples, the installed man page
+  python3-jsonschema     # tests: the JSON reports against docs/schema/
   dpkg-dev lintian       # the Debian package (CPack) and its check
 )
 
