@@ -22,7 +22,7 @@ foreach(entry IN LISTS versions)
 endforeach()
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_info.h @ONLY)
 
-add_library(factstudio_app units.cpp scene.cpp scene_override.cpp motions.cpp report.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp
+add_library(factstudio_app units.cpp scene.cpp scene_override.cpp motions.cpp report.cpp report_csv.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp
             render_jobs.cpp gallery.cpp watch.cpp)
 add_library(FactStudio::app ALIAS factstudio_app)
 target_link_libraries(factstudio_app PUBLIC FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 
@@ -166,4 +167,70 @@ TEST_CASE("render refuses an output name whose format it does not write", "[cli]
     CHECK_THAT(r.err, Contains("must end in .png"));
     CHECK_FALSE(std::filesystem::exists(tmp.file(name)));
   }
+}
+
+namespace {
+// RFC 4180 rows: quoted fields may hold commas and doubled quotes.
+std::vector<std::vector<std::string>> readCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') rows.back().back() += '"', ++i;
+      else if (c == '"') quoted = false;
+      else rows.back().back() += c;
+    } else if (c == '"') quoted = true;
+    else if (c == ',') rows.back().emplace_back();
+    else if (c == '\n') rows.emplace_back(1);
+    else rows.back().back() += c;
+  }
+  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("analyze --csv writes the tables with units in the headers and the report's numbers", "[cli][csv]") {
+  TempDir tmp;
+  const std::string scene = tmp.write("fig10.yaml", shippedScene("scenes/fig10-tca-robot.yaml"));
+  const std::string named = "--set 'actuation[2].name=leg1, \"as printed\"'";
+  const Run r = factstudio("analyze " + scene + " --json " + named + " --csv " + tmp.file("tables"));
+  REQUIRE(r.exitCode == 0);
+  const Json j = Json::parse(r.out);
+  for (const char* f : {"constraints.csv", "stiffness.csv", "freedom_space.csv", "afs.csv", "motions.csv"})
+    CHECK(std::filesystem::exists(tmp.file(std::string("tables/") + f)));
+
+  const auto motions = readCsv(testing::slurp(tmp.file("tables/motions.csv")));
+  REQUIRE(!motions.empty());
+  const std::vector<std::string>& head = motions[0];
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(head.begin(), head.end(), name);
+    REQUIRE(at != head.end());
+    return static_cast<std::size_t>(at - head.begin());
+  };
+  const std::size_t name = column("name"), model = column("model"), dtheta = column("dtheta (rad)"), cx = column("c_x (in)"), tz = column("translation_z (in)");
+  std::size_t linearRows = 0, largeRows = 0;
+  for (std::size_t k = 1; k < motions.size(); ++k) {
+    REQUIRE(motions[k].size() == head.size());
+    const std::string& m = motions[k][model];
+    (m == "linear" ? linearRows : largeRows) += 1;
+    if (m != "linear") continue;
+    const Json& jm = j["motions"][linearRows - 1];
+    CHECK(motions[k][name] == jm["name"].get<std::string>());
+    CHECK(std::stod(motions[k][dtheta]) == jm["dtheta"].get<double>());  // full precision: the same double
+    CHECK(std::stod(motions[k][cx]) == jm["c"][0].get<double>());
+    CHECK(std::stod(motions[k][tz]) == jm["at_reference"]["translation"][2].get<double>());
+  }
+  CHECK(linearRows == j["motions"].size());
+  CHECK(largeRows > 0);  // the scene asks for the large model: its finite screws ride along
+  CHECK(motions[2 * 2 + 1][name] == "leg1, \"as printed\"");  // quoted, and read back whole
+
+  const auto k = readCsv(testing::slurp(tmp.file("tables/stiffness.csv")));
+  REQUIRE(k.size() == 7);
+  CHECK(k[0][1] == "w1 (rad)");
+  CHECK(k[3][0] == "f3 (lbf)");
+  CHECK(k[4][0] == "tau1 (lbf*in)");
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t c = 0; c < 6; ++c) CHECK(std::stod(k[i + 1][c + 1]) == j["stiffness"]["K_TW"][i][c].get<double>());
+  CHECK(readCsv(testing::slurp(tmp.file("tables/afs.csv"))).size() == j["afs"]["twists"].size() + 1);
 }
