@@ -247,10 +247,10 @@ render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const Vi
 }
 
 render::Image renderFigure(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const render::RenderSettings& settings, bool raster,
-                           const render::Progress& progress, render::Annotations* annotations) {
+                           const render::Progress& progress, render::Annotations* annotations, bool drawAnnotations) {
   const render::Camera camera = framedCamera(scene, view, figure, settings.width, settings.height);
   render::Image img = raster ? render::Rasterizer(figure).render(camera, settings) : render::RayTracer(figure).render(camera, settings, progress);
-  const render::Annotations placed = render::annotate(img, figure, camera, render::Font());
+  const render::Annotations placed = render::annotate(img, figure, camera, render::Font(), drawAnnotations);
   if (annotations) *annotations = placed;
   return img;
 }

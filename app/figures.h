@@ -47,8 +47,10 @@ render::Camera framedCamera(const Scene& scene, const ViewSpec& view, const geom
 render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const render::RenderSettings& settings, bool raster,
                            const render::Progress& progress = {}, render::Annotations* annotations = nullptr);
 /// The same for `figure`, already made from the view (figureFor), when it is wanted again.
+/// With `drawAnnotations` false the labels and key are laid out (into `annotations`) but
+/// not drawn, for a vector figure that sets them as text.
 render::Image renderFigure(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const render::RenderSettings& settings, bool raster,
-                           const render::Progress& progress = {}, render::Annotations* annotations = nullptr);
+                           const render::Progress& progress = {}, render::Annotations* annotations = nullptr, bool drawAnnotations = true);
 
 /// Images side by side on white, each with its caption underneath (a figure panel).
 render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions);

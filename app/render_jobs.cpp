@@ -13,6 +13,8 @@
 #include "render/png.h"
 #include "render/rasterizer.h"
 #include "render/annotation.h"
+#include "render/image_file.h"
+#include "render/vector_figure.h"
 #include "render/turntable.h"
 
 namespace app {
@@ -65,9 +67,23 @@ render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o)
 geometry::Figure renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out) {
   const render::RenderSettings rs = settingsFor(view, o);
   const std::string label = std::filesystem::path(scene.path).stem().string() + " " + view.name;
+  const std::optional<render::ImageFormat> format = render::imageFormatOf(out);
+  if (!format) throw UnitError("--output: " + out + ": an image file ends in " + render::imageFormatList());
   geometry::Figure figure = figureFor(scene, a, view);
-  const render::Image img = renderFigure(scene, view, figure, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
-  render::writePng(img, out, o.alpha);
+  if (render::isVector(*format)) {
+    render::Annotations placed;
+    const render::Image plain = renderFigure(scene, view, figure, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet), &placed, false);
+    const std::string title = scene.name + " - " + view.name;
+    if (*format == render::ImageFormat::kSvg) render::writeSvgFigure(plain, placed, title, out, o.alpha);
+    else render::writePdfFigure(plain, placed, title, out, o.alpha);
+  } else {
+    const render::Image img = renderFigure(scene, view, figure, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
+    switch (*format) {
+      case render::ImageFormat::kJpeg: render::writeJpeg(img, out); break;
+      case render::ImageFormat::kPfm: render::writePfm(img, out); break;
+      default: render::writePng(img, out, o.alpha); break;
+    }
+  }
   if (!o.quiet) std::cerr << "wrote " << out << "\n";
   return figure;
 }

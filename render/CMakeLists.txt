@@ -1,6 +1,7 @@
 # Images and PNG files, cameras, the Embree 3 ray tracer, the OSMesa rasterizer, video.
 find_package(embree 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -9,11 +10,12 @@ find_package(nlohmann_json REQUIRED)
 fact_record_version(Embree "${embree_VERSION}")
 fact_record_version(OSMesa "${OSMESA_VERSION}")
 fact_record_version(libpng "${PNG_VERSION_STRING}")
+fact_record_version(libjpeg "${JPEG_VERSION}")
 fact_record_version(FreeType "${FREETYPE_VERSION_STRING}")
 
-add_library(factstudio_render image.cpp png.cpp output_file.cpp gltf.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp plot.cpp ray_tracer.cpp osmesa_rasterizer.cpp)
+add_library(factstudio_render image.cpp png.cpp image_file.cpp vector_figure.cpp output_file.cpp gltf.cpp camera.cpp image_diff.cpp video.cpp turntable.cpp text.cpp annotation.cpp plot.cpp ray_tracer.cpp osmesa_rasterizer.cpp)
 add_library(FactStudio::render ALIAS factstudio_render)
-target_link_libraries(factstudio_render PUBLIC FactStudio::geometry PRIVATE Freetype::Freetype PNG::PNG nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} factstudio_warnings)
+target_link_libraries(factstudio_render PUBLIC FactStudio::geometry PRIVATE Freetype::Freetype PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} factstudio_warnings)
 
 # The Embree tracer is a module opened at the first RayTracer (geometry/module.h), so that
 # commands that never ray-trace never load Embree and TBB. It carries its own copies of the

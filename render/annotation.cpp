@@ -17,8 +17,8 @@ int textSizeFor(int width, int height) { return std::max(11, std::min(width, hei
 namespace {
 
 Rgba rgba(const geometry::Appearance& a, float alpha = 1.0f) { return {a.r, a.g, a.b, alpha}; }
-constexpr Rgba kInk{0.02f, 0.02f, 0.02f, 1.0f};
-constexpr Rgba kPaper{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr Rgba kInk = kAnnotationInk;
+constexpr Rgba kPaper = kAnnotationPaper;
 
 void blend(Image& image, int x, int y, const Rgba& c, float a) {
   if (x < 0 || y < 0 || x >= image.width() || y >= image.height()) return;
@@ -133,29 +133,45 @@ KeyLayout layoutKey(const std::vector<geometry::LegendEntry>& entries, const Fon
   return k;
 }
 
-void drawKey(Image& image, const KeyLayout& k, const PixelBox& at, const Font& font) {
-  fill(image, at, kPaper, 0.88f);
-  frame(image, at, Rgba{0.55f, 0.55f, 0.55f, 1});
+// Where each swatch and caption of the key goes in the card `at`.
+std::vector<KeyRow> keyRows(const KeyLayout& k, const PixelBox& at) {
+  std::vector<KeyRow> rows;
   const int s = k.m.size;
   for (std::size_t i = 0; i < k.entries.size(); ++i) {
     const geometry::LegendEntry& e = k.entries[i];
     const int top = at.y0 + k.padding + int(i) * k.line, baseline = top + (k.line + s * 7 / 10) / 2;
-    int textX = at.x0 + k.padding + k.swatchColumn + s / 2;
-    const PixelBox sw{at.x0 + k.padding, baseline - s * 3 / 4, at.x0 + k.padding + s, baseline + s / 8};
-    switch (e.swatch) {
-      case geometry::Swatch::kSolid: fill(image, sw, rgba(e.look), 1); break;
+    KeyRow r;
+    r.swatch = e.swatch;
+    r.look = e.look;
+    r.mark = e.mark;
+    r.text = e.text;
+    r.baseline = baseline;
+    r.textX = e.swatch == geometry::Swatch::kNone ? at.x0 + k.padding : at.x0 + k.padding + k.swatchColumn + s / 2;
+    r.swatchBox = {at.x0 + k.padding, baseline - s * 3 / 4, at.x0 + k.padding + s, baseline + s / 8};
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+void drawKey(Image& image, const std::vector<KeyRow>& rows, const PixelBox& at, int s, const Font& font) {
+  fill(image, at, kPaper, kKeyCardOpacity);
+  frame(image, at, kKeyFrame);
+  for (const KeyRow& r : rows) {
+    const PixelBox& sw = r.swatchBox;
+    switch (r.swatch) {
+      case geometry::Swatch::kSolid: fill(image, sw, rgba(r.look), 1); break;
       case geometry::Swatch::kStriped:
         for (int y = sw.y0; y < sw.y1; ++y)
-          for (int x = sw.x0; x < sw.x1; ++x) blend(image, x, y, ((x + y) / std::max(2, s / 5)) % 2 ? rgba(geometry::style::kScrewStripe) : rgba(e.look), 1);
+          for (int x = sw.x0; x < sw.x1; ++x) blend(image, x, y, ((x + y) / std::max(2, s / 5)) % 2 ? rgba(geometry::style::kScrewStripe) : rgba(r.look), 1);
         break;
       case geometry::Swatch::kPlane:
-        fill(image, sw, rgba(e.look), 0.45f);
-        frame(image, sw, rgba(e.look));
+        fill(image, sw, rgba(r.look), 0.45f);
+        frame(image, sw, rgba(r.look));
         break;
-      case geometry::Swatch::kMark: font.draw(image, e.mark, at.x0 + k.padding, baseline, s, rgba(e.look)); break;
-      case geometry::Swatch::kNone: textX = at.x0 + k.padding; break;
+      case geometry::Swatch::kMark: font.draw(image, r.mark, sw.x0, r.baseline, s, rgba(r.look)); break;
+      case geometry::Swatch::kNone: break;
     }
-    font.draw(image, e.text, textX, baseline, s, kInk);
+    font.draw(image, r.text, r.textX, r.baseline, s, kInk);
   }
 }
 
@@ -168,7 +184,7 @@ std::pair<int, int> keySize(const std::vector<geometry::LegendEntry>& legend, co
   return {k.width, k.height};
 }
 
-Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font) {
+Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font, bool draw) {
   const int W = image.width(), H = image.height();
   Annotations out;
   out.textSize = textSizeFor(W, H);
@@ -246,22 +262,28 @@ Annotations annotate(Image& image, const geometry::Figure& figure, const Camera&
         continue;
       }
       taken.push_back(chosen);
-      out.labels.push_back({w.label->text, chosen, w.x, w.y, bestDistance > 1.2 * m.size, w.label->look});
+      out.labels.push_back({w.label->text, chosen, w.x, w.y, bestDistance > 1.2 * m.size, w.label->look, chosen.x0 + m.halo, chosen.y0 + m.halo + m.ascent});
     }
     if (pass == 1 || unplaced.empty()) {
-      if (out.key.x1 > out.key.x0) drawKey(image, key, out.key, font);
+      if (out.key.x1 > out.key.x0) {
+        out.keyRows = keyRows(key, out.key);
+        out.keyTextSize = key.m.size;
+        if (draw) drawKey(image, out.keyRows, out.key, key.m.size, font);
+      }
       break;
     }
     keyEntries = figure.legend;
     keyEntries.insert(keyEntries.end(), unplaced.begin(), unplaced.end());
   }
+  out.labelHalo = m.halo;
+  if (!draw) return out;
   for (const PlacedLabel& p : out.labels) {
     const Rgba colour = rgba(p.look);
     if (p.leader) {
       const double tx = std::clamp(p.anchorX, double(p.box.x0), double(p.box.x1)), ty = std::clamp(p.anchorY, double(p.box.y0), double(p.box.y1));
       drawLine(image, p.anchorX, p.anchorY, tx, ty, colour, std::max(1, m.size / 16));
     }
-    drawText(image, font, p.text, p.box.x0 + m.halo, p.box.y0 + m.halo + m.ascent, m, colour);
+    drawText(image, font, p.text, p.textX, p.baseline, m, colour);
   }
   return out;
 }

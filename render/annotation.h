@@ -32,6 +32,17 @@ struct PlacedLabel {
   double anchorX = 0, anchorY = 0;  ///< where what it names lands in the image
   bool leader = false;               ///< drawn with a line back to its anchor
   geometry::Appearance look;
+  int textX = 0, baseline = 0;       ///< where its text starts, inside the box's halo
+};
+
+/// One line of the key as laid out: its swatch and its caption.
+struct KeyRow {
+  geometry::Swatch swatch = geometry::Swatch::kSolid;
+  geometry::Appearance look;
+  PixelBox swatchBox;
+  std::string mark;  ///< kMark: the text drawn as the swatch
+  std::string text;
+  int textX = 0, baseline = 0;
 };
 
 /// What annotate() drew, for tests and for whoever places more on the image.
@@ -42,7 +53,17 @@ struct Annotations {
   PixelBox key;                     ///< empty (x0 == x1) when there is no key
   std::vector<PlacedLabel> labels;
   std::vector<std::string> listed;  ///< labels that found no place, listed in the key
+  int labelHalo = 0;                ///< pixels of paper around each label's letters
+  int keyTextSize = 0;              ///< the key's text may be smaller than the labels'
+  std::vector<KeyRow> keyRows;
 };
+
+/// The paper colour of the page and of the key's card (drawn at kKeyCardOpacity), the
+/// key's frame, and the ink of its captions: the vector figure uses the same.
+constexpr Rgba kAnnotationPaper{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr Rgba kAnnotationInk{0.02f, 0.02f, 0.02f, 1.0f};
+constexpr Rgba kKeyFrame{0.55f, 0.55f, 0.55f, 1.0f};
+constexpr float kKeyCardOpacity = 0.88f;
 
 /// The text size for an image: about a 26th of its smaller side, never under 11 px.
 int textSizeFor(int width, int height);
@@ -51,9 +72,10 @@ int textSizeFor(int width, int height);
 /// width x height image, so that a camera can leave room for it.
 std::pair<int, int> keySize(const std::vector<geometry::LegendEntry>& legend, const Font& font, int width, int height);
 
-/// Lays out and draws the figure's labels and key on `image` (rendered through `camera`).
-/// Places avoid the drawing where they can: a label's place is chosen among many around
-/// its anchor for the least ink under it, and the key takes the emptiest corner.
-Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font);
+/// Lays out the figure's labels and key on `image` (rendered through `camera`), and draws
+/// them on it unless `draw` is false (a vector figure sets them as text instead). Places
+/// avoid the drawing where they can: a label's place is chosen among many around its
+/// anchor for the least ink under it, and the key takes the emptiest corner.
+Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font, bool draw = true);
 
 }  // namespace render

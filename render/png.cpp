@@ -32,19 +32,37 @@ void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, co
   out.commit();  // checks the writes reached the file (a full disk), then renames
 }
 
-}  // namespace
-
-void writePng(const Image& image, const std::string& path, bool withAlpha, PngEffort effort) {
-  std::vector<std::uint8_t> rgba = image.toSrgb8();
-  if (withAlpha) return writeRgba(rgba.data(), image.width(), image.height(), 4, path, effort);
-  // Composite over white: the paper's background.
+std::vector<std::uint8_t> srgbOverWhite(const Image& image) {
+  const std::vector<std::uint8_t> rgba = image.toSrgb8();
   std::vector<std::uint8_t> rgb;
   rgb.reserve(rgba.size() / 4 * 3);
   for (std::size_t i = 0; i < rgba.size(); i += 4) {
     const int a = rgba[i + 3];
     for (int c = 0; c < 3; ++c) rgb.push_back(static_cast<std::uint8_t>((rgba[i + c] * a + 255 * (255 - a) + 127) / 255));
   }
-  writeRgba(rgb.data(), image.width(), image.height(), 3, path, effort);
+  return rgb;
+}
+
+}  // namespace
+
+void writePng(const Image& image, const std::string& path, bool withAlpha, PngEffort effort) {
+  if (withAlpha) return writeRgba(image.toSrgb8().data(), image.width(), image.height(), 4, path, effort);
+  writeRgba(srgbOverWhite(image).data(), image.width(), image.height(), 3, path, effort);
+}
+
+std::string encodePng(const Image& image, bool withAlpha) {
+  const std::vector<std::uint8_t> bytes = withAlpha ? image.toSrgb8() : srgbOverWhite(image);
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  img.width = static_cast<png_uint_32>(image.width());
+  img.height = static_cast<png_uint_32>(image.height());
+  img.format = withAlpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&img, nullptr, &size, 0, bytes.data(), 0, nullptr)) throw ImageError("PNG encoding failed");
+  std::string out(size, '\0');
+  if (!png_image_write_to_memory(&img, out.data(), &size, 0, bytes.data(), 0, nullptr)) throw ImageError("PNG encoding failed");
+  out.resize(size);
+  return out;
 }
 
 void writePng(const Png& png, const std::string& path) { writeRgba(png.rgba.data(), png.width, png.height, 4, path); }

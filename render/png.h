@@ -22,6 +22,9 @@ enum class PngEffort { kSmall, kFast };
 void writePng(const Image& image, const std::string& path, bool withAlpha = false, PngEffort effort = PngEffort::kSmall);
 
 /// 8-bit RGBA pixels of a PNG file, as stored (no colour conversion).
+/// The same PNG file's bytes, in memory (for an image embedded in an SVG figure).
+std::string encodePng(const Image& image, bool withAlpha = false);
+
 struct Png {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;

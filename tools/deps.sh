@@ -15,12 +15,15 @@ FACT_PACKAGES=(
   libembree-dev          # render: ray tracing (Embree 3)
   libosmesa6-dev         # render: off-screen OpenGL rasterizer
   libpng-dev             # render: PNG files
+  libjpeg-dev            # render: JPEG files
+  librsvg2-bin           # render: PDF figures (SVG to PDF with the font embedded)
   libfreetype-dev fonts-dejavu-core    # render: labels and legends
   ffmpeg                 # render: turntable and animation videos
   chromium               # tests: the HTML gallery and watch page in a real browser
   nodejs                 # web/: the 3D viewer's bundle (three.js, esbuild) and its tests
   python3 man-db         # tests: the documented examples, the installed man page
   python3-jsonschema     # tests: the JSON reports against docs/schema/
+  poppler-utils          # tests: the text of PDF figures
   dpkg-dev lintian       # the Debian package (CPack) and its check
 )
 

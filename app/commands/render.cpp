@@ -8,6 +8,7 @@
 #include "app/figures.h"
 #include "app/render_jobs.h"
 #include "app/units.h"
+#include "render/image_file.h"
 #include "fact/analysis.h"
 
 namespace app::commands {
@@ -16,7 +17,8 @@ Command renderCommand() {
   return {"render",
           "ray-trace one view of a scene to an image",
           {{"factstudio render scenes/fig3-three-wires.yaml --view fig5b-afs -o afs.png", "Fig. 5(b): the AFS of three wires"},
-           {"factstudio render scenes/fig10-tca-robot.yaml --size 320x240 --spp 4 -o robot.png", "a quick, small image"}},
+           {"factstudio render scenes/fig10-tca-robot.yaml --size 320x240 --spp 4 -o robot.png", "a quick, small image"},
+           {"factstudio render scenes/fig10-tca-robot.yaml --view fig11a-twists --size 640x480 -o fig11a.pdf", "Fig. 11(a) for a paper: the labels and key as real text"}},
           "",
           [](CLI::App& cli) {
             struct Options {
@@ -27,7 +29,7 @@ Command renderCommand() {
             auto o = std::make_shared<Options>();
             addSceneArgument(cli, o->scene);
             cli.add_option("--view", o->view, "view name (default: the scene's first view)");
-            cli.add_option("-o,--output", o->out, "output PNG image, ending in .png (default SCENE-VIEW.png)");
+            cli.add_option("-o,--output", o->out, "output file; its extension chooses the format: .png, .jpg, .pfm (linear float), .svg or .pdf (the image with its labels and key as text) (default SCENE-VIEW.png)");
             addRenderOptions(cli, o->ro);
             addRendererOption(cli, o->ro);
             return [o]() {
@@ -36,10 +38,8 @@ Command renderCommand() {
               const ViewSpec view = o->view.empty() ? viewsOf(scene).front() : findView(scene, o->view);
               const std::string out =
                   o->out.empty() ? std::filesystem::path(o->scene.path == "-" ? "scene" : o->scene.path).stem().string() + "-" + view.name + ".png" : o->out;
-              // The format follows the extension; PNG is the one written so far, so any
-              // other name is refused rather than given PNG bytes.
-              if (std::filesystem::path(out).extension() != ".png")
-                throw UnitError("--output: " + out + ": render writes PNG images, so the file must end in .png (export writes .glb/.gltf)");
+              if (!render::imageFormatOf(out))  // before the render, not after it
+                throw UnitError("--output: " + out + ": the extension chooses the format: " + render::imageFormatList() + " (export writes .glb/.gltf)");
               renderView(scene, a, view, o->ro, out);
               return 0;
             };

@@ -4,9 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <regex>
 
+#include "render/image.h"
+#include "render/png.h"
 #include "support/cli_runner.h"
 
 using Catch::Matchers::Contains;
@@ -158,13 +161,55 @@ TEST_CASE("figures skips what is not a scene, draws the rest, and lists each fai
   CHECK(page.find("b-motions") == std::string::npos);
 }
 
-TEST_CASE("render refuses an output name whose format it does not write", "[cli][render]") {
+TEST_CASE("render chooses the format by the extension, and refuses one it does not write", "[cli][render][formats]") {
   TempDir tmp;
-  for (const char* name : {"fig.svg", "fig.jpg", "fig", "fig.PNG.txt"}) {
+  const std::string scene = source("scenes/fig10-tca-robot.yaml"), args = " --view fig11a-twists --size 160x120 --spp 2 -q -o ";
+  for (const char* name : {"fig.png", "fig.JPG", "fig.pfm", "fig.svg", "fig.pdf"}) {
     INFO(name);
-    const Run r = factstudio("render " + source("scenes/fig3-three-wires.yaml") + " --size 32x24 --spp 1 -o " + tmp.file(name));
+    CHECK(factstudio("render " + scene + args + tmp.file(name)).exitCode == 0);
+  }
+  const render::Png png = render::readPng(tmp.file("fig.png"));
+
+  // PFM: linear floats, bottom row first; in sRGB they are the PNG's bytes.
+  const std::string pfm = testing::slurp(tmp.file("fig.pfm"));
+  const std::string header = "PF\n160 120\n-1.0\n";
+  REQUIRE(pfm.compare(0, header.size(), header) == 0);
+  REQUIRE(pfm.size() == header.size() + 160u * 120u * 3u * 4u);
+  int worst = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x)
+      for (int c = 0; c < 3; ++c) {
+        float v;
+        std::memcpy(&v, pfm.data() + header.size() + ((static_cast<std::size_t>(119 - y) * 160 + x) * 3 + c) * 4, 4);
+        worst = std::max(worst, std::abs(int(render::linearToSrgb8(v)) - int(png.rgba[(static_cast<std::size_t>(y) * 160 + x) * 4 + c])));
+      }
+  CHECK(worst <= 1);
+
+  // JPEG: a baseline JPEG of the same size, as ffprobe reads it.
+  const std::string jpg = testing::slurp(tmp.file("fig.JPG"));
+  CHECK(jpg.compare(0, 3, "\xFF\xD8\xFF") == 0);
+  TempDir probe;
+  CHECK(std::system(("ffprobe -v error -show_entries stream=width,height,codec_name -of csv=p=0 " + tmp.file("fig.JPG") + " > " + probe.file("p")).c_str()) == 0);
+  CHECK(testing::slurp(probe.file("p")) == "mjpeg,160,120\n");
+
+  // SVG: well-formed XML whose key captions and labels are text elements, over the image.
+  const std::string svg = testing::slurp(tmp.file("fig.svg"));
+  CHECK(std::system(("/usr/bin/python3 -c \"import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); "
+                     "t = [e.text for e in r.iter('{http://www.w3.org/2000/svg}text')]; "
+                     "sys.exit(0 if 'FEA 5 psi (Table 3)' in t and 'T\u2081' in t and len(list(r.iter('{http://www.w3.org/2000/svg}image'))) == 1 else 1)\" " +
+                     tmp.file("fig.svg")).c_str()) == 0);
+  CHECK_THAT(svg, Contains("data:image/png;base64,"));
+  CHECK_THAT(svg, Contains("font-family=\"DejaVu Sans"));
+
+  // PDF: the captions are text a reader can select and search.
+  CHECK(std::system(("pdftotext " + tmp.file("fig.pdf") + " " + probe.file("t.txt")).c_str()) == 0);
+  CHECK_THAT(testing::slurp(probe.file("t.txt")), Contains("FEA 5 psi (Table 3)") && Contains("FEA 9.3 psi (Table 3)") && Contains("T₁"));
+
+  for (const char* name : {"fig.tiff", "fig", "fig.png.txt"}) {
+    INFO(name);
+    const Run r = factstudio("render " + scene + args + tmp.file(name));
     CHECK(r.exitCode == 2);
-    CHECK_THAT(r.err, Contains("must end in .png"));
+    CHECK_THAT(r.err, Contains("the extension chooses the format: png, jpg (or jpeg), pfm, svg, pdf"));
     CHECK_FALSE(std::filesystem::exists(tmp.file(name)));
   }
 }
