@@ -2,6 +2,7 @@
 #include "app/number_text.h"
 
 #include "render/output_file.h"
+#include "render/xml_text.h"
 
 #include <fmt/format.h>
 
@@ -143,20 +144,7 @@ const char* kLiveReload = R"js(
 
 }  // namespace
 
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string htmlEscape(const std::string& text) { return render::xmlEscape(text); }
 
 std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& analysis) {
   std::vector<std::string> parts;

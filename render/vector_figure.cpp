@@ -17,26 +17,13 @@
 #include "render/output_file.h"
 #include "render/png.h"
 #include "render/ray_tracer.h"  // RenderError
+#include "render/xml_text.h"
 
 extern char** environ;
 
 namespace render {
 
 namespace {
-
-std::string xmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // The linear colour as the sRGB hex an SVG viewer expects.
 std::string hex(float r, float g, float b) {
