@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstring>
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <string>

@@ -129,7 +129,8 @@ Command figuresCommand() {
                 if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
               std::sort(files.begin(), files.end());
               if (files.empty()) throw UnitError(o->scenes + ": no .yaml scene files");
-              o->model.applyTo(*std::make_unique<ModelOptions>());  // a bad --model fails now, not once per scene
+              ModelOptions check;
+              o->model.applyTo(check);  // a bad --model fails now, not once per scene
 
               Batch b;
               b.outDir = o->out;
