@@ -61,12 +61,13 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME "install: a prefix, its consumers, and every documented example"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/install-test)
-  set_tests_properties("install: a prefix, its consumers, and every documented example" PROPERTIES TIMEOUT 900)
+  # The longest test: started first (COST), so that the others run beside it.
+  set_tests_properties("install: a prefix, its consumers, and every documented example" PROPERTIES TIMEOUT 900 COST 1000)
 endif()
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME "install: the Debian package, its contents and lintian"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb-test)
-  set_tests_properties("install: the Debian package, its contents and lintian" PROPERTIES TIMEOUT 300)
+  set_tests_properties("install: the Debian package, its contents and lintian" PROPERTIES TIMEOUT 300 COST 500)
 endif()
 
 # Every paper scene's JSON report against the schemas in docs/schema/ (Debian's python3-jsonschema).
