@@ -2,7 +2,7 @@
 # Fuzzes FACT Studio's readers of user files: builds the libFuzzer harnesses in
 # tests/fuzz with clang (AddressSanitizer + UndefinedBehaviorSanitizer) in build-fuzz/, and
 # runs each for SECONDS (default 60): scene files, stage-point CSVs, quantities and
-# calibrations, and mesh files. Seed corpora come from scenes/, tests/data/ and
+# calibrations, and mesh files. Seed corpora come from scenes/, scenes/measured/ and
 # tests/fuzz/{seeds,regressions}. A finding is left in build-fuzz/findings/NAME/; add it to
 # tests/fuzz/regressions/NAME/ once fixed, and every build replays it (ctest). Exit 1 on
 # any finding. FACT_FUZZ_SEED fixes libFuzzer's random seed (CI uses 1, so a run is
@@ -24,7 +24,7 @@ for h in scene points units mesh; do
   case $h in
     # The paper's scenes, their meshes named by absolute path (the harness reads from memory).
     scene) for f in scenes/*.yaml; do sed "s|\.\./assets/|$PWD/assets/|g" "$f" >"$corpus/$(basename "$f")"; done ;;
-    points) cp tests/data/*.csv "$corpus"/ ;;
+    points) cp scenes/measured/*.csv "$corpus"/ ;;
   esac
   seeds=(tests/fuzz/regressions/$h)
   [ -d tests/fuzz/seeds/$h ] && seeds+=(tests/fuzz/seeds/$h)
