@@ -22,8 +22,9 @@ foreach(entry IN LISTS versions)
 endforeach()
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_info.h @ONLY)
 
-add_library(factstudio_app units.cpp scene.cpp scene_override.cpp motions.cpp report.cpp report_csv.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp
-            render_jobs.cpp gallery.cpp watch.cpp)
+add_library(factstudio_app units.cpp scene.cpp scene_paths.cpp motions.cpp report.cpp report_csv.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp
+            render_jobs.cpp gallery.cpp watch.cpp
+            design_outcome.cpp study.cpp shards.cpp sweep.cpp tolerance.cpp tolerance_figures.cpp fit.cpp)
 add_library(FactStudio::app ALIAS factstudio_app)
 target_link_libraries(factstudio_app PUBLIC FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)
 
@@ -31,7 +32,8 @@ target_link_libraries(factstudio_app PUBLIC FactStudio::render nlohmann_json::nl
 add_library(factstudio_commands STATIC
   commands/common.cpp commands/table.cpp commands/help.cpp commands/version.cpp
   commands/analyze.cpp commands/loads.cpp commands/points_twist.cpp commands/render.cpp commands/turntable.cpp
-  commands/animate.cpp commands/export.cpp commands/figures.cpp commands/watch.cpp commands/synthesize.cpp commands/diff.cpp)
+  commands/animate.cpp commands/export.cpp commands/figures.cpp commands/watch.cpp commands/synthesize.cpp commands/diff.cpp
+  commands/sweep.cpp commands/tolerance.cpp commands/fit.cpp commands/merge.cpp)
 target_include_directories(factstudio_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(factstudio_commands PUBLIC factstudio_app CLI11::CLI11 PRIVATE fmt::fmt factstudio_warnings)
 

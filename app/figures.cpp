@@ -155,6 +155,9 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
     }
     if (all.options.model == MotionModel::Large) o.exaggeration = 1.0;  // solved poses are drawn as they are
   }
+  for (const auto& [name, twist] : view.extraTwists) o.motions.push_back({name, twist, false, false, {}});
+  o.axisFamily = view.axisFamily;
+  o.axisFamilyName = view.axisFamilyName;
   if (frame) {
     o.stageMotion = frame->stageMotion;
     o.legHeat = frame->legHeat;

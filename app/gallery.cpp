@@ -334,4 +334,52 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
 
 void writeFileAtomically(const std::string& path, const std::string& text) { render::writeFileAtomically(path, text); }
 
+std::string figuresPageHtml(const std::vector<GallerySection>& sections, int scenesDrawn, std::size_t failed, int spp, bool viewer) {
+  PageOptions page;
+  page.viewer = viewer;
+  page.intro = fmt::format("Figures and FACT analyses of {} scenes: each figure ray-traced with {} samples per pixel; the tables are the analysis of the "
+                           "scene file linked beside them.",
+                           scenesDrawn, spp);
+  if (failed > 0) page.intro += fmt::format(" {} of {} scenes failed; their errors are shown in their sections.", failed, sections.size());
+  return pageHtml(sections, page);
+}
+
+namespace {
+Json linksJson(const std::vector<std::pair<std::string, std::string>>& links) {
+  Json j = Json::array();
+  for (const auto& [text, href] : links) j.push_back(Json::array({text, href}));
+  return j;
+}
+std::vector<std::pair<std::string, std::string>> linksFrom(const Json& j) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Json& l : j) out.emplace_back(l.at(0).get<std::string>(), l.at(1).get<std::string>());
+  return out;
+}
+}  // namespace
+
+Json sectionJson(const GallerySection& s) {
+  Json items = Json::array();
+  for (const GalleryItem& i : s.items)
+    items.push_back(Json{{"file", i.file}, {"title", i.title}, {"caption", i.caption}, {"kind", static_cast<int>(i.kind)},
+                         {"links", linksJson(i.links)}, {"stale", i.stale}, {"model", i.model}});
+  return Json{{"id", s.id}, {"title", s.title}, {"description", s.description}, {"links", linksJson(s.links)}, {"analysis", s.analysis},
+              {"items", items}, {"error", s.error}, {"note", s.note}};
+}
+
+GallerySection sectionFromJson(const Json& j) {
+  GallerySection s;
+  s.id = j.at("id").get<std::string>();
+  s.title = j.at("title").get<std::string>();
+  s.description = j.at("description").get<std::string>();
+  s.links = linksFrom(j.at("links"));
+  s.analysis = j.at("analysis");
+  for (const Json& i : j.at("items"))
+    s.items.push_back(GalleryItem{i.at("file").get<std::string>(), i.at("title").get<std::string>(), i.at("caption").get<std::string>(),
+                                  static_cast<GalleryItem::Kind>(i.at("kind").get<int>()), linksFrom(i.at("links")), i.at("stale").get<bool>(),
+                                  i.at("model").get<std::string>()});
+  s.error = j.at("error").get<std::string>();
+  s.note = j.at("note").get<std::string>();
+  return s;
+}
+
 }  // namespace app

@@ -44,6 +44,11 @@ struct PageOptions {
 
 std::string htmlEscape(const std::string& text);
 
+/// A section as JSON and back, exactly: how a shard of `figures` hands its sections to
+/// `merge`, which writes the page.
+Json sectionJson(const GallerySection& section);
+GallerySection sectionFromJson(const Json& j);
+
 /// What a view shows and what each colour means, for its caption.
 std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& analysis);
 
@@ -52,6 +57,10 @@ std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& an
 std::string analysisTablesHtml(const Json& analysis);
 
 std::string pageHtml(const std::vector<GallerySection>& sections, const PageOptions& options);
+
+/// The page `factstudio figures` writes for a batch: `scenesDrawn` scenes drawn with
+/// `spp` samples per pixel, `failed` of them failed.
+std::string figuresPageHtml(const std::vector<GallerySection>& sections, int scenesDrawn, std::size_t failed, int spp, bool viewer);
 
 /// `text` written to `path` through a temporary file and a rename: readers never see a
 /// half-written page.

@@ -39,9 +39,10 @@ std::optional<std::size_t> firstUser(const Scene& scene, const std::string& name
   return std::nullopt;
 }
 
-fact::PressureCalibration makeCalibration(const CalibrationSpec& spec, const std::vector<double>& forces) {
+fact::PressureCalibration makeCalibration(const CalibrationSpec& spec, std::vector<double> forces) {
   std::vector<double> p;
   for (const auto& pt : spec.points) p.push_back(pt.pressure);
+  for (double& f : forces) f *= spec.scale;
   try {
     return fact::PressureCalibration(p, forces, spec.outside);
   } catch (const fact::CalibrationError& e) {

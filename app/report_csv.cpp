@@ -9,15 +9,16 @@
 
 namespace app {
 
-namespace {
-
-// A field quoted when it holds a comma, a quote or a line break (RFC 4180).
-std::string field(const std::string& text) {
+std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
   for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
+
+namespace {
+
+std::string field(const std::string& text) { return csvField(text); }
 
 // Shortest text that reads back as the same double; empty for a missing value.
 std::string number(const Json& x) {

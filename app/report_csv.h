@@ -13,6 +13,9 @@ namespace app {
 /// constraints.csv, stiffness.csv (K_TW), freedom_space.csv (the PFS basis), afs.csv (each
 /// active load's twist per unit load), motions.csv (Eq. 17 and the X'Y'Z' rows, by the
 /// linear model and, where solved, the large-deflection one).
+/// A CSV field, quoted when it holds a comma, a quote or a line break (RFC 4180).
+std::string csvField(const std::string& text);
+
 std::map<std::string, std::string> analysisCsv(const Json& report);
 
 /// Writes each of them into `dir` (made if missing), each file atomically.

@@ -1,4 +1,5 @@
 #include "app/scene.h"
+#include "app/scene_paths.h"
 
 #include <fmt/format.h>
 
@@ -187,8 +188,8 @@ namespace {
 // name them, and the views and outputs that name those.
 class SceneReader {
  public:
-  SceneReader(const std::string& text, const std::string& file, const std::vector<SceneOverride>& overrides)
-      : rd(file), path(file), root(detail::parseYaml(text, file, "scene file")) {
+  // The overrides change `tree` itself (yaml-cpp's copies lose the lines errors name).
+  SceneReader(YAML::Node tree, const std::string& file, const std::vector<SceneOverride>& overrides) : rd(file), path(file), root(tree) {
     for (const SceneOverride& o : overrides) detail::applyOverride(root, o, file);
   }
 
@@ -310,8 +311,12 @@ class SceneReader {
         cal.name = rd.key(kv.first, "calibrations");
         const std::string field = "calibrations." + cal.name;
         const YAML::Node c = kv.second;
-        rd.expectMap(c, field, {"points", "outside"});
+        rd.expectMap(c, field, {"points", "outside", "scale"});
         cal.where = rd.at(c);
+        if (c["scale"]) {
+          cal.scale = rd.quantity(c["scale"], field + ".scale", Dimension::Number, U);
+          if (!(cal.scale > 0)) rd.fail(c["scale"], field + ".scale", "the scale multiplies every force of the table: it must be positive");
+        }
         const YAML::Node pts = rd.require(c, "points", field);
         if (!pts.IsSequence() || pts.size() < 2) rd.fail(pts, field + ".points", "expected at least two {pressure, force} points");
         for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -760,8 +765,12 @@ class SceneReader {
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& path, const std::vector<SceneOverride>& overrides) {
+  return parseScene(detail::parseYaml(text, path, "scene file"), path, overrides);
+}
+
+Scene parseScene(YAML::Node tree, const std::string& path, const std::vector<SceneOverride>& overrides) {
   try {
-    return SceneReader(text, path, overrides).read();
+    return SceneReader(tree, path, overrides).read();
   } catch (const YAML::Exception& e) {
     // Whatever yaml-cpp still objects to is the file's, at its line: never an internal error.
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);

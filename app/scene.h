@@ -68,6 +68,9 @@ struct CalibrationSpec {
     std::optional<double> blockedForce;
   };
   std::vector<Point> points;
+  /// `scale:` multiplies every force of the table, matched ones included: the one number a
+  /// tolerance study or a fit varies for a chamber's force being off by a factor.
+  double scale = 1.0;
   fact::PressureCalibration::Outside outside = fact::PressureCalibration::Outside::Error;
   SceneLocation where;
 };
@@ -143,6 +146,12 @@ struct ViewSpec {
   int width = 0, height = 0;  ///< 0: the command's default
   std::vector<fact::Vec3> markers;  ///< SI
   std::vector<std::pair<std::string, fact::Vec3>> labels;  ///< text and anchor (SI)
+  /// Set by a study, never read from a file: twists drawn beside `motions` (name, SI twist;
+  /// no ghost stage), and a family of axes (point, direction; SI) drawn faint, as a
+  /// tolerance study draws its sampled axes around the nominal one.
+  std::vector<std::pair<std::string, fact::Twist>> extraTwists;
+  std::vector<std::pair<fact::Vec3, fact::Vec3>> axisFamily;
+  std::string axisFamilyName;
   SceneLocation where;
 };
 

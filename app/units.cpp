@@ -190,4 +190,12 @@ double parseQuantity(const std::string& text, Dimension dim, const UnitSystem& u
   return checked(value * u->si, dim, text);
 }
 
+bool unitScale(const std::string& name, Dimension& dim, double& si) {
+  const UnitDef* u = findUnit(name);
+  if (!u) return false;
+  dim = u->dim;
+  si = u->si;
+  return true;
+}
+
 }  // namespace app

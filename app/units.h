@@ -48,4 +48,8 @@ std::string acceptedUnits(Dimension dim);
 
 std::string dimensionName(Dimension dim);
 
+/// What a unit name measures and its size in SI ("in": a length of 0.0254 m); false for a
+/// name that is not a unit.
+bool unitScale(const std::string& name, Dimension& dim, double& si);
+
 }  // namespace app

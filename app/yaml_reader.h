@@ -14,7 +14,7 @@
 
 namespace app::detail {
 
-/// Applies one `--set PATH=VALUE` to a scene's YAML tree (scene_override.cpp). The new value
+/// Applies one `--set PATH=VALUE` to a scene's YAML tree (scene_paths.cpp). The new value
 /// carries no line: errors about it name the file and the field. Throws UnitError for a
 /// path the scene does not have.
 void applyOverride(YAML::Node& root, const SceneOverride& o, const std::string& file);

@@ -482,6 +482,15 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   for (std::size_t k = 0; k < o.markers.size(); ++k) fig.add("marker " + std::to_string(k + 1), sphere(o.markers[k], 2.5 * s.line, 16), style::kTranslation);
   for (const Label& l : o.labels) fig.labels.push_back(l);
   addLegend(fig, o.motions, scale);
+  if (!o.axisFamily.empty()) {
+    // Thin and faint, so that where many samples agree the family reads dark and the
+    // nominal axis, drawn solid, stays in front of it.
+    Appearance faint = style::kRotation;
+    faint.opacity = 0.18f;
+    for (std::size_t k = 0; k < o.axisFamily.size(); ++k)
+      addLine(fig, o.axisFamilyName + " " + std::to_string(k + 1), o.axisFamily[k].first, o.axisFamily[k].second, extent, 0.5 * s.line, faint);
+    fig.legend.push_back({o.axisFamilyName, faint, Swatch::kSolid, ""});
+  }
   // An axis far from the robot draws nothing: the key says so rather than leave it unsaid.
   for (LegendEntry& e : fig.legend)
     if (e.swatch == Swatch::kMark && std::find(axisOutside.begin(), axisOutside.end(), e.mark) != axisOutside.end()) e.text += " (its axis lies outside the figure)";

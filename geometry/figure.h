@@ -112,6 +112,10 @@ struct DrawOptions {
   /// Per TCA (by constraint index), each chamber's pressure / maximum: drawn as chamber
   /// tubes inside a translucent TCA, tinted by their own pressure.
   std::vector<std::optional<std::array<double, 3>>> chamberHeat;
+  /// A family of axes (a point on each and its direction), drawn thin and translucent with
+  /// one key entry: the sampled twist axes of a tolerance study around the nominal one.
+  std::vector<std::pair<fact::Vec3, fact::Vec3>> axisFamily;
+  std::string axisFamilyName;  ///< its key entry
   std::vector<fact::Vec3> markers;  ///< points to mark (e.g. measured posts), drawn as small spheres
   std::vector<Label> labels;        ///< extra text placed by the scene
 };

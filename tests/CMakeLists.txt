@@ -47,7 +47,8 @@ fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/watch_test.cpp
   app/large_deflection_test.cpp
   app/robustness_test.cpp
-  app/mutation_test.cpp)
+  app/mutation_test.cpp
+  app/study_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -68,6 +69,15 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME "install: the Debian package, its contents and lintian"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb-test)
   set_tests_properties("install: the Debian package, its contents and lintian" PROPERTIES TIMEOUT 300 COST 500)
+endif()
+
+# A one-node Slurm cluster (munge, slurmctld, slurmd) in the test's own folder runs the
+# shipped job array for a 4-shard sweep; the merge must equal the unsharded run. It fails,
+# saying why, when the cluster cannot start. Regular build only, like the install tests.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME "slurm: a sharded sweep on a one-node cluster merges into the unsharded output"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio> ${CMAKE_CURRENT_BINARY_DIR}/slurm-test)
+  set_tests_properties("slurm: a sharded sweep on a one-node cluster merges into the unsharded output" PROPERTIES TIMEOUT 300 COST 400 RUN_SERIAL FALSE)
 endif()
 
 # Every paper scene's JSON report against the schemas in docs/schema/ (Debian's python3-jsonschema).

@@ -19,7 +19,9 @@
 #include "app/motions.h"
 #include "app/render_jobs.h"
 #include "app/report.h"
+#include "app/shards.h"
 #include "app/units.h"
+#include "app/yaml_reader.h"
 #include "fact/analysis.h"
 
 namespace app::commands {
@@ -115,6 +117,7 @@ Command figuresCommand() {
               std::string scenes = "scenes", out = "figures";
               ModelOverride model;
               RenderOptions ro;
+              std::string shard;
             };
             auto o = std::make_shared<Options>();
             addModelOptions(cli, o->model);
@@ -122,6 +125,8 @@ Command figuresCommand() {
             cli.add_option("--scenes", o->scenes, "folder of scene files (default scenes)");
             addRenderOptions(cli, o->ro);
             addRendererOption(cli, o->ro);
+            cli.add_option("--shard", o->shard,
+                           "K/N: draw the K-th of N equal blocks of the folder's scenes into the output folder, as a part for `factstudio merge` (no index.html)");
             return [o, &cli]() {
               if (!fs::is_directory(o->scenes)) throw UnitError(o->scenes + ": no such folder of scenes");
               std::vector<fs::path> files;
@@ -129,6 +134,18 @@ Command figuresCommand() {
                 if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
               std::sort(files.begin(), files.end());
               if (files.empty()) throw UnitError(o->scenes + ": no .yaml scene files");
+              // A shard draws its block of the folder's files; its digest covers every file
+              // and option, so only parts of one batch merge.
+              const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
+              std::string digest;
+              if (shard.given) {
+                std::string all = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", o->ro.size, o->ro.spp, o->ro.noise, o->ro.seed, o->ro.alpha, o->ro.renderer,
+                                              o->model.model, o->model.activeLegs, o->model.segments, cli.count("--spp"));
+                for (const fs::path& f : files) all += "|" + f.filename().string() + "|" + detail::readTextFile(f.string(), "scene file");
+                digest = digestOf(all);
+                const auto [first, last] = shard.range(files.size());
+                files = std::vector<fs::path>(files.begin() + static_cast<std::ptrdiff_t>(first), files.begin() + static_cast<std::ptrdiff_t>(last));
+              }
               ModelOptions check;
               o->model.applyTo(check);  // a bad --model fails now, not once per scene
 
@@ -165,15 +182,21 @@ Command figuresCommand() {
                 }
                 sections.push_back(sec);
               }
-              PageOptions page;
-              page.viewer = b.viewer;
-              page.intro = fmt::format("Figures and FACT analyses of {} scenes: each figure ray-traced with {} samples per pixel; the tables are the analysis of the "
-                                       "scene file linked beside them.",
-                                       scenesDrawn, o->ro.spp);
-              if (!failures.empty()) page.intro += fmt::format(" {} of {} scenes failed; their errors are shown in their sections.", failures.size(), sections.size());
-              writeFileAtomically((b.outDir / "index.html").string(), pageHtml(sections, page));
-              if (!o->ro.quiet)
-                std::cerr << "figures: " << b.count << " images and animations in " << o->out << ", gallery " << (b.outDir / "index.html").string() << "\n";
+              if (shard.given) {
+                // A part: its sections for `merge`, which writes the page of the whole batch.
+                Json secs = Json::array();
+                for (const GallerySection& sec : sections) secs.push_back(sectionJson(sec));
+                Json fails = Json::array();
+                for (const std::string& f : failures) fails.push_back(f);
+                const Json part{{"sections", secs}, {"scenes_drawn", scenesDrawn}, {"failures", fails}, {"incomplete", b.incomplete}};
+                writeFileAtomically((b.outDir / kFiguresPartFile).string(),
+                                    partHeaderLine({"figures", shard, digest, Json{{"spp", o->ro.spp}, {"viewer", b.viewer}}}) + part.dump() + "\n");
+                if (!o->ro.quiet) std::cerr << "figures: part " << shard.k << "/" << shard.n << ": " << b.count << " images and animations in " << o->out << "\n";
+              } else {
+                writeFileAtomically((b.outDir / "index.html").string(), figuresPageHtml(sections, scenesDrawn, failures.size(), o->ro.spp, b.viewer));
+                if (!o->ro.quiet)
+                  std::cerr << "figures: " << b.count << " images and animations in " << o->out << ", gallery " << (b.outDir / "index.html").string() << "\n";
+              }
               for (const std::string& f : failures) std::cerr << "factstudio: failed: " << f << "\n";
               return failures.empty() && !b.incomplete ? 0 : kExitNotReachable;
             };

@@ -16,6 +16,10 @@ Command figuresCommand();
 Command watchCommand();
 Command synthesizeCommand();
 Command diffCommand();
+Command sweepCommand();
+Command toleranceCommand();
+Command fitCommand();
+Command mergeCommand();
 Command helpCommand();
 Command versionCommand();
 

@@ -1,0 +1,127 @@
+// factstudio merge: the parts of a sharded sweep or tolerance study joined into the output
+// the whole run writes.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/commands/command.h"
+#include "app/commands/table.h"
+#include "app/gallery.h"
+#include "app/scene.h"
+#include "app/yaml_reader.h"
+#include "app/shards.h"
+#include "app/study.h"
+#include "app/sweep.h"
+#include "app/tolerance.h"
+
+namespace app::commands {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folders of a sharded `figures` run into one, and the gallery page of the whole batch.
+void mergeFigures(const std::vector<Part>& parts, const std::string& out) {
+  std::vector<GallerySection> sections;
+  int drawn = 0;
+  std::size_t failed = 0;
+  bool incomplete = false;
+  for (const Part& p : parts) {
+    if (p.lines.size() != 1) throw UnitError(p.file + ": the part is damaged (expected one line after its header)");
+    const Json j = Json::parse(p.lines.front());
+    for (const Json& s : j.at("sections")) sections.push_back(sectionFromJson(s));
+    drawn += j.at("scenes_drawn").get<int>();
+    failed += j.at("failures").size();
+    incomplete = incomplete || j.at("incomplete").get<bool>();
+  }
+  fs::create_directories(out);
+  for (const Part& p : parts) {
+    const fs::path dir = fs::path(p.file).parent_path();
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+      const fs::path rel = fs::relative(e.path(), dir), target = fs::path(out) / rel;
+      if (e.is_directory()) {
+        fs::create_directories(target);
+        continue;
+      }
+      if (rel == kFiguresPartFile || rel == "index.html") continue;
+      const std::string bytes = detail::readTextFile(e.path().string(), "figure");
+      if (fs::exists(target) && detail::readTextFile(target.string(), "figure") == bytes) continue;
+      writeFileAtomically(target.string(), bytes);
+    }
+  }
+  const Json& run = parts.front().header.run;
+  writeFileAtomically((fs::path(out) / "index.html").string(), figuresPageHtml(sections, drawn, failed, run.at("spp").get<int>(), run.at("viewer").get<bool>()));
+  if (incomplete) std::cerr << "factstudio: merge: a large-deflection solve stopped short in one of the parts (its log says where)\n";
+}
+
+}  // namespace
+
+Command mergeCommand() {
+  return {"merge",
+          "join the parts of a sharded sweep or tolerance study (--shard K/N) into the output of the whole run",
+          {{"factstudio merge part-2.csv part-1.csv part-3.csv -o diameters.csv", "a sweep's three parts, in any order, into one table"}},
+          "",
+          [](CLI::App& cli) {
+            struct Options {
+              std::vector<std::string> parts;
+              std::string output, figures;
+              bool quiet = false;
+            };
+            auto o = std::make_shared<Options>();
+            cli.add_option("parts", o->parts, "the part files, in any order (each shard once)")->required();
+            cli.add_option("-o,--output", o->output, "write the merged output here instead of standard output");
+            cli.add_option("--figures", o->figures, "tolerance studies: also write the figures and gallery into this folder");
+            cli.add_flag("-q,--quiet", o->quiet, "no progress on stderr");
+            return [o]() {
+              // A shard of `figures` is a folder, with its part file inside.
+              std::vector<std::string> files;
+              for (const std::string& p : o->parts) {
+                if (!fs::is_directory(p)) {
+                  files.push_back(p);
+                  continue;
+                }
+                const fs::path f = fs::path(p) / kFiguresPartFile;
+                if (!fs::exists(f)) throw UnitError(p + ": a folder without " + std::string(kFiguresPartFile) + ", so not the output of `figures --shard K/N`");
+                files.push_back(f.string());
+              }
+              const std::vector<Part> parts = readParts(files);
+              const std::string& command = parts.front().header.command;
+              if (command == "sweep") {
+                if (!o->figures.empty()) throw UnitError("merge --figures: a sweep's parts have no figures");
+                writeOutput(o->output, mergeSweep(parts));
+                return 0;
+              }
+              if (command == "figures") {
+                if (o->output.empty() || o->output == "-") throw UnitError("merge: the parts of `figures` are folders: give the merged folder with -o DIR");
+                mergeFigures(parts, o->output);
+                return 0;
+              }
+              if (command == "tolerance") {
+                const Json& run = parts.front().header.run;
+                std::vector<std::string> lines;
+                for (const Part& p : parts) lines.insert(lines.end(), p.lines.begin(), p.lines.end());
+                if (lines.size() != run.at("samples").get<std::size_t>())
+                  throw UnitError(fmt::format("merge: the parts hold {} samples, but the run has {}: a part is damaged or cut short", lines.size(),
+                                              run.at("samples").get<std::size_t>()));
+                const Json report = toleranceReport(run.at("description"), lines);
+                const std::string checked = jsonText(report);
+                writeOutput(o->output, run.at("format") == "json" ? checked + "\n" : toleranceText(report));
+                if (!o->figures.empty()) {
+                  std::vector<SceneOverride> sets;
+                  for (const Json& j : run.at("sets")) sets.push_back(parseSceneOverride(j.get<std::string>()));
+                  const Json& m = run.at("model_override");
+                  const Study study(run.at("scene").get<std::string>(), sets,
+                                    ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>()});
+                  writeToleranceFigures(report, lines, study, o->figures, o->quiet);
+                }
+                return 0;
+              }
+              throw UnitError(parts.front().file + ":1: a part of '" + command + "', which merge does not know");
+            };
+          }};
+}
+
+}  // namespace app::commands

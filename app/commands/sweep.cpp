@@ -1,0 +1,71 @@
+// factstudio sweep: a grid or a random design of experiments over scene values.
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "app/commands/command.h"
+#include "app/commands/table.h"
+#include "app/shards.h"
+#include "app/sweep.h"
+
+namespace app::commands {
+
+Command sweepCommand() {
+  return {"sweep",
+          "run a grid or a random design of experiments over scene values: one row per design (CSV or JSON lines)",
+          {{"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.02:0.04:3' -o diameters.csv",
+            "three wire diameters, every leg alike: DOF, FACT types and each motion's twist per design"},
+           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[0].from[0]=-0.5:0.5' --random 8 --seed 3 --format jsonl",
+            "eight random designs, as JSON lines"},
+           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.02:0.04:6' --shard 2/3 -o part-2.csv",
+            "the second of three parts of a sweep, for `factstudio merge`"}},
+          "some designs could not be analysed (their rows say why)",
+          [](CLI::App& cli) {
+            struct Options {
+              SceneArgument scene;
+              SweepOptions sweep;
+              std::string output, shard;
+            };
+            auto o = std::make_shared<Options>();
+            cli.add_option("scene", o->scene.path, "scene file (YAML); - reads it from standard input")->required();
+            cli.add_option("--set", o->scene.sets,
+                           "PATH=a:b:n sweeps the value at PATH over n values from a to b (a:b with --random); PATH=VALUE sets it for every design. "
+                           "PATH may use [*] and * for every entry, e.g. 'constraints[*].diameter=0.4 in:0.6 in:5' (repeatable)")
+                ->required();
+            addModelOptions(cli, o->scene.model);
+            cli.add_option("--random", o->sweep.random, "this many designs drawn uniformly from the ranges, instead of the grid");
+            cli.add_option("--seed", o->sweep.seed, "random designs: the seed (default 1)");
+            cli.add_option("--format", o->sweep.format, "csv (default) or jsonl")->check(CLI::IsMember({"csv", "jsonl"}));
+            cli.add_option("-o,--output", o->output, "write the rows here (default: standard output)");
+            cli.add_option("--shard", o->shard, "K/N: compute the K-th of N equal blocks of designs and write it as a part for `factstudio merge`");
+            cli.add_option("--threads", o->sweep.threads, "designs solved at once (default: every core)");
+            cli.add_flag("-q,--quiet", o->sweep.quiet, "no progress on stderr");
+            return [o]() {
+              const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
+              std::vector<SceneOverride> fixed;
+              for (const std::string& s : o->scene.sets)
+                if (isRange(parseSceneOverride(s).value)) o->sweep.factors.push_back(parseSweepFactor(s, o->sweep.random > 0));
+                else fixed.push_back(parseSceneOverride(s));
+              const Study study(o->scene.path, fixed, o->scene.model);
+              const Sweep sweep(study, o->sweep);
+              const auto [first, last] = shard.range(sweep.size());
+              std::size_t failed = 0;
+              const std::string rows = sweep.rows(first, last, &failed);
+              if (shard.given) {
+                const Json run = sweep.describe();
+                const PartHeader h{"sweep", shard, digestOf(study.identity() + run.dump() + o->scene.model.model + o->scene.model.activeLegs +
+                                                            std::to_string(o->scene.model.segments)),
+                                   run};
+                writeOutput(o->output, partHeaderLine(h) + rows);
+              } else {
+                writeOutput(o->output, sweep.header() + rows);
+              }
+              if (failed > 0) std::cerr << fmt::format("factstudio: sweep: {} of {} designs could not be analysed; their rows say why\n", failed, last - first);
+              return failed > 0 ? kExitNotReachable : 0;
+            };
+          }};
+}
+
+}  // namespace app::commands

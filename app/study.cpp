@@ -1,0 +1,111 @@
+#include "app/study.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <exception>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "app/scene_paths.h"
+#include "app/units.h"
+#include "app/yaml_reader.h"
+
+namespace app {
+
+namespace {
+std::string sceneText(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream text;
+    text << std::cin.rdbuf();
+    return text.str();
+  }
+  return detail::readTextFile(path, "scene file");
+}
+}  // namespace
+
+Study::Study(const std::string& path, const std::vector<SceneOverride>& fixed, const ModelOverride& model)
+    : path_(path == "-" ? "<stdin>" : path), text_(sceneText(path)), identity_(text_), fixed_(fixed) {
+  for (const SceneOverride& o : fixed_) identity_ += "\n#--set " + o.path + "=" + o.value;
+  tree_ = freshTree();
+  nominal_ = parseScene(freshTree(), path_);
+  model_ = nominal_.model;
+  model.applyTo(model_);
+  nominal_.model = model_;
+}
+
+YAML::Node Study::freshTree() const {
+  YAML::Node tree = sceneTree(text_, path_);
+  for (const SceneOverride& o : fixed_) detail::applyOverride(tree, o, path_);
+  return tree;
+}
+
+Scene Study::scene(const std::vector<SceneOverride>& overrides) const {
+  Scene s = parseScene(freshTree(), path_, overrides);
+  s.model = model_;
+  return s;
+}
+
+DesignOutcome Study::evaluate(const std::vector<SceneOverride>& overrides) const {
+  Scene s;
+  try {
+    s = scene(overrides);
+  } catch (const SceneError& e) {
+    DesignOutcome out;
+    out.error = e.what();
+    return out;
+  } catch (const UnitError& e) {
+    DesignOutcome out;
+    out.error = e.what();
+    return out;
+  }
+  return evaluateDesign(s, model_);
+}
+
+std::vector<DesignOutcome> Study::evaluateAll(std::size_t count, const std::function<std::vector<SceneOverride>(std::size_t)>& overridesOf, int threads,
+                                              const std::function<void(std::size_t)>& progress) const {
+  std::vector<DesignOutcome> out(count);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min<std::size_t>(count, threads > 0 ? static_cast<std::size_t>(threads) : cores);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex lock;
+  std::exception_ptr failure;
+  const auto work = [&] {
+    // Each design parses its own tree, so that threads share no yaml-cpp node.
+    for (std::size_t i = next++; i < count; i = next++) {
+      try {
+        out[i] = evaluate(overridesOf(i));
+      } catch (...) {
+        const std::lock_guard<std::mutex> g(lock);
+        if (!failure) failure = std::current_exception();
+        next = count;
+        return;
+      }
+      const std::size_t finished = ++done;
+      if (progress) {
+        const std::lock_guard<std::mutex> g(lock);
+        progress(finished);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+std::function<void(std::size_t)> progressLine(const std::string& what, std::size_t count, bool quiet) {
+  if (quiet || count == 0) return {};
+  return [what, count, last = std::size_t{0}](std::size_t done) mutable {
+    const std::size_t tenth = done * 10 / count;
+    if (done != count && tenth == last) return;
+    last = tenth;
+    std::cerr << fmt::format("factstudio: {}: {} of {}\n", what, done, count) << std::flush;
+  };
+}
+
+}  // namespace app
