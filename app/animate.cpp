@@ -68,7 +68,7 @@ PressureSweep sweepPressures(const Scene& scene, const fact::Analysis& a, const 
       try {
         // Eq. (10), a third of the force per chamber; at an operating point, the change from it.
         const std::optional<double> operating = scene.tcas[sweep.constraint].operatingPressure;
-        f.twist += cols[c]->twist * ((cal.force(f.chamberPressures[c]) - (operating ? cal.force(*operating) : 0.0)) / 3.0);
+        f.twist += cols[c]->twist * scene.tcas[sweep.constraint].chamberForce(c, cal.force(f.chamberPressures[c]) - (operating ? cal.force(*operating) : 0.0));
       } catch (const fact::CalibrationError& e) {
         throw UnitError("--sweep: " + std::string(e.what()));
       }

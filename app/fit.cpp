@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <iostream>
 
 #include "app/motions.h"
 #include "app/number_text.h"
@@ -51,8 +51,8 @@ SceneFit::SceneFit(const Study& study, FitOptions options) : study_(study), opti
       throw UnitError("--measured '" + name + "': no actuation entry is compared with it; add one that drives the robot as it was driven then "
                       "(pressures: at the motion's pressure, or match_motion: " + name + ")");
     if (chosen->mode == ActuationSpec::Mode::MatchMotion && !options_.quiet)
-      std::fprintf(stderr, "factstudio: fit: '%s' is compared with '%s', whose load is chosen to match its rotation: only where it moves is fitted\n", name.c_str(),
-                   chosen->name.c_str());
+      std::cerr << "factstudio: fit: '" << name << "' is compared with '" << chosen->name
+                << "', whose load is chosen to match its rotation: only where the stage moves, not how far it turns, is fitted\n";
     pairings_.push_back({name, chosen->name});
   }
 }
@@ -156,12 +156,12 @@ Json SceneFit::run(std::string* fittedScene) const {
         numbers.push_back(parameters_[static_cast<std::size_t>(j)]);
         values.push_back(fit.x[j]);
       }
-    *fittedScene = replaceNumbers(study_.text(), study_.tree(), numbers, values);
+    *fittedScene = replaceNumbers(study_.text(), numbers, values);
   }
   return report;
 }
 
-std::string replaceNumbers(const std::string& text, const YAML::Node& tree, const std::vector<SceneNumber>& numbers, const std::vector<double>& values) {
+std::string replaceNumbers(const std::string& text, const std::vector<SceneNumber>& numbers, const std::vector<double>& values) {
   // From the end of the file backwards, so that earlier offsets stay right.
   std::vector<std::size_t> order(numbers.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
@@ -193,7 +193,6 @@ std::string replaceNumbers(const std::string& text, const YAML::Node& tree, cons
     out += "\n# Fitted values of keys this file does not give; add them, or pass them as:\n";
     for (const SceneOverride& o : added) out += "#   --set '" + o.path + "=" + o.value + "'\n";
   }
-  (void)tree;
   return out;
 }
 

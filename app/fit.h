@@ -52,8 +52,10 @@ class SceneFit {
 
 std::string fitText(const Json& report);
 
-/// The scene file's text with the numbers at `paths` replaced by `values` in place, so its
-/// comments and layout stay; throws UnitError if a number cannot be found in the text.
-std::string replaceNumbers(const std::string& text, const YAML::Node& tree, const std::vector<SceneNumber>& numbers, const std::vector<double>& values);
+/// The scene file's text with `numbers` (found in it, SceneNumber::offset) replaced by
+/// `values` in place, so its comments and layout stay; numbers not in the text (defaults)
+/// are listed at its end as --set options. Throws UnitError if a number is not where its
+/// offset says.
+std::string replaceNumbers(const std::string& text, const std::vector<SceneNumber>& numbers, const std::vector<double>& values);
 
 }  // namespace app

@@ -121,8 +121,12 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
     const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
     const auto& cal = cals[i];
     if (!cal) continue;
+    const TcaSpec& tca = scene.tcas[i];
+    const std::size_t chamber = a.afs.loads[static_cast<std::size_t>(k)].load;
     std::tie(lo[k], hi[k]) = chamberForceRange(*cal, maxPressure);
-    if (scene.tcas[i].operatingPressure) base[k] = cal->force(*scene.tcas[i].operatingPressure) / 3.0;
+    lo[k] *= tca.forceScale[chamber];
+    hi[k] *= tca.forceScale[chamber];
+    if (tca.operatingPressure) base[k] = tca.chamberForce(chamber, cal->force(*tca.operatingPressure));
     lo[k] -= base[k];
     hi[k] -= base[k];
   }
@@ -135,7 +139,9 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
     const bool bound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
     Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(base[k] + s.magnitudes[k], Dimension::Force)},
            {"force_unit", u.force}, {"at_bound", bound}};
-    if (cal) e["pressure"] = u.fromSi(cal->pressure(3.0 * (base[k] + std::clamp(s.magnitudes[k], lo[k], hi[k]))), Dimension::Pressure);
+    if (cal)
+      e["pressure"] = u.fromSi(cal->pressure(3.0 * (base[k] + std::clamp(s.magnitudes[k], lo[k], hi[k])) / scene.tcas[lt.constraint].forceScale[lt.load]),
+                               Dimension::Pressure);
     if (const auto& p0 = scene.tcas[lt.constraint].operatingPressure) {
       e["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
       e["force_change"] = u.fromSi(s.magnitudes[k], Dimension::Force);
@@ -198,8 +204,8 @@ std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::operatingTerms() {
   std::vector<Term> out;
   for (std::size_t i = 0; i < scene_.tcas.size(); ++i)
     if (scene_.tcas[i].operatingPressure) {
-      const double f = calibrationFor(i).force(*scene_.tcas[i].operatingPressure) / 3.0;
-      for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, f});
+      const double f = calibrationFor(i).force(*scene_.tcas[i].operatingPressure);
+      for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, scene_.tcas[i].chamberForce(k, f)});
     }
   return out;
 }
@@ -365,7 +371,7 @@ std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::chamberTerms(std::
   const fact::PressureCalibration& cal = calibrationFor(i);
   const std::optional<double> p0 = scene_.tcas[i].operatingPressure;
   std::vector<Term> out;
-  for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, (cal.force(pressures[k]) - (p0 ? cal.force(*p0) : 0.0)) / 3.0});  // a third of the TCA's force per chamber
+  for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, scene_.tcas[i].chamberForce(k, cal.force(pressures[k]) - (p0 ? cal.force(*p0) : 0.0))});
   return out;
 }
 
@@ -440,8 +446,11 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
         for (Eigen::Index k = 0; k < n; ++k) {
           const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
           if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
+          const std::size_t chamber = a.afs.loads[static_cast<std::size_t>(k)].load;
           std::tie(lo[k], hi[k]) = chamberForceRange(large->calibrationFor(i));
-          if (scene.tcas[i].operatingPressure) base[k] = large->calibrationFor(i).force(*scene.tcas[i].operatingPressure) / 3.0;
+          lo[k] *= scene.tcas[i].forceScale[chamber];
+          hi[k] *= scene.tcas[i].forceScale[chamber];
+          if (scene.tcas[i].operatingPressure) base[k] = scene.tcas[i].chamberForce(chamber, large->calibrationFor(i).force(*scene.tcas[i].operatingPressure));
           lo[k] -= base[k];
           hi[k] -= base[k];
         }
@@ -454,7 +463,9 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
                  {"force", u.fromSi(base[kk] + ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
           if (std::isfinite(hi[kk])) {
             const fact::PressureCalibration& cal = large->calibrationFor(ts.terms[k].constraint);
-            e["pressure"] = u.fromSi(cal.pressure(3.0 * (base[kk] + std::clamp(ts.terms[k].magnitude, lo[kk], hi[kk]))), Dimension::Pressure);
+            e["pressure"] = u.fromSi(cal.pressure(3.0 * (base[kk] + std::clamp(ts.terms[k].magnitude, lo[kk], hi[kk])) /
+                                                  scene.tcas[ts.terms[k].constraint].forceScale[ts.terms[k].load]),
+                                     Dimension::Pressure);
           }
           chambers.push_back(e);
         }
@@ -508,7 +519,7 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
           try {
             // Each chamber carries a third of the calibrated force; at an operating point,
             // the motion is the change from the force it holds there.
-            m.twist += cols[k]->twist * ((cal.force(s.pressures[k]) - (p0 ? cal.force(*p0) : 0.0)) / 3.0);
+            m.twist += cols[k]->twist * scene.tcas[s.constraint].chamberForce(k, cal.force(s.pressures[k]) - (p0 ? cal.force(*p0) : 0.0));
           } catch (const fact::CalibrationError& e) {
             throw calibrationError(s, k, e);
           }

@@ -450,8 +450,16 @@ class SceneReader {
     if (const YAML::Node ch = c["chambers"]) {
       if (k.kind != fact::ConstraintKind::Tca) rd.fail(ch, field + ".chambers", "only a TCA (kind: tca) has chambers");
       if (c["loads"]) rd.fail(ch, field + ".chambers", "a TCA with chambers imparts its three chamber loads: drop loads:");
-      rd.expectMap(ch, field + ".chambers", {"offset", "phase", "diameter", "length"});
+      rd.expectMap(ch, field + ".chambers", {"offset", "phase", "diameter", "length", "force_scale"});
       tca.hasChambers = true;
+      if (const YAML::Node fs = ch["force_scale"]) {
+        if (!fs.IsSequence() || fs.size() != 3) rd.fail(fs, field + ".chambers.force_scale", "expected three numbers, one per chamber, e.g. [1, 1, 0.95]");
+        for (std::size_t j = 0; j < 3; ++j) {
+          const std::string f = field + ".chambers.force_scale[" + std::to_string(j) + "]";
+          tca.forceScale[j] = rd.quantity(fs[j], f, Dimension::Number, U);
+          if (!(tca.forceScale[j] > 0 && tca.forceScale[j] <= 10)) rd.fail(fs[j], f, "a chamber's force scale must be above 0 and at most 10");
+        }
+      }
       tca.chambers.radialOffset = rd.quantity(rd.require(ch, "offset", field + ".chambers"), field + ".chambers.offset", Dimension::Length, U);
       if (!(tca.chambers.radialOffset > 0 && tca.chambers.radialOffset < 0.5 * d))
         rd.fail(ch["offset"], field + ".chambers.offset", "the chamber offset must be positive and less than the TCA's radius");

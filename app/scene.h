@@ -83,6 +83,12 @@ struct TcaSpec {
   /// The pressure every chamber holds at the robot's operating point (Pa): motions are
   /// changes from the pose it holds there. Empty: the robot works from rest (0 force).
   std::optional<double> operatingPressure;
+  /// `chambers.force_scale`: each chamber's force as a fraction of its calibrated share,
+  /// for chambers not alike (cast walls of unequal thickness); 1 each by default.
+  std::array<double, 3> forceScale{1.0, 1.0, 1.0};
+  /// Chamber k's force when the calibration gives the whole TCA `tcaForce`: a third of it,
+  /// times the chamber's force scale.
+  double chamberForce(std::size_t k, double tcaForce) const { return forceScale[k] * tcaForce / 3.0; }
 };
 
 /// Three stage points before and after a move (FEA posts, probed spheres...).

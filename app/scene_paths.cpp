@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -238,18 +239,27 @@ std::vector<SceneNumber> sceneNumbers(const YAML::Node& root, const std::string&
   return out;
 }
 
+std::string studyPattern(const std::string& pattern) { return pattern == "calibration" ? "calibrations.*.scale" : pattern; }
+
 std::vector<SceneNumber> studyNumbers(const YAML::Node& root, const std::string& pattern, const std::string& file) {
-  if (pattern != "calibration") return sceneNumbers(root, pattern, file);
-  const YAML::Node cals = root["calibrations"];
-  if (!cals || !cals.IsMap() || cals.size() == 0) throw UnitError("the path calibration: " + file + " has no calibrations");
-  std::vector<SceneNumber> out;
-  for (const auto& kv : cals) {
-    const std::string path = "calibrations." + kv.first.Scalar() + ".scale";
-    if (kv.second.IsMap() && kv.second["scale"]) {
-      for (const SceneNumber& n : sceneNumbers(root, path, file)) out.push_back(n);
-    } else {
-      out.push_back(SceneNumber{path, 1.0, "", std::string::npos});
-    }
+  return sceneNumbers(root, studyPattern(pattern), file);
+}
+
+std::vector<SceneOverride> studyDefaults(const YAML::Node& root, const std::string& pattern, const std::string& file) {
+  // Keys a file may leave out, with the value they then have.
+  static const std::vector<std::pair<std::string, std::string>> kDefaults{{"scale", "1"}, {"force_scale", "[1, 1, 1]"}};
+  const std::string full = studyPattern(pattern);
+  const std::size_t dot = full.rfind('.');
+  if (dot == std::string::npos) return {};
+  const std::string parent = full.substr(0, dot), key = full.substr(dot + 1);
+  const auto d = std::find_if(kDefaults.begin(), kDefaults.end(), [&](const auto& kv) { return kv.first == key; });
+  if (d == kDefaults.end()) return {};
+  std::vector<SceneOverride> out;
+  try {
+    for (const auto& steps : expand(root, parent, file, false, "the path"))
+      if (nodeAt(root, steps).IsMap() && !nodeAt(root, steps)[key]) out.push_back({describe(steps) + "." + key, d->second});
+  } catch (const UnitError&) {
+    return {};  // the path is wrong before its last key: sceneNumbers says how
   }
   return out;
 }

@@ -37,9 +37,13 @@ struct SceneNumber {
 /// coordinate. Throws UnitError naming the path when a value found is not a number.
 std::vector<SceneNumber> sceneNumbers(const YAML::Node& root, const std::string& pattern, const std::string& file);
 
-/// The numbers a study varies: sceneNumbers(), and the shorthand `calibration` for every
-/// calibration's `scale` (1 where the file gives none).
+/// The numbers a study varies: sceneNumbers(), with the shorthand `calibration` for every
+/// calibration's `scale`.
 std::vector<SceneNumber> studyNumbers(const YAML::Node& root, const std::string& pattern, const std::string& file);
+/// The keys a study of `pattern` needs that the file leaves to their defaults (a
+/// calibration's `scale: 1`, a TCA's `chambers.force_scale: [1, 1, 1]`), as overrides that
+/// write them in, so that they can be varied like the file's own numbers.
+std::vector<SceneOverride> studyDefaults(const YAML::Node& root, const std::string& pattern, const std::string& file);
 
 /// The YAML tree of a scene file's text. Throws SceneError for text that is not YAML.
 YAML::Node sceneTree(const std::string& text, const std::string& path);

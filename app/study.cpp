@@ -26,10 +26,16 @@ std::string sceneText(const std::string& path) {
 }
 }  // namespace
 
-Study::Study(const std::string& path, const std::vector<SceneOverride>& fixed, const ModelOverride& model)
-    : path_(path == "-" ? "<stdin>" : path), text_(sceneText(path)), identity_(text_), fixed_(fixed) {
-  for (const SceneOverride& o : fixed_) identity_ += "\n#--set " + o.path + "=" + o.value;
+Study::Study(const std::string& path, const std::vector<SceneOverride>& fixed, const ModelOverride& model, const std::vector<std::string>& studied)
+    : path_(path == "-" ? "<stdin>" : path), text_(sceneText(path)), fixed_(fixed) {
   tree_ = freshTree();
+  for (const std::string& p : studied)
+    for (const SceneOverride& d : studyDefaults(tree_, p, path_)) {
+      fixed_.push_back(d);
+      detail::applyOverride(tree_, d, path_);
+    }
+  identity_ = text_;
+  for (const SceneOverride& o : fixed_) identity_ += "\n#--set " + o.path + "=" + o.value;
   nominal_ = parseScene(freshTree(), path_);
   model_ = nominal_.model;
   model.applyTo(model_);

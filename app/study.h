@@ -18,9 +18,10 @@ namespace app {
 
 class Study {
  public:
-  /// Reads `path` ("-": standard input) and applies `fixed` (the plain `--set`s) to it.
-  /// Throws SceneError for a scene that cannot be read as it stands.
-  Study(const std::string& path, const std::vector<SceneOverride>& fixed, const ModelOverride& model);
+  /// Reads `path` ("-": standard input) and applies `fixed` (the plain `--set`s) to it;
+  /// keys that the `studied` paths need and the file leaves to their defaults are written
+  /// in (studyDefaults). Throws SceneError for a scene that cannot be read as it stands.
+  Study(const std::string& path, const std::vector<SceneOverride>& fixed, const ModelOverride& model, const std::vector<std::string>& studied = {});
 
   const std::string& path() const { return path_; }
   /// The scene's tree with the fixed overrides, for finding paths in (not for reading).

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -76,7 +77,9 @@ Sweep::Sweep(const Study& study, SweepOptions options) : study_(study), options_
   if (options_.factors.empty()) throw UnitError("sweep: give at least one range, --set PATH=a:b:n");
   for (const SweepFactor& f : options_.factors) expandScenePath(study_.tree(), f.pattern, study_.path(), true);
   if (options_.format != "csv" && options_.format != "jsonl") throw UnitError("--format " + options_.format + ": expected csv or jsonl");
-  if (size() > 100000000) throw UnitError("sweep: the grid has more than 10^8 designs");
+  double designs = 1;
+  for (const SweepFactor& f : options_.factors) designs *= f.count;
+  if (options_.random == 0 && designs > 1e8) throw UnitError(fmt::format("sweep: the grid has {:.3g} designs, more than the 10^8 a sweep may have", designs));
   // The first design read as a scene: a misspelt key, a value of the wrong kind, fails
   // here as the user's mistake, not as a table of failed rows. (A design the analysis
   // rejects, a leg of zero length, is a row that says so.)
@@ -85,9 +88,9 @@ Sweep::Sweep(const Study& study, SweepOptions options) : study_(study), options_
 
 std::size_t Sweep::size() const {
   if (options_.random > 0) return options_.random;
-  double n = 1;
-  for (const SweepFactor& f : options_.factors) n *= f.count;
-  return n > 2e8 ? 200000001 : static_cast<std::size_t>(n);
+  std::size_t n = 1;
+  for (const SweepFactor& f : options_.factors) n *= static_cast<std::size_t>(f.count);
+  return n;
 }
 
 std::vector<SceneOverride> Sweep::design(std::size_t i) const {
@@ -190,7 +193,8 @@ std::string Sweep::rows(std::size_t first, std::size_t last, std::size_t* failed
   std::string out;
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
     out += row(first + k, outcomes[k]);
-    if (failed && !outcomes[k].error.empty()) ++*failed;
+    const bool motionFailed = std::any_of(outcomes[k].motions.begin(), outcomes[k].motions.end(), [](const MotionOutcome& m) { return !m.failure.empty(); });
+    if (failed && (!outcomes[k].error.empty() || motionFailed)) ++*failed;
   }
   return out;
 }

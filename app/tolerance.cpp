@@ -330,6 +330,12 @@ Json toleranceReport(const Json& run, const std::vector<std::string>& lines) {
   return report;
 }
 
+bool toleranceIncomplete(const Json& r) {
+  bool any = r["failed_samples"].get<std::size_t>() > 0;
+  for (const Json& m : r["motions"]) any = any || m["failed_samples"].get<std::size_t>() > 0;
+  return any;
+}
+
 std::string toleranceText(const Json& r) {
   const std::string L = r["length_unit"].get<std::string>();
   std::string out = fmt::format("Tolerance study of {} ({} model): {} samples, seed {}, {} errors\n", r["scene"].get<std::string>(),
@@ -338,7 +344,7 @@ std::string toleranceText(const Json& r) {
   out += "\nParameters (nominal ± tolerance):\n";
   for (const Json& p : r["parameters"]) {
     const std::string unit = p["unit"].get<std::string>().empty() ? "" : " " + p["unit"].get<std::string>();
-    out += fmt::format("  {:<32} {} ± {}{}\n", p["path"].get<std::string>(), decimalText(p["nominal"].get<double>()), decimalText(p["tolerance"].get<double>()), unit);
+    out += fmt::format("  {:<40} {} ± {}{}\n", p["path"].get<std::string>(), decimalText(p["nominal"].get<double>()), decimalText(p["tolerance"].get<double>()), unit);
   }
   if (r["failed_samples"].get<std::size_t>() > 0)
     out += fmt::format("\n{} samples could not be analysed, e.g.: {}\n", r["failed_samples"].get<std::size_t>(), r.value("first_failure", ""));

@@ -77,6 +77,8 @@ class ToleranceStudy {
 /// run and a merge of its parts both come here, so their outputs are the same bytes.
 Json toleranceReport(const Json& run, const std::vector<std::string>& sampleLines);
 std::string toleranceText(const Json& report);
+/// Whether some samples (or some motions of them) could not be analysed.
+bool toleranceIncomplete(const Json& report);
 
 /// Figures of a report into `dir`: histograms (SVG and PNG) and the sampled twist axes
 /// drawn as a translucent family beside the nominal one, with an index.html gallery.

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
@@ -84,8 +85,11 @@ void writeToleranceFigures(const Json& report, const std::vector<std::string>& l
     for (std::size_t q : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{7}}) {
       const std::vector<double> v = samplesOf(lines, m, q);
       const Json& stats = rm["quantities"][q];
-      if (v.size() < 2 || !stats.contains("sd") || !(stats["sd"].get<double>() > 0)) continue;
+      // A spread at round-off (the rotation a matched load holds fixed) is not plotted.
+      const double nominalSize = stats["nominal"].is_number() ? std::abs(stats["nominal"].get<double>()) : 0.0;
+      if (v.size() < 2 || !stats.contains("sd") || !(stats["sd"].get<double>() > 1e-9 * std::max(nominalSize, 1e-9))) continue;
       render::PlotPanel panel;
+      panel.xFromZero = false;
       panel.title = fmt::format("{} of '{}': {} samples, sd {:.4g} (first order {:.4g})", names[q], name, v.size(), stats["sd"].get<double>(),
                                 stats["predicted_sd"].is_number() ? stats["predicted_sd"].get<double>() : 0.0);
       panel.xLabel = names[q] + (q == 7 ? " (rad)" : " (" + L + ")");
@@ -123,8 +127,28 @@ void writeToleranceFigures(const Json& report, const std::vector<std::string>& l
     const std::vector<double> cx = samplesOf(lines, m, 0), cy = samplesOf(lines, m, 1), cz = samplesOf(lines, m, 2), vx = samplesOf(lines, m, 3),
                               vy = samplesOf(lines, m, 4), vz = samplesOf(lines, m, 5);
     const std::size_t shown = std::min<std::size_t>({cx.size(), vx.size(), 200});
-    for (std::size_t k = 0; k < shown; ++k) view.axisFamily.push_back({fact::Vec3(cx[k], cy[k], cz[k]) * Lm, fact::Vec3(vx[k], vy[k], vz[k])});
-    view.axisFamilyName = fmt::format("{} sampled axes", shown);
+    // Fabrication errors move an axis by a small fraction of the robot: the family's
+    // deviations from the nominal axis are drawn enlarged by a round factor that makes
+    // their spread read (about 4 % of the robot), and the key says by how much.
+    double spread = 0;
+    for (std::size_t k = 0; k < shown; ++k) {
+      const fact::Vec3 dc = fact::Vec3(cx[k], cy[k], cz[k]) * Lm - c;
+      const fact::Vec3 dv = fact::Vec3(vx[k], vy[k], vz[k]) - v;
+      spread = std::max({spread, dc.norm(), dv.norm() * a.lengthScale});
+    }
+    double gain = 1;
+    if (spread > 0) {
+      const double want = 0.04 * a.lengthScale / spread;
+      if (want > 1) {
+        const double mag = std::pow(10.0, std::floor(std::log10(want)));
+        gain = want / mag >= 5 ? 5 * mag : want / mag >= 2 ? 2 * mag : mag;
+      }
+    }
+    for (std::size_t k = 0; k < shown; ++k) {
+      const fact::Vec3 ck = fact::Vec3(cx[k], cy[k], cz[k]) * Lm, vk(vx[k], vy[k], vz[k]);
+      view.axisFamily.push_back({c + gain * (ck - c), (v + gain * (vk - v)).normalized()});
+    }
+    view.axisFamilyName = gain > 1 ? fmt::format("{} sampled axes, their deviations enlarged {:g} times", shown, gain) : fmt::format("{} sampled axes", shown);
     render::RenderSettings rs;
     rs.width = 640;
     rs.height = 480;
@@ -132,7 +156,8 @@ void writeToleranceFigures(const Json& report, const std::vector<std::string>& l
     const render::Image img = renderFigure(scene, a, view, rs, false);
     render::writePng(img, (fs::path(dir) / (stem + "-axes.png")).string());
     sec.items.push_back({stem + "-axes.png", name + " (axes)",
-                         fmt::format("The nominal twist axis (solid) and {} sampled axes (faint red): where they crowd, fabrication errors leave the axis.", shown),
+                         fmt::format("The nominal twist axis (solid) and {} sampled axes (faint red){}: where they crowd is where fabrication errors leave the axis.", shown,
+                                     gain > 1 ? fmt::format(", their deviations from the nominal axis enlarged {:g} times", gain) : ""),
                          GalleryItem::Kind::Image});
   }
   PageOptions page;

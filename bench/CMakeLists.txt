@@ -19,3 +19,7 @@ target_link_libraries(large_deflection_bench PRIVATE FactStudio::fact_static ben
 add_executable(render_quality render_quality.cpp)
 target_link_libraries(render_quality PRIVATE factstudio_app factstudio_warnings)
 target_compile_definitions(render_quality PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(study_bench study_bench.cpp)
+target_link_libraries(study_bench PRIVATE factstudio_app benchmark::benchmark factstudio_warnings)
+target_compile_definitions(study_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

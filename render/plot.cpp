@@ -55,7 +55,7 @@ void drawPlot(const Plot& plot, const Font& font, const Canvas& c) {
         if (first) xmin = xmax = x, first = false;
         xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
       }
-    xmin = std::min(xmin, 0.0);
+    if (panel.xFromZero) xmin = std::min(xmin, 0.0);
     if (!(xmax > xmin)) xmax = xmin + 1;
     const bool flat = !(ymax > ymin);
     if (flat) ymin = -1, ymax = 1;  // a zero line in the middle, ticks -1, 0, 1

@@ -26,6 +26,8 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
   /// |y| below this is zero: the panel's rounding (a rotation of 1e-22 rad is no rotation).
   double zeroBelow = 0.0;
+  /// The x axis starts at zero (a sweep from rest); false: it spans the data alone (a histogram).
+  bool xFromZero = true;
 };
 
 struct Plot {

@@ -25,6 +25,7 @@ FACT_PACKAGES=(
   python3-jsonschema     # tests: the JSON reports against docs/schema/
   poppler-utils          # tests: the text of PDF figures
   dpkg-dev lintian       # the Debian package (CPack) and its check
+  slurm-wlm munge parallel   # tools/slurm/: the job array on a one-node test cluster, the GNU parallel recipe
 )
 
 # Only tools/fuzz.sh needs these: clang with libFuzzer and the sanitizer runtimes.

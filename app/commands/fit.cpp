@@ -17,7 +17,7 @@ Command fitCommand() {
             "where the FEA's points say leg 1 stands"},
            {"factstudio fit scenes/fig10-tca-robot.yaml --model linear --measured 'FEA 5 psi (Table 3)' --free materials.silicone.E --free materials.silicone.G "
             "--free calibration  # exit 1",
-            "moduli and chamber force together: the data cannot tell them apart, and the report says so"}},
+            "the moduli cannot be told from these points (the calibration matches the FEA's rotations), and the report says so"}},
           "a free parameter is not identifiable from the measured motions (the report names it), or the solver did not converge",
           [](CLI::App& cli) {
             struct Options {
@@ -42,7 +42,7 @@ Command fitCommand() {
               if (cli.count("--noise")) o->fit.noise = o->noise;
               std::vector<SceneOverride> fixed;
               for (const std::string& s : o->scene.sets) fixed.push_back(parseSceneOverride(s));
-              const Study study(o->scene.path, fixed, o->scene.model);
+              const Study study(o->scene.path, fixed, o->scene.model, o->fit.free);
               const SceneFit fit(study, o->fit);
               std::string scene;
               const Json report = fit.run(o->writeScene.empty() ? nullptr : &scene);

@@ -62,8 +62,8 @@ void mergeFigures(const std::vector<Part>& parts, const std::string& out) {
 Command mergeCommand() {
   return {"merge",
           "join the parts of a sharded sweep or tolerance study (--shard K/N) into the output of the whole run",
-          {{"factstudio merge part-2.csv part-1.csv part-3.csv -o diameters.csv", "a sweep's three parts, in any order, into one table"}},
-          "",
+          {{"factstudio merge part-2.csv part-1.csv -o six-diameters.csv", "the two parts of sweep's examples, in any order, into the table the whole sweep writes"}},
+          "a merged tolerance study has samples that could not be analysed, as the unsharded run would say",
           [](CLI::App& cli) {
             struct Options {
               std::vector<std::string> parts;
@@ -111,13 +111,18 @@ Command mergeCommand() {
                 writeOutput(o->output, run.at("format") == "json" ? checked + "\n" : toleranceText(report));
                 if (!o->figures.empty()) {
                   std::vector<SceneOverride> sets;
-                  for (const Json& j : run.at("sets")) sets.push_back(parseSceneOverride(j.get<std::string>()));
+                  std::vector<std::string> studied;
+                  for (const Json& j : run.at("sets")) {
+                    const std::string s = j.get<std::string>();
+                    if (s.rfind("#studied ", 0) == 0) studied.push_back(s.substr(9));
+                    else sets.push_back(parseSceneOverride(s));
+                  }
                   const Json& m = run.at("model_override");
                   const Study study(run.at("scene").get<std::string>(), sets,
-                                    ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>()});
+                                    ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>()}, studied);
                   writeToleranceFigures(report, lines, study, o->figures, o->quiet);
                 }
-                return 0;
+                return toleranceIncomplete(report) ? kExitNotReachable : 0;
               }
               throw UnitError(parts.front().file + ":1: a part of '" + command + "', which merge does not know");
             };

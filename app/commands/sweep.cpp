@@ -15,12 +15,13 @@ namespace app::commands {
 Command sweepCommand() {
   return {"sweep",
           "run a grid or a random design of experiments over scene values: one row per design (CSV or JSON lines)",
-          {{"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.02:0.04:3' -o diameters.csv",
+          {{"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:3' -o diameters.csv",
             "three wire diameters, every leg alike: DOF, FACT types and each motion's twist per design"},
-           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[0].from[0]=-0.5:0.5' --random 8 --seed 3 --format jsonl",
+           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[0].from[0]=20 mm:30 mm' --random 8 --seed 3 --format jsonl",
             "eight random designs, as JSON lines"},
-           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.02:0.04:6' --shard 2/3 -o part-2.csv",
-            "the second of three parts of a sweep, for `factstudio merge`"}},
+           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:6' --shard 1/2 -o part-1.csv",
+            "the first of two parts of a sweep (for a cluster), for `factstudio merge`"},
+           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:6' --shard 2/2 -o part-2.csv", "and the second"}},
           "some designs could not be analysed (their rows say why)",
           [](CLI::App& cli) {
             struct Options {

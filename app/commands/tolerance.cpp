@@ -19,7 +19,7 @@ Command toleranceCommand() {
             "with histograms and the sampled axes drawn as a family, in a gallery"},
            {"factstudio tolerance scenes/fig10-tca-robot.yaml --model linear --tolerance 'constraints[*].diameter=±2%' --samples 100 --shard 1/2 -o part-1.jsonl",
             "the first of two parts of a study, for `factstudio merge`"}},
-          "",
+          "some samples could not be analysed (the report counts them and quotes the first reason)",
           [](CLI::App& cli) {
             struct Options {
               SceneArgument scene;
@@ -47,10 +47,14 @@ Command toleranceCommand() {
             return [o]() {
               const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
               if (shard.given && !o->figures.empty()) throw UnitError("--figures is drawn from the whole study: give it to `factstudio merge` instead");
-              for (const std::string& t : o->tolerances) o->tolerance.specs.push_back(parseTolerance(t));
+              std::vector<std::string> studied;
+              for (const std::string& t : o->tolerances) {
+                o->tolerance.specs.push_back(parseTolerance(t));
+                studied.push_back(o->tolerance.specs.back().pattern);
+              }
               std::vector<SceneOverride> fixed;
               for (const std::string& s : o->scene.sets) fixed.push_back(parseSceneOverride(s));
-              const Study study(o->scene.path, fixed, o->scene.model);
+              const Study study(o->scene.path, fixed, o->scene.model, studied);
               const ToleranceStudy tolerance(study, o->tolerance);
               const auto [first, last] = shard.range(o->tolerance.samples);
               // Shard 1 carries the nominal design and the sensitivities; the others only samples.
@@ -64,6 +68,7 @@ Command toleranceCommand() {
                                                     std::to_string(o->scene.model.segments));
                 Json sets = Json::array();
                 for (const std::string& s : o->scene.sets) sets.push_back(s);
+                for (const std::string& p : studied) sets.push_back("#studied " + p);
                 const Json header{{"scene", study.path()},
                                   {"sets", sets},
                                   {"model_override", Json::array({o->scene.model.model, o->scene.model.activeLegs, o->scene.model.segments})},
@@ -79,7 +84,7 @@ Command toleranceCommand() {
               const std::string checked = jsonText(report);
               writeOutput(o->output, o->json ? checked + "\n" : toleranceText(report));
               if (!o->figures.empty()) writeToleranceFigures(report, lines, study, o->figures, o->tolerance.quiet);
-              return 0;
+              return toleranceIncomplete(report) ? kExitNotReachable : 0;
             };
           }};
 }

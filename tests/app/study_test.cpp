@@ -45,11 +45,22 @@ TEST_CASE("scene paths: [*] and * name every entry and key, in file order", "[st
   CHECK(moduli[0].path == "materials.silicone.E");
   CHECK(moduli[0].value == 316.0);
   CHECK(moduli[0].unit == "kPa");
-  // `calibration`: every calibration's scale, 1 where the file gives none.
-  const auto cal = app::studyNumbers(tree, "calibration", "fig10.yaml");
+  // Keys a study needs that the file leaves to their defaults are written in first.
+  const auto cal = app::studyDefaults(tree, "calibration", "fig10.yaml");
   REQUIRE(cal.size() == 1);
   CHECK(cal[0].path == "calibrations.fea.scale");
-  CHECK(cal[0].value == 1.0);
+  CHECK(cal[0].value == "1");
+  const auto chambers = app::studyDefaults(tree, "constraints[*].chambers.force_scale", "fig10.yaml");
+  REQUIRE(chambers.size() == 3);
+  CHECK(chambers[2].path == "constraints[2].chambers.force_scale");
+  CHECK(chambers[2].value == "[1, 1, 1]");
+  CHECK(app::studyDefaults(tree, "constraints[*].diameter", "fig10.yaml").empty());
+  const app::Study study(testing::source(kFig10), {}, linear(), {"calibration", "constraints[*].chambers.force_scale"});
+  const auto numbers2 = app::studyNumbers(study.tree(), "constraints[*].chambers.force_scale", "fig10.yaml");
+  REQUIRE(numbers2.size() == 9);
+  CHECK(numbers2[8].path == "constraints[2].chambers.force_scale[2]");
+  CHECK(numbers2[8].value == 1.0);
+  CHECK(app::studyNumbers(study.tree(), "calibration", "fig10.yaml").at(0).value == 1.0);
 
   CHECK_THROWS_WITH(app::sceneNumbers(tree, "constraints[*].diamter", "fig10.yaml"), Catch::Contains("fig10.yaml has no constraints[0].diamter"));
   CHECK_THROWS_WITH(app::sceneNumbers(tree, "constraints[*].name", "fig10.yaml"), Catch::Contains("constraints[0].name in fig10.yaml is not a number"));
@@ -68,6 +79,31 @@ TEST_CASE("scene paths: a wildcard --set changes every leg as an edited file doe
   const fact::Analysis a = fact::analyze(set.mechanism), b = fact::analyze(own.mechanism);
   CHECK(a.stiffness.matrix() == b.stiffness.matrix());
   CHECK(a.stiffness.matrix() != fact::analyze(app::loadScene(scene).mechanism).stiffness.matrix());
+}
+
+TEST_CASE("chambers: a chamber's force scale s at pressure p is the chamber at s p, on a linear calibration", "[study]") {
+  // With force proportional to pressure, scaling chamber 1's force by 0.8 must move the
+  // stage exactly as 0.8 of the pressure in chamber 1 does, by both models.
+  const std::vector<app::SceneOverride> linearCalibration{
+      {"calibrations.fea.points", "[{pressure: 0 psi, force: 0}, {pressure: 10 psi, force: 0.02 lbf, blocked_force: 0.9 lbf}]"}};
+  for (const char* model : {"linear", "large"}) {
+    INFO(model);
+    auto scaled = linearCalibration;
+    scaled.push_back({"constraints[0].chambers.force_scale", "[0.8, 1, 1]"});
+    auto lowered = linearCalibration;
+    lowered.push_back({"actuation[3].pressures", "[4 psi, 5 psi, 5 psi]"});
+    const app::Study a(testing::source(kFig10), scaled, app::ModelOverride{model, "", 0});
+    const app::Study b(testing::source(kFig10), lowered, app::ModelOverride{model, "", 0});
+    const app::DesignOutcome da = a.evaluate({}), db = b.evaluate({});
+    REQUIRE(da.error.empty());
+    REQUIRE(db.error.empty());
+    const fact::Twist ta = da.find("leg1 at 5 psi")->screw, tb = db.find("leg1 at 5 psi")->screw;
+    CHECK(ta.angular().norm() > 1e-3);
+    CHECK((ta.vector() - tb.vector()).norm() <= 1e-9 * ta.vector().norm());
+    // And it is not the unscaled motion.
+    const app::Study c(testing::source(kFig10), linearCalibration, app::ModelOverride{model, "", 0});
+    CHECK((c.evaluate({}).find("leg1 at 5 psi")->screw.vector() - ta.vector()).norm() > 1e-3 * ta.vector().norm());
+  }
 }
 
 TEST_CASE("sweep: a grid's rows are the designs edited into the file, first factor slowest", "[study]") {
@@ -361,9 +397,9 @@ TEST_CASE("fit: synthetic measurements give back their parameters within 3 stand
 TEST_CASE("fit: a parameter the measurements cannot see is reported as not identifiable", "[study][fit]") {
   // Fig. 10's calibration matches each pressure's force to the FEA's rotation, so the moduli
   // cannot move the matched motions: only the calibration's scale is seen.
-  const app::Study study(testing::source(kFig10), {}, linear());
   app::FitOptions o;
   o.free = {"materials.silicone.E", "materials.silicone.G", "calibration"};
+  const app::Study study(testing::source(kFig10), {}, linear(), o.free);
   o.measured = {"FEA 5 psi (Table 3)"};
   o.quiet = true;
   const Json r = app::SceneFit(study, o).run();

@@ -62,7 +62,7 @@ def from_help(binary: str):
         examples = text.split("Examples:\n")[1].split("\nExit codes:")[0]
         for line in examples.splitlines():
             if line.startswith("  factstudio "):
-                found.append((f"factstudio help {name}", line.strip(), 0))
+                found.append((f"factstudio help {name}",) + split_comment(line.strip()))
     return found
 
 
