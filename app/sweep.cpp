@@ -6,10 +6,15 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
+#include "app/figures.h"
+#include "app/gallery.h"
 #include "app/report_csv.h"
 #include "app/scene_paths.h"
 #include "app/units.h"
+#include "fact/analysis.h"
+#include "fact/mechanism.h"
 
 namespace app {
 
@@ -210,6 +215,40 @@ Json Sweep::describe() const {
               {"format", options_.format},
               {"designs", size()},
               {"header", header()}};
+}
+
+void writeSweepFigures(const Study& study, const Sweep& sweep, std::size_t first, std::size_t last, const std::string& view, const RenderOptions& ro,
+                       const std::string& dir, bool gallery) {
+  std::filesystem::create_directories(dir);
+  GallerySection sec;
+  sec.id = "sweep";
+  sec.title = "Sweep of " + study.nominal().name;
+  sec.description = fmt::format("{} designs; each figure is view '{}' of one design.", sweep.size(),
+                                view.empty() ? viewsOf(study.nominal()).front().name : view);
+  std::string failures;
+  for (std::size_t i = first; i < last; ++i) {
+    const std::vector<SceneOverride> inputs = sweep.design(i);
+    std::string caption;
+    for (const SceneOverride& o : inputs) caption += (caption.empty() ? "" : ", ") + o.path + " = " + o.value;
+    const std::string file = fmt::format("design-{:06d}.png", i);
+    try {
+      const Scene scene = study.scene(inputs);
+      const fact::Analysis a = fact::analyze(scene.mechanism);
+      renderView(scene, a, view.empty() ? viewsOf(scene).front() : findView(scene, view), ro, (std::filesystem::path(dir) / file).string());
+      sec.items.push_back({file, fmt::format("design {}", i), caption, GalleryItem::Kind::Image});
+    } catch (const fact::MechanismError& e) {
+      failures += fmt::format(" Design {} ({}): {}.", i, caption, e.what());
+    } catch (const SceneError& e) {
+      failures += fmt::format(" Design {} ({}): {}.", i, caption, e.what());
+    }
+  }
+  if (!failures.empty()) sec.description += " Not drawn:" + failures;
+  if (gallery) {
+    PageOptions page;
+    page.title = "FACT Studio sweep";
+    page.intro = "The designs of a sweep, one figure each; the table of their numbers is the sweep's output.";
+    writeFileAtomically((std::filesystem::path(dir) / "index.html").string(), pageHtml({sec}, page));
+  }
 }
 
 std::string mergeSweep(const std::vector<Part>& parts) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/render_jobs.h"
 #include "app/shards.h"
 #include "app/study.h"
 
@@ -58,6 +59,13 @@ class Sweep {
   SweepOptions options_;
   std::vector<std::string> motions_;
 };
+
+/// Figures of designs [first, last): `view` (the scene's first view when empty) of each
+/// design, drawn as `ro` says, into `dir`/design-NNNNNN.png, and with `gallery` an
+/// index.html listing them with their inputs. A design that cannot be read or analysed gets
+/// no image; the gallery says why.
+void writeSweepFigures(const Study& study, const Sweep& sweep, std::size_t first, std::size_t last, const std::string& view, const RenderOptions& ro,
+                       const std::string& dir, bool gallery);
 
 /// The output of the whole run from its parts, in order (merge).
 std::string mergeSweep(const std::vector<Part>& parts);

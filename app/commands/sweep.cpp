@@ -7,6 +7,8 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
+#include "app/figures.h"
+#include "app/render_jobs.h"
 #include "app/shards.h"
 #include "app/sweep.h"
 
@@ -19,6 +21,8 @@ Command sweepCommand() {
             "three wire diameters, every leg alike: DOF, FACT types and each motion's twist per design"},
            {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[0].from[0]=20 mm:30 mm' --random 8 --seed 3 --format jsonl",
             "eight random designs, as JSON lines"},
+           {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[0].from[0]=15:35:4' -o moved.csv --figures moved --view fig5a-wire1",
+            "and a figure of each design, in a gallery (moved/index.html)"},
            {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:6' --shard 1/2 -o part-1.csv",
             "the first of two parts of a sweep (for a cluster), for `factstudio merge`"},
            {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:6' --shard 2/2 -o part-2.csv", "and the second"}},
@@ -27,7 +31,7 @@ Command sweepCommand() {
             struct Options {
               SceneArgument scene;
               SweepOptions sweep;
-              std::string output, shard;
+              std::string output, shard, figures, view, size = "320x240";
             };
             auto o = std::make_shared<Options>();
             cli.add_option("scene", o->scene.path, "scene file (YAML); - reads it from standard input")->required();
@@ -41,6 +45,10 @@ Command sweepCommand() {
             cli.add_option("--format", o->sweep.format, "csv (default) or jsonl")->check(CLI::IsMember({"csv", "jsonl"}));
             cli.add_option("-o,--output", o->output, "write the rows here (default: standard output)");
             cli.add_option("--shard", o->shard, "K/N: compute the K-th of N equal blocks of designs and write it as a part for `factstudio merge`");
+            cli.add_option("--figures", o->figures,
+                           "also draw each design into this folder (design-NNNNNN.png, and an index.html when not sharded)");
+            cli.add_option("--view", o->view, "--figures: the view to draw (default: the scene's first)");
+            cli.add_option("--size", o->size, "--figures: image size WIDTHxHEIGHT (default 320x240)");
             cli.add_option("--threads", o->sweep.threads, "designs solved at once (default: every core)");
             cli.add_flag("-q,--quiet", o->sweep.quiet, "no progress on stderr");
             return [o]() {
@@ -51,6 +59,10 @@ Command sweepCommand() {
                 else fixed.push_back(parseSceneOverride(s));
               const Study study(o->scene.path, fixed, o->scene.model);
               const Sweep sweep(study, o->sweep);
+              if (!o->figures.empty()) {
+                parseSize(o->size);  // a bad size or view fails before anything is written
+                if (!o->view.empty()) findView(study.nominal(), o->view);
+              }
               const auto [first, last] = shard.range(sweep.size());
               std::size_t failed = 0;
               const std::string rows = sweep.rows(first, last, &failed);
@@ -62,6 +74,14 @@ Command sweepCommand() {
                 writeOutput(o->output, partHeaderLine(h) + rows);
               } else {
                 writeOutput(o->output, sweep.header() + rows);
+              }
+              if (!o->figures.empty()) {
+                RenderOptions ro;
+                ro.size = o->size;
+                ro.spp = 4;
+                ro.threads = o->sweep.threads;
+                ro.quiet = true;
+                writeSweepFigures(study, sweep, first, last, o->view, ro, o->figures, !shard.given);
               }
               if (failed > 0) std::cerr << fmt::format("factstudio: sweep: {} of {} designs could not be analysed; their rows say why\n", failed, last - first);
               return failed > 0 ? kExitNotReachable : 0;

@@ -134,6 +134,18 @@ TEST_CASE("sweep: a grid's rows are the designs edited into the file, first fact
   CHECK(rows.rfind("3,1,30,,3," + a.pfsType.name + "," + a.afsType.name + ",", 0) == 0);
 }
 
+TEST_CASE("sweep: --figures draws each design and a gallery of them", "[study]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.write("fig3.yaml", testing::shippedScene(kFig3));
+  const testing::Run r = testing::factstudio("sweep " + scene + " --set 'constraints[0].from[0]=15:35:3' -q -o " + tmp.file("rows.csv") + " --figures " +
+                                             tmp.file("figs") + " --view fig5a-wire1 --size 96x72");
+  REQUIRE(r.exitCode == 0);
+  for (int i = 0; i < 3; ++i) CHECK(std::filesystem::file_size(tmp.file("figs/design-00000" + std::to_string(i) + ".png")) > 500);
+  const std::string page = testing::slurp(tmp.file("figs/index.html"));
+  CHECK_THAT(page, Catch::Contains("design-000002.png") && Catch::Contains("constraints[0].from[0] = 35"));
+  CHECK(testing::slurp(tmp.file("rows.csv")).find("\n2,35,") != std::string::npos);
+}
+
 TEST_CASE("sweep: bad ranges are refused with the reason", "[study]") {
   CHECK_THROWS_WITH(app::parseSweepFactor("constraints[0].diameter=0.4:0.6:0", false), Catch::Contains("n must be at least 1"));
   CHECK_THROWS_WITH(app::parseSweepFactor("constraints[0].diameter=0.4:0.6:2.5", false), Catch::Contains("is not a whole number"));
@@ -449,6 +461,7 @@ TEST_CASE("studies: bad input is a clear error, exit 2, and no output", "[study]
       {"sweep " + fig3 + " --set 'constraints[*].diameter=0.8:1.2:3' --shard 4/3 -o " + out, "K must be from 1 to N = 3, not 4"},
       {"tolerance " + fig10 + " --tolerance 'constraints[*].diameter=±2%' --shard 3/2 -o " + out, "K must be from 1 to N = 2, not 3"},
       {"figures --scenes " + testing::source("scenes") + " --shard 0/2 -o " + out, "K must be from 1 to N"},
+      {"sweep " + fig3 + " --set 'constraints[*].diameter=0.8:1.2:3' --figures " + tmp.file("figs") + " --view nope -o " + out, "nope"},
       {"fit " + fig3 + " --free materials.wire.E -o " + out, "has no measured_motions to fit to"},
       {"fit " + fig10 + " --free materials.silicone.E -o " + out, "name the measured motions to fit to"},
       {"fit " + fig10 + " --measured 'FEA 7 psi' --free materials.silicone.E -o " + out, "has no measured motion of that name"},
