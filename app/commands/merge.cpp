@@ -57,22 +57,61 @@ void mergeFigures(const std::vector<Part>& parts, const std::string& out) {
   if (incomplete) std::cerr << "factstudio: merge: a large-deflection solve stopped short in one of the parts (its log says where)\n";
 }
 
+struct MergeOptions {
+  std::vector<std::string> parts;
+  std::string output, figures;
+  bool quiet = false;
+};
+
+int merge(const std::vector<Part>& parts, const MergeOptions& o) {
+  const std::string& command = parts.front().header.command;
+  if (command == "sweep") {
+    if (!o.figures.empty()) throw UnitError("merge --figures: a sweep's parts have no figures");
+    writeOutput(o.output, mergeSweep(parts));
+    return 0;
+  }
+  if (command == "figures") {
+    if (o.output.empty() || o.output == "-") throw UnitError("merge: the parts of `figures` are folders: give the merged folder with -o DIR");
+    mergeFigures(parts, o.output);
+    return 0;
+  }
+  if (command != "tolerance") throw UnitError(parts.front().file + ":1: a part of '" + command + "', which merge does not know");
+  const Json& run = parts.front().header.run;
+  std::vector<std::string> lines;
+  for (const Part& p : parts) lines.insert(lines.end(), p.lines.begin(), p.lines.end());
+  if (lines.size() != run.at("samples").get<std::size_t>())
+    throw UnitError(fmt::format("merge: the parts hold {} samples, but the run has {}: a part is damaged or cut short", lines.size(), run.at("samples").get<std::size_t>()));
+  const Json report = toleranceReport(run.at("description"), lines);
+  const std::string checked = jsonText(report);
+  writeOutput(o.output, run.at("format") == "json" ? checked + "\n" : toleranceText(report));
+  if (!o.figures.empty()) {
+    // The figures need the scene: read again as the run read it.
+    std::vector<SceneOverride> sets;
+    std::vector<std::string> studied;
+    for (const Json& j : run.at("sets")) {
+      const std::string s = j.get<std::string>();
+      if (s.rfind("#studied ", 0) == 0) studied.push_back(s.substr(9));
+      else sets.push_back(parseSceneOverride(s));
+    }
+    const Json& m = run.at("model_override");
+    const Study study(run.at("scene").get<std::string>(), sets, ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>()},
+                      studied);
+    writeToleranceFigures(report, lines, study, o.figures, o.quiet);
+  }
+  return toleranceIncomplete(report) ? kExitNotReachable : 0;
+}
+
 }  // namespace
 
 Command mergeCommand() {
   return {"merge",
-          "join the parts of a sharded sweep or tolerance study (--shard K/N) into the output of the whole run",
+          "join the parts of a sharded sweep, tolerance study or figures batch (--shard K/N) into the output of the whole run",
           {{"factstudio merge part-2.csv part-1.csv -o six-diameters.csv", "the two parts of sweep's examples, in any order, into the table the whole sweep writes"}},
           "a merged tolerance study has samples that could not be analysed, as the unsharded run would say",
           [](CLI::App& cli) {
-            struct Options {
-              std::vector<std::string> parts;
-              std::string output, figures;
-              bool quiet = false;
-            };
-            auto o = std::make_shared<Options>();
-            cli.add_option("parts", o->parts, "the part files, in any order (each shard once)")->required();
-            cli.add_option("-o,--output", o->output, "write the merged output here instead of standard output");
+            auto o = std::make_shared<MergeOptions>();
+            cli.add_option("parts", o->parts, "the part files (for figures, the part folders), in any order, each shard once")->required();
+            cli.add_option("-o,--output", o->output, "write the merged output here instead of standard output (figures: the merged folder)");
             cli.add_option("--figures", o->figures, "tolerance studies: also write the figures and gallery into this folder");
             cli.add_flag("-q,--quiet", o->quiet, "no progress on stderr");
             return [o]() {
@@ -88,43 +127,12 @@ Command mergeCommand() {
                 files.push_back(f.string());
               }
               const std::vector<Part> parts = readParts(files);
-              const std::string& command = parts.front().header.command;
-              if (command == "sweep") {
-                if (!o->figures.empty()) throw UnitError("merge --figures: a sweep's parts have no figures");
-                writeOutput(o->output, mergeSweep(parts));
-                return 0;
+              try {
+                return merge(parts, *o);
+              } catch (const Json::exception& e) {
+                // A part whose header reads but whose body does not: cut short, or edited.
+                throw UnitError("merge: a part is damaged (" + std::string(e.what()) + "); write it again with its --shard");
               }
-              if (command == "figures") {
-                if (o->output.empty() || o->output == "-") throw UnitError("merge: the parts of `figures` are folders: give the merged folder with -o DIR");
-                mergeFigures(parts, o->output);
-                return 0;
-              }
-              if (command == "tolerance") {
-                const Json& run = parts.front().header.run;
-                std::vector<std::string> lines;
-                for (const Part& p : parts) lines.insert(lines.end(), p.lines.begin(), p.lines.end());
-                if (lines.size() != run.at("samples").get<std::size_t>())
-                  throw UnitError(fmt::format("merge: the parts hold {} samples, but the run has {}: a part is damaged or cut short", lines.size(),
-                                              run.at("samples").get<std::size_t>()));
-                const Json report = toleranceReport(run.at("description"), lines);
-                const std::string checked = jsonText(report);
-                writeOutput(o->output, run.at("format") == "json" ? checked + "\n" : toleranceText(report));
-                if (!o->figures.empty()) {
-                  std::vector<SceneOverride> sets;
-                  std::vector<std::string> studied;
-                  for (const Json& j : run.at("sets")) {
-                    const std::string s = j.get<std::string>();
-                    if (s.rfind("#studied ", 0) == 0) studied.push_back(s.substr(9));
-                    else sets.push_back(parseSceneOverride(s));
-                  }
-                  const Json& m = run.at("model_override");
-                  const Study study(run.at("scene").get<std::string>(), sets,
-                                    ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>()}, studied);
-                  writeToleranceFigures(report, lines, study, o->figures, o->quiet);
-                }
-                return toleranceIncomplete(report) ? kExitNotReachable : 0;
-              }
-              throw UnitError(parts.front().file + ":1: a part of '" + command + "', which merge does not know");
             };
           }};
 }

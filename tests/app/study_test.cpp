@@ -322,6 +322,24 @@ TEST_CASE("shards: merged parts are the unsharded output byte for byte, in any o
   CHECK_THAT(notPart.err, Catch::Contains("not a part file"));
 }
 
+TEST_CASE("shards: a part cut short or edited is an error, not a crash", "[study][shards]") {
+  testing::TempDir tmp;
+  const std::string run = "tolerance " + testing::source(kFig10) + " --model linear --tolerance 'constraints[*].from=±0.02 in' --samples 10 -q";
+  REQUIRE(testing::factstudio(run + " --shard 1/2 -o " + tmp.file("p1")).exitCode == 0);
+  REQUIRE(testing::factstudio(run + " --shard 2/2 -o " + tmp.file("p2")).exitCode == 0);
+  const std::string whole = testing::slurp(tmp.file("p2"));
+  tmp.write("cut", whole.substr(0, whole.size() - 40));  // the last sample line cut in the middle
+  const testing::Run cut = testing::factstudio("merge " + tmp.file("p1") + " " + tmp.file("cut"));
+  CHECK(cut.exitCode == 2);
+  CHECK_THAT(cut.err, Catch::Contains("a part is damaged"));
+  CHECK(cut.out.empty());
+  std::string lines = whole.substr(0, whole.find('\n') + 1) + whole.substr(whole.find('\n', whole.find('\n') + 1) + 1);  // one sample dropped
+  tmp.write("short", lines);
+  const testing::Run shorter = testing::factstudio("merge " + tmp.file("p1") + " " + tmp.file("short"));
+  CHECK(shorter.exitCode == 2);
+  CHECK_THAT(shorter.err, Catch::Contains("the parts hold 9 samples, but the run has 10"));
+}
+
 TEST_CASE("shards: a sharded figures batch merges into the unsharded folder", "[study][shards]") {
   testing::TempDir tmp;
   std::filesystem::create_directories(tmp.file("scenes"));
