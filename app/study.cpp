@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -22,6 +23,8 @@ std::string sceneText(const std::string& path) {
     text << std::cin.rdbuf();
     return text.str();
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError({path, 0, 0}, "", "this is a folder, not a scene file");
   return detail::readTextFile(path, "scene file");
 }
 }  // namespace
