@@ -20,6 +20,11 @@ std::vector<double> niceTicks(double lo, double hi, int count) {
 
 std::string tickText(double value, double step) {
   char buffer[32];
+  // Whole ticks (counts, 10 to a million) as whole numbers: %g would write 10 as 1e+01.
+  if (step >= 1 && std::abs(value) < 1e7 && std::abs(value - std::round(value)) <= 1e-9 * step) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", value == 0 ? 0.0 : value);
+    return buffer;
+  }
   // Enough significant digits for the step to show: 0.25 with a step of 0.05, not 0.2.
   const int digits = std::clamp(int(std::ceil(std::log10(std::max(std::abs(value), step) / step))) + 1, 1, 12);
   std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);

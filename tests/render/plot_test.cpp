@@ -43,6 +43,11 @@ TEST_CASE("niceTicks: multiples of 1, 2 or 5 x 10^n that cover the range, over r
   CHECK(render::niceTicks(0, 9.3) == std::vector<double>{0, 2, 4, 6, 8});
   CHECK(render::tickText(0.25, 0.05) == "0.25");
   CHECK(render::tickText(1e-3, 5e-4) == "0.001");
+  // Whole ticks stay whole: a histogram's counts read 10, 20, 30, not 1e+01.
+  CHECK(render::tickText(10, 10) == "10");
+  CHECK(render::tickText(30, 10) == "30");
+  CHECK(render::tickText(250, 50) == "250");
+  CHECK(render::tickText(-0.0, 5) == "0");
 }
 
 TEST_CASE("A series that is zero to rounding is drawn flat on the zero line, not as noise", "[plot]") {
