@@ -2,7 +2,8 @@
 """Checks FACT Studio's JSON reports against the JSON Schemas in docs/schema/.
 
 Every paper scene's `analyze --json`, by the linear and the large-deflection model; a
-`loads` and a `loads --pressures` report; a `points-twist` report from Table 3's points.
+`loads` and a `loads --pressures` report; a `points-twist` report from Table 3's points; `tolerance` reports
+by both models and `fit` reports with and without an unidentifiable parameter.
 Then the check is shown to fail: a report with a required field removed, or with a
 mistyped one, must not validate.
 
@@ -57,6 +58,16 @@ def main():
     check("loads.schema.json", report("loads", "scenes/fig10-tca-robot.yaml", "--twist", "0 0 0 0 0 0.01", "--pressures"), "loads fig10 --pressures")
     check("points-twist.schema.json", report("points-twist", "--before", "scenes/measured/table3-0psi.csv", "--after",
                                              "scenes/measured/table3-9.3psi.csv", "--plane", "y=0", "--reference", "0,0,4.88"), "points-twist")
+    tolerance = report("tolerance", "scenes/fig10-tca-robot.yaml", "--model", "linear", "--tolerance", "constraints[*].from=±0.02 in",
+                       "--tolerance", "constraints[*].chambers.force_scale=±5%", "--samples", "50", "--quiet")
+    check("tolerance.schema.json", tolerance, "tolerance fig10")
+    check("tolerance.schema.json", report("tolerance", "scenes/fig10-tca-robot.yaml", "--model", "large", "--tolerance", "calibration=±10%",
+                                          "--samples", "8", "--quiet"), "tolerance fig10 --model large")
+    fit = report("fit", "scenes/fig10-tca-robot.yaml", "--model", "linear", "--measured", "FEA 5 psi (Table 3)", "--measured", "FEA 9.3 psi (Table 3)",
+                 "--free", "constraints[0].from[0]", "--free", "materials.silicone.E")
+    check("fit.schema.json", fit, "fit fig10")
+    check("fit.schema.json", report("fit", "scenes/fig10-tca-robot.yaml", "--model", "linear", "--measured", "FEA 5 psi (Table 3)", "--free",
+                                    "materials.silicone.E", "--free", "calibration", "--quiet"), "fit fig10, not identifiable")
     print(f"{checked} reports checked against docs/schema/, {failures} did not validate")
 
     # The schemas can fail: broken copies of a real report must be refused.
@@ -77,6 +88,15 @@ def main():
             j["units"]["pressure"] = "N/mm^2"
         if not any(True for _ in validator("analysis.schema.json").iter_errors(j)):
             broken.append(change)
+    # And the study reports' schemas refuse a number where the fit has none, and a missing statistic.
+    j = copy.deepcopy(fit)
+    j["parameters"][0]["identifiable"] = False
+    if not any(True for _ in validator("fit.schema.json").iter_errors(j)):
+        broken.append("fit: a value for an unidentifiable parameter")
+    j = copy.deepcopy(tolerance)
+    del j["motions"][0]["quantities"][0]["predicted_sd"]
+    if not any(True for _ in validator("tolerance.schema.json").iter_errors(j)):
+        broken.append("tolerance: no first-order sd")
     if broken:
         print("the schema accepts broken reports: " + ", ".join(broken))
     return 1 if failures or broken or checked == 0 else 0
