@@ -84,7 +84,7 @@ Sweep::Sweep(const Study& study, SweepOptions options) : study_(study), options_
   if (options_.format != "csv" && options_.format != "jsonl") throw UnitError("--format " + options_.format + ": expected csv or jsonl");
   double designs = 1;
   for (const SweepFactor& f : options_.factors) designs *= f.count;
-  if (options_.random == 0 && designs > 1e8) throw UnitError(fmt::format("sweep: the grid has {:.3g} designs, more than the 10^8 a sweep may have", designs));
+  if (options_.random == 0 && designs > 1e9) throw UnitError(fmt::format("sweep: the grid has {:.3g} designs, more than the 10^9 a sweep may have", designs));
   // The first design read as a scene: a misspelt key, a value of the wrong kind, fails
   // here as the user's mistake, not as a table of failed rows. (A design the analysis
   // rejects, a leg of zero length, is a row that says so.)

@@ -102,6 +102,8 @@ std::string ToleranceParameter::textOf(double value) const { return unit.empty()
 ToleranceStudy::ToleranceStudy(const Study& study, ToleranceOptions options) : study_(study), options_(std::move(options)) {
   if (options_.specs.empty()) throw UnitError("tolerance: give at least one --tolerance PATH=±X");
   if (options_.samples < 2) throw UnitError("--samples must be at least 2 (a spread needs two samples)");
+  // The report's quantiles need every sample in memory at once (about 1 kB each).
+  if (options_.samples > 2000000) throw UnitError("--samples may be at most 2000000 (the quantiles hold every sample in memory)");
   if (options_.distribution != "uniform" && options_.distribution != "normal")
     throw UnitError("--distribution " + options_.distribution + ": expected uniform or normal");
   const UnitSystem& units = study_.nominal().units;

@@ -64,6 +64,11 @@ Command sweepCommand() {
                 if (!o->view.empty()) findView(study.nominal(), o->view);
               }
               const auto [first, last] = shard.range(sweep.size());
+              // A run holds its rows in memory until they are written whole.
+              constexpr std::size_t kMostPerRun = 5000000;
+              if (last - first > kMostPerRun)
+                throw UnitError(fmt::format("sweep: this run would hold {} designs, and one run holds at most {}: cut it into parts with --shard K/N", last - first,
+                                            kMostPerRun));
               std::size_t failed = 0;
               const std::string rows = sweep.rows(first, last, &failed);
               if (shard.given) {

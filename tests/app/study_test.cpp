@@ -480,6 +480,8 @@ TEST_CASE("studies: bad input is a clear error, exit 2, and no output", "[study]
       {"tolerance " + fig10 + " --tolerance 'constraints[*].diameter=±2%' --shard 3/2 -o " + out, "K must be from 1 to N = 2, not 3"},
       {"figures --scenes " + testing::source("scenes") + " --shard 0/2 -o " + out, "K must be from 1 to N"},
       {"sweep " + fig3 + " --set 'constraints[*].diameter=0.8:1.2:3' --figures " + tmp.file("figs") + " --view nope -o " + out, "nope"},
+      {"sweep " + fig3 + " --set 'constraints[*].diameter=0.8:1.2:6000000' -o " + out, "cut it into parts with --shard K/N"},
+      {"tolerance " + fig10 + " --tolerance 'constraints[*].diameter=±2%' --samples 3000000 -o " + out, "--samples may be at most 2000000"},
       {"fit " + fig3 + " --free materials.wire.E -o " + out, "has no measured_motions to fit to"},
       {"fit " + fig10 + " --free materials.silicone.E -o " + out, "name the measured motions to fit to"},
       {"fit " + fig10 + " --measured 'FEA 7 psi' --free materials.silicone.E -o " + out, "has no measured motion of that name"},
