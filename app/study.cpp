@@ -58,9 +58,24 @@ Scene Study::scene(const std::vector<SceneOverride>& overrides) const {
 }
 
 DesignOutcome Study::evaluate(const std::vector<SceneOverride>& overrides) const {
+  // From a copy of the parsed tree, a fraction of a parse; a copy has no lines, so a design
+  // that fails is read again from the text, for an error that says where.
+  YAML::Node copy;
+  {
+    const std::lock_guard<std::mutex> g(treeLock_);
+    copy = YAML::Clone(tree_);
+  }
+  DesignOutcome d = evaluateTree(copy, overrides);
+  return d.error.empty() ? d : evaluateParsed(overrides);
+}
+
+DesignOutcome Study::evaluateParsed(const std::vector<SceneOverride>& overrides) const { return evaluateTree(freshTree(), overrides); }
+
+DesignOutcome Study::evaluateTree(YAML::Node tree, const std::vector<SceneOverride>& overrides) const {
   Scene s;
   try {
-    s = scene(overrides);
+    s = parseScene(tree, path_, overrides);
+    s.model = model_;
   } catch (const SceneError& e) {
     DesignOutcome out;
     out.error = e.what();
@@ -82,10 +97,22 @@ std::vector<DesignOutcome> Study::evaluateAll(std::size_t count, const std::func
   std::mutex lock;
   std::exception_ptr failure;
   const auto work = [&] {
-    // Each design parses its own tree, so that threads share no yaml-cpp node.
+    // Each thread parses the scene once and reads each design from a copy of its own tree,
+    // so that threads share no yaml-cpp node (see evaluate()).
+    YAML::Node own;
+    try {
+      own = freshTree();
+    } catch (...) {
+      const std::lock_guard<std::mutex> g(lock);
+      if (!failure) failure = std::current_exception();
+      next = count;
+      return;
+    }
     for (std::size_t i = next++; i < count; i = next++) {
       try {
-        out[i] = evaluate(overridesOf(i));
+        const std::vector<SceneOverride> overrides = overridesOf(i);
+        out[i] = evaluateTree(YAML::Clone(own), overrides);
+        if (!out[i].error.empty()) out[i] = evaluateParsed(overrides);
       } catch (...) {
         const std::lock_guard<std::mutex> g(lock);
         if (!failure) failure = std::current_exception();

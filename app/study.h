@@ -6,6 +6,7 @@
 // core and come back in order: the output does not depend on the thread count.
 
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ class Study {
   /// The scene with `overrides` applied (throws SceneError, UnitError).
   Scene scene(const std::vector<SceneOverride>& overrides) const;
   /// The design with `overrides` analysed; a design the reader rejects gets its message
-  /// in `error`, as one the analysis rejects does.
+  /// (with its line) in `error`, as one the analysis rejects does.
   DesignOutcome evaluate(const std::vector<SceneOverride>& overrides) const;
 
   /// `evaluate` for each of `count` designs, `overridesOf(i)` giving design i's values, on
@@ -48,6 +49,11 @@ class Study {
   /// A tree of the text with the fixed overrides, for one reading (a parse keeps the lines
   /// that errors name, which yaml-cpp's copies lose).
   YAML::Node freshTree() const;
+  /// The design read from `tree` (which its overrides change) and analysed.
+  DesignOutcome evaluateTree(YAML::Node tree, const std::vector<SceneOverride>& overrides) const;
+  /// The design read from a fresh parse of the text: slower than a copy, with lines.
+  DesignOutcome evaluateParsed(const std::vector<SceneOverride>& overrides) const;
+  mutable std::mutex treeLock_;  // tree_ is copied from any thread
   std::string path_, text_, identity_;
   std::vector<SceneOverride> fixed_;
   YAML::Node tree_;

@@ -2,8 +2,9 @@
 // by the linear and the large-deflection model, on one thread and on every core. Baseline,
 // measured in the same run: the same scene read, analysed and its motions computed
 // directly (loadScene + analyze + computeMotions), with no study around it. The ratio of
-// samples/s (one thread) to designs/s is the study's own cost per design: writing the
-// perturbed values, parsing the tree again, and reducing the motions to numbers.
+// samples/s (one thread) to designs/s is what the study's way of reading a design costs or
+// saves: it copies a tree parsed once and writes the perturbed values into it, where the
+// direct path parses the file's text each time.
 
 #include <benchmark/benchmark.h>
 

@@ -390,7 +390,15 @@ std::vector<app::SceneOverride> syntheticMeasurements(const std::string& scene, 
 }  // namespace
 
 TEST_CASE("fit: synthetic measurements give back their parameters within 3 standard errors (100 trials)", "[study][fit]") {
-  const std::string scene = testing::source(kFig10);
+  // Fig. 10 with only the two motions the fit compares (its views and the other entries
+  // cut away), so that each of the trials' thousands of evaluations solves two motions.
+  testing::TempDir tmp;
+  std::string text = testing::shippedScene(kFig10);
+  text = text.substr(0, text.find("\nactuation:")) +
+         "\nactuation:\n"
+         "  - {name: leg1 at 5 psi, constraint: leg1, pressures: [5 psi, 5 psi, 5 psi]}\n"
+         "  - {name: leg1 at 9.3 psi, constraint: leg1, pressures: [9.3 psi, 9.3 psi, 9.3 psi]}\n";
+  const std::string scene = tmp.write("fig10-two-motions.yaml", text);
   const std::vector<std::string> free{"constraints[0].from[0]", "constraints[0].from[1]", "constraints[1].from[0]"};
   const std::vector<double> nominal{1.5574, 0.0, -0.7787};
   const double noise = 2e-4;  // in, per coordinate
