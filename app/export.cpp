@@ -8,6 +8,7 @@
 #include "app/figures.h"
 #include "geometry/module.h"
 #include "render/gltf.h"
+#include "render/escape.h"
 #include "render/output_file.h"
 
 namespace app {
@@ -43,7 +44,8 @@ void exportViewForGallery(const Scene& scene, const ViewSpec& view, const geomet
   const std::string bytes = render::gltfBytes(figure, scene.name + ": " + view.name, nullptr, true);
   const std::filesystem::path at = std::filesystem::path(dir) / file;
   render::writeFileAtomically(at.string(), bytes);
-  render::writeFileAtomically(at.string() + ".js", "factModel(\"" + file + "\", \"" + render::base64(bytes) + "\");\n");
+  // The name is data: a JavaScript string literal, whatever the scene's file is called.
+  render::writeFileAtomically(at.string() + ".js", "factModel(" + render::jsString(file) + ", \"" + render::base64(bytes) + "\");\n");
 }
 
 bool installViewer(const std::string& dir) {
@@ -55,7 +57,7 @@ bool installViewer(const std::string& dir) {
   std::string tried;
   for (const std::filesystem::path& p : places) {
     if (std::filesystem::is_regular_file(p / "viewer.js", ec)) {
-      std::filesystem::copy_file(p / "viewer.js", std::filesystem::path(dir) / "factstudio-viewer.js", std::filesystem::copy_options::overwrite_existing);
+      render::copyFileAtomically((p / "viewer.js").string(), (std::filesystem::path(dir) / "factstudio-viewer.js").string());
       return true;
     }
     tried += (tried.empty() ? "" : ", ") + p.string();

@@ -2,7 +2,7 @@
 #include "app/number_text.h"
 
 #include "render/output_file.h"
-#include "render/xml_text.h"
+#include "render/escape.h"
 
 #include <fmt/format.h>
 
@@ -146,6 +146,10 @@ const char* kLiveReload = R"js(
 
 std::string htmlEscape(const std::string& text) { return render::xmlEscape(text); }
 
+// A file beside the page as an attribute's link: URL-encoded, so '#', '?' and '%' in a
+// scene's file name stay in the name, then HTML-escaped.
+std::string linkTo(const std::string& file) { return htmlEscape(render::urlPathEscape(file)); }
+
 std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& analysis) {
   std::vector<std::string> parts;
   const std::string pfs = analysis.is_object() ? str(analysis["freedom_space"], "type") : "";
@@ -279,38 +283,38 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
   if (!o.intro.empty()) h << "<p class=\"desc\">" << htmlEscape(o.intro) << "</p>\n";
   if (sections.size() > 1) {
     h << "<nav>";
-    for (const GallerySection& s : sections) h << "<a href=\"#" << htmlEscape(s.id) << "\">" << htmlEscape(s.title) << "</a>";
+    for (const GallerySection& s : sections) h << "<a href=\"#" << linkTo(s.id) << "\">" << htmlEscape(s.title) << "</a>";
     h << "</nav>\n";
   }
   h << "<p id=\"image-status\"></p>\n</header>\n";
   for (const GallerySection& s : sections) {
-    h << "<section id=\"" << htmlEscape(s.id) << "\">\n<h2>" << htmlEscape(s.title) << "</h2>\n";
+    h << "<section id=\"" << linkTo(s.id) << "\">\n<h2>" << htmlEscape(s.title) << "</h2>\n";
     if (!s.description.empty()) h << "<p class=\"desc\">" << htmlEscape(s.description) << "</p>\n";
     if (!s.error.empty()) h << "<div class=\"error\" id=\"error\">" << htmlEscape(s.error) << "</div>\n";
     if (!s.note.empty()) h << "<p class=\"note\" id=\"status\">" << htmlEscape(s.note) << "</p>\n";
     if (!s.links.empty()) {
       h << "<p class=\"links\">";
-      for (const auto& [text, href] : s.links) h << "<a href=\"" << htmlEscape(href) << "\">" << htmlEscape(text) << "</a>";
+      for (const auto& [text, href] : s.links) h << "<a href=\"" << linkTo(href) << "\">" << htmlEscape(text) << "</a>";
       h << "</p>\n";
     }
     if (!s.items.empty()) {
       h << "<div class=\"figures\">\n";
       for (const GalleryItem& it : s.items) {
         h << (it.stale ? "<figure class=\"stale\"><p class=\"stale-mark\">Stale: drawn from an earlier save, being redrawn</p>" : "<figure>");
-        const std::string src = htmlEscape(it.file) + bust;
+        const std::string src = linkTo(it.file) + bust;
         if (it.kind == GalleryItem::Kind::Animation && std::filesystem::path(it.file).extension() == ".mp4")
           h << "<video controls loop muted src=\"" << src << "\"></video>";
         else if (it.kind == GalleryItem::Kind::Animation && std::filesystem::path(it.file).extension().empty())
           h << "<a href=\"" << src << "\">frames</a>";
         else
           // Full size on a click; for a reader who cannot see it, the alt text says what it shows.
-          h << "<a href=\"" << htmlEscape(it.file) << "\"><img src=\"" << src << "\" alt=\"" << htmlEscape(it.caption.empty() ? it.title : it.caption) << "\"></a>";
+          h << "<a href=\"" << linkTo(it.file) << "\"><img src=\"" << src << "\" alt=\"" << htmlEscape(it.caption.empty() ? it.title : it.caption) << "\"></a>";
         if (o.viewer && !it.model.empty())
-          h << "<div class=\"viewer3d\" data-id=\"" << htmlEscape(it.model) << "\" data-model=\"" << htmlEscape(it.model) << ".js" << bust
+          h << "<div class=\"viewer3d\" data-id=\"" << htmlEscape(it.model) << "\" data-model=\"" << linkTo(it.model + ".js") << bust
             << "\"><button type=\"button\">3D view</button></div>";
         h << "<figcaption><b>" << htmlEscape(it.title) << "</b><span class=\"caption\">" << htmlEscape(it.caption) << "</span>";
-        for (const auto& [text, href] : it.links) h << " <a href=\"" << htmlEscape(href) << "\">" << htmlEscape(text) << "</a>";
-        if (!it.model.empty()) h << " <a href=\"" << htmlEscape(it.model) << "\">glTF</a>";
+        for (const auto& [text, href] : it.links) h << " <a href=\"" << linkTo(href) << "\">" << htmlEscape(text) << "</a>";
+        if (!it.model.empty()) h << " <a href=\"" << linkTo(it.model) << "\">glTF</a>";
         h << "</figcaption></figure>\n";
       }
       h << "</div>\n";
@@ -333,6 +337,12 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) { render::writeFileAtomically(path, text); }
+
+std::size_t failedScenes(const std::vector<GallerySection>& sections) {
+  std::size_t n = 0;
+  for (const GallerySection& s : sections) n += !s.error.empty();
+  return n;
+}
 
 std::string figuresPageHtml(const std::vector<GallerySection>& sections, int scenesDrawn, std::size_t failed, int spp, bool viewer) {
   PageOptions page;

@@ -44,6 +44,9 @@ struct PageOptions {
 
 std::string htmlEscape(const std::string& text);
 
+/// The sections that show an error: the scenes of a batch that failed, whole or in part.
+std::size_t failedScenes(const std::vector<GallerySection>& sections);
+
 /// A section as JSON and back, exactly: how a shard of `figures` hands its sections to
 /// `merge`, which writes the page.
 Json sectionJson(const GallerySection& section);

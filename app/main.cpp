@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "app/commands/command.h"
+#include "app/terminal_stream.h"
+#include "geometry/file_access.h"
 
 namespace {
 
@@ -39,11 +41,21 @@ std::string unknownOptionHint(const CLI::App& sub, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace app::commands;
+  // Never freed: the streams flush through them as the process exits.
+  std::cout.rdbuf(new app::TerminalSafeBuffer(std::cout.rdbuf()));
+  std::cerr.rdbuf(new app::TerminalSafeBuffer(std::cerr.rdbuf()));
   CLI::App cli{"FACT Studio: analysis and synthesis of soft parallel robots made of active constraints"};
   cli.name("factstudio");  // not argv[0]: usage lines read as a user types them
   cli.require_subcommand(1);
   cli.set_version_flag("-V,--version", versionText());
   cli.footer("\n`factstudio help COMMAND` shows a command's options, examples and exit codes.");
+  // Before or after the command: `factstudio --confine . figures` or `factstudio figures --confine .`.
+  std::string confine;
+  cli.add_option("--confine", confine,
+                 "read only files inside DIR, links resolved (scenes, meshes and the files they name, point files): for a service or CI job that "
+                 "runs scenes it did not write; FACTSTUDIO_CONFINE=DIR does the same")
+      ->type_name("DIR");
+  cli.fallthrough();
 
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   std::vector<std::string> names;
@@ -84,6 +96,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!confine.empty()) geometry::setReadConfinement(confine);
+    else (void)geometry::readConfinement();  // a bad FACTSTUDIO_CONFINE is said before anything runs
     for (auto& [sub, run] : commands)
       if (*sub) return run();
     return kExitBadInput;

@@ -4,15 +4,12 @@
 #include <sstream>
 
 #include "app/scene.h"
+#include "app/yaml_reader.h"
 
 namespace app {
 
 fact::StagePoints readStagePoints(const std::string& path, const UnitSystem& units) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw SceneError({path, 0, 0}, "", "cannot open the points file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseStagePoints(text.str(), path, units);
+  return parseStagePoints(detail::readTextFile(path, "points file"), path, units);
 }
 
 fact::StagePoints parseStagePoints(const std::string& content, const std::string& path, const UnitSystem& units) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/gallery.h"
+#include "render/output_file.h"
 
 namespace app {
 
@@ -143,7 +144,7 @@ std::map<std::string, std::string> analysisCsv(const Json& r) {
 }
 
 void writeAnalysisCsv(const Json& report, const std::string& dir) {
-  std::filesystem::create_directories(dir);
+  render::makeOutputFolder(dir);
   for (const auto& [name, text] : analysisCsv(report)) writeFileAtomically((std::filesystem::path(dir) / name).string(), text);
 }
 

@@ -68,6 +68,10 @@ MeshRef meshRef(const Reader& rd, const YAML::Node& parent, const std::string& f
   const auto hash = spec.rfind('#');
   std::filesystem::path file = hash == std::string::npos ? spec : spec.substr(0, hash);
   if (file.is_relative()) file = std::filesystem::path(scenePath).parent_path() / file;
+  // Under a confinement, a file outside it is refused in the same words whether or not it
+  // exists (geometry/file_access.h).
+  if (!geometry::readAllowed(file.string()))
+    rd.fail(parent["mesh"], field + ".mesh", "will not read '" + file.string() + "': it lies outside " + geometry::readConfinement() + ", the folder this run is confined to");
   if (!std::filesystem::exists(file)) rd.fail(parent["mesh"], field + ".mesh", "no such mesh file '" + file.string() + "'");
   if (std::filesystem::is_directory(file)) rd.fail(parent["mesh"], field + ".mesh", "'" + file.string() + "' is a folder, not a mesh file");
   ref.spec = file.string() + (hash == std::string::npos ? "" : spec.substr(hash));
@@ -114,10 +118,7 @@ struct OutputFields {
   const std::vector<ViewSpec>& views;
 
   std::string name(const YAML::Node& n, const std::string& field, const char* what) const {
-    const std::string v = rd.string(rd.require(n, "name", field), field + ".name");
-    if (v.empty() || v.find_first_of("/\\ ") != std::string::npos)
-      rd.fail(n["name"], field + ".name", std::string("a ") + what + " name must be non-empty, without spaces or slashes (it names the output file)");
-    return v;
+    return rd.fileName(rd.require(n, "name", field), field + ".name", what);
   }
   void view(const YAML::Node& n, const std::string& field, std::string& out) const {
     if (!n["view"]) return;
@@ -643,9 +644,7 @@ class SceneReader {
         ViewSpec view;
         view.where = rd.at(v);
         if (v["model"]) view.model = modelName(rd, v["model"], field + ".model");
-        view.name = rd.string(rd.require(v, "name", field), field + ".name");
-        if (view.name.empty() || view.name.find_first_of("/\\ ") != std::string::npos)
-          rd.fail(v["name"], field + ".name", "a view name must be non-empty, without spaces or slashes (it names the output file)");
+        view.name = rd.fileName(rd.require(v, "name", field), field + ".name", "view");
         if (viewNames.count(view.name)) rd.fail(v["name"], field + ".name", "duplicate view name '" + view.name + "'");
         viewNames.insert(view.name);
         if (const YAML::Node c = v["camera"]) {
@@ -796,10 +795,7 @@ bool looksLikeScene(const std::string& path) {
 
 Scene loadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
   if (path == "-") {
-    std::ostringstream text;
-    text << std::cin.rdbuf();
-    if (!std::cin.good() && !std::cin.eof()) throw SceneError({"<stdin>", 0, 0}, "", "cannot read the scene from standard input");
-    return parseScene(text.str(), "<stdin>", overrides);
+    return parseScene(detail::readStandardInput("scene"), "<stdin>", overrides);
   }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))

@@ -16,6 +16,7 @@
 
 #include "app/units.h"
 #include "app/yaml_reader.h"
+#include "app/yaml_reader.h"
 
 namespace app {
 
@@ -279,7 +280,11 @@ namespace detail {
 void applyOverride(YAML::Node& root, const SceneOverride& o, const std::string& file) {
   YAML::Node value;
   try {
-    value = unmarked(YAML::Load(o.value));
+    const YAML::Node parsed = YAML::Load(o.value);
+    // Before it is copied: a value of aliases of aliases expands to billions of values.
+    if (!detail::withinExpandedSize(parsed, 10'000))
+      throw UnitError("--set " + o.path + ": the value expands to more than 10000 values through its aliases (*name)");
+    value = unmarked(parsed);
   } catch (const YAML::Exception& e) {
     throw UnitError("--set " + o.path + ": the value \"" + o.value + "\" is not YAML (" + e.msg + ")");
   }

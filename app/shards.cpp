@@ -7,10 +7,12 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <algorithm>
 #include <sstream>
 
 #include "app/gallery.h"
 #include "app/units.h"
+#include "geometry/file_access.h"
 
 namespace app {
 
@@ -62,12 +64,78 @@ std::string partHeaderLine(const PartHeader& h) {
   return kPartMark + j.dump() + "\n";
 }
 
+namespace {
+// A part holds a block of a study's rows: far more than a scene, and still read whole.
+constexpr std::uintmax_t kMaxPartBytes = 1ull << 30;
+}  // namespace
+
+namespace {
+const std::string kPartEndMark = "#factstudio-part-end ";
+
+// The closing line's check of a part's text: whole lines, unchanged, none missing or added.
+void checkWhole(const std::string& file, const std::string& text) {
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw UnitError(fmt::format("{}:{}: the part holds a NUL byte: it is damaged; write it again with its --shard", file, 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')));
+  if (const auto cr = text.find('\r'); cr != std::string::npos)
+    throw UnitError(fmt::format("{}:{}: the part has CRLF line ends: it was changed since it was written (parts end lines with LF only)", file,
+                                1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(cr), '\n')));
+  if (text.empty() || text.back() != '\n') throw UnitError(file + ": the part ends in the middle of a line: it was cut short; write it again with its --shard");
+  const std::size_t lastStart = text.rfind('\n', text.size() - 2) + 1;  // 0 when there is one line
+  const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  if (text.compare(lastStart, kPartEndMark.size(), kPartEndMark) != 0)
+    throw UnitError(fmt::format("{}:{}: the part has no closing line (\"{}{{...}}\"): it was cut short; write it again with its --shard", file, lines, kPartEndMark));
+  const std::size_t bodyStart = text.find('\n') + 1;
+  const std::string body = bodyStart <= lastStart ? text.substr(bodyStart, lastStart - bodyStart) : std::string();
+  std::size_t declared = 0;
+  std::string digest;
+  try {
+    const Json end = Json::parse(text.substr(lastStart + kPartEndMark.size()));
+    declared = end.at("lines").get<std::size_t>();
+    digest = end.at("digest").get<std::string>();
+  } catch (const Json::exception& e) {
+    throw UnitError(fmt::format("{}:{}: the part's closing line is damaged ({})", file, lines, e.what()));
+  }
+  const auto bodyLines = static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n'));
+  if (bodyLines != declared)
+    throw UnitError(fmt::format("{}: the part holds {} lines between its header and its closing line, which says {}: lines were removed or added", file, bodyLines, declared));
+  if (digestOf(body) != digest) throw UnitError(file + ": the part's lines are not the ones it was written with (their digest differs): a line was changed");
+}
+}  // namespace
+
+std::string partText(const PartHeader& h, const std::string& body) {
+  const auto lines = static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n'));
+  return partHeaderLine(h) + body + kPartEndMark + Json{{"lines", lines}, {"digest", digestOf(body)}}.dump() + "\n";
+}
+
+void checkPartRows(const Part& part, std::size_t total, const std::function<std::size_t(const std::string&)>& indexOf) {
+  const auto [first, last] = part.header.shard.range(total);
+  if (part.lines.size() != last - first)
+    throw UnitError(fmt::format("{}: part {}/{} of {} holds {} rows, but its block has {} (items {} to {})", part.file, part.header.shard.k, part.header.shard.n, total,
+                                part.lines.size(), last - first, first, last - 1));
+  for (std::size_t i = 0; i < part.lines.size(); ++i) {
+    std::size_t named = 0;
+    try {
+      named = indexOf(part.lines[i]);
+    } catch (const std::exception&) {
+      throw UnitError(fmt::format("{}:{}: the row does not say which item it is", part.file, i + 2));
+    }
+    if (named != first + i)
+      throw UnitError(fmt::format("{}:{}: the row is of item {}, but item {} belongs here: it was moved or copied from another part", part.file, i + 2, named, first + i));
+  }
+}
+
 std::vector<Part> readParts(const std::vector<std::string>& files) {
   if (files.empty()) throw UnitError("merge: no part files given");
   std::vector<Part> parts;
   for (const std::string& file : files) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw UnitError(file + ": cannot open this part file");
+    std::istringstream in;
+    try {
+      in.str(geometry::readFileChecked(file, "part file", kMaxPartBytes));
+    } catch (const geometry::ReadRefused& e) {
+      throw UnitError(e.what());
+    }
+    const bool isPart = in.str().rfind(kPartMark, 0) == 0;
+    if (isPart) checkWhole(file, in.str());
     Part p;
     p.file = file;
     std::string line;
@@ -87,6 +155,7 @@ std::vector<Part> readParts(const std::vector<std::string>& files) {
     if (p.header.shard.n < 1 || p.header.shard.k < 1 || p.header.shard.k > p.header.shard.n)
       throw UnitError(fmt::format("{}:1: the part's header says shard {}/{}, which is not one", file, p.header.shard.k, p.header.shard.n));
     while (std::getline(in, line)) p.lines.push_back(line);
+    p.lines.pop_back();  // the closing line, checked above
     if (in.bad()) throw UnitError(file + ": cannot read this part file");
     parts.push_back(std::move(p));
   }

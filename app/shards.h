@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,12 @@ struct PartHeader {
 };
 std::string partHeaderLine(const PartHeader& h);
 
+/// A whole part file: the header line, `body` (lines, each ending in a newline), and a last
+/// line `#factstudio-part-end {"lines": N, "digest": D}` over the body, by which `merge`
+/// knows a part that was cut short, had lines removed, repeated or changed, or was re-saved
+/// with other line ends.
+std::string partText(const PartHeader& h, const std::string& body);
+
 /// A part read back: its header and the lines after it.
 struct Part {
   std::string file;
@@ -49,13 +56,19 @@ struct Part {
 };
 
 /// Reads part files and puts them in shard order, checking that they are every shard of
-/// one run, each once. Throws UnitError naming a file that is not a part, a part of
+/// one run, each once, and that each is whole as written (its closing line). Throws
+/// UnitError naming a file that is not a part, a damaged part (file:line), a part of
 /// another run, and a missing or repeated shard.
 std::vector<Part> readParts(const std::vector<std::string>& files);
 
 /// Writes `text` to `path` (through a temporary file and a rename), or to standard output
 /// when `path` is empty or "-".
 void writeOutput(const std::string& path, const std::string& text);
+
+/// Checks that `part` holds the rows of its shard's block of `total` items, in order: as
+/// many lines as the block has, the i-th naming item first + i by `indexOf` (which returns
+/// the index a line names, or throws). Throws UnitError naming the part and line.
+void checkPartRows(const Part& part, std::size_t total, const std::function<std::size_t(const std::string&)>& indexOf);
 
 /// A counter-based random number: the same (seed, stream, index) always gives the same
 /// value in [0, 1), on every machine and in whatever order they are drawn (SplitMix64).

@@ -19,9 +19,7 @@ namespace app {
 namespace {
 std::string sceneText(const std::string& path) {
   if (path == "-") {
-    std::ostringstream text;
-    text << std::cin.rdbuf();
-    return text.str();
+    return detail::readStandardInput("scene");
   }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw SceneError({path, 0, 0}, "", "this is a folder, not a scene file");

@@ -15,6 +15,7 @@
 #include "app/units.h"
 #include "fact/analysis.h"
 #include "fact/mechanism.h"
+#include "render/output_file.h"
 
 namespace app {
 
@@ -219,7 +220,7 @@ Json Sweep::describe() const {
 
 void writeSweepFigures(const Study& study, const Sweep& sweep, std::size_t first, std::size_t last, const std::string& view, const RenderOptions& ro,
                        const std::string& dir, bool gallery) {
-  std::filesystem::create_directories(dir);
+  render::makeOutputFolder(dir);
   GallerySection sec;
   sec.id = "sweep";
   sec.title = "Sweep of " + study.nominal().name;

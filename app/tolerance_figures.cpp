@@ -65,7 +65,7 @@ render::PlotSeries histogram(const std::vector<double>& v, const std::string& co
 }  // namespace
 
 void writeToleranceFigures(const Json& report, const std::vector<std::string>& lines, const Study& study, const std::string& dir, bool quiet) {
-  fs::create_directories(dir);
+  render::makeOutputFolder(dir);
   const Scene& scene = study.nominal();
   const std::string L = report["length_unit"].get<std::string>();
   const render::Font font;

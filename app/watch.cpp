@@ -16,7 +16,9 @@
 #include "app/figures.h"
 #include "app/gallery.h"
 #include "app/report.h"
+#include "geometry/file_access.h"
 #include "render/png.h"
+#include "render/output_file.h"
 
 namespace app {
 
@@ -52,10 +54,11 @@ std::vector<Stamp> stampsOf(const std::vector<std::string>& files) {
       s.time = fs::last_write_time(f, ec);
       s.size = fs::file_size(f, ec);
       if (k == 0) {
-        std::ifstream in(f, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        s.content = std::hash<std::string>{}(text.str());
+        try {
+          s.content = std::hash<std::string>{}(geometry::readFileChecked(f, "scene file"));
+        } catch (const geometry::ReadRefused&) {
+          s.content = 0;  // the pass that reads it says why
+        }
       }
     }
     out.push_back(s);
@@ -73,7 +76,7 @@ std::string clockTime() {
 class Loop {
  public:
   Loop(const WatchOptions& o, const std::atomic<bool>& stop) : o_(o), stop_(stop), files_(watchedFiles(o.scenePath, nullptr)) {
-    fs::create_directories(o_.outDir);
+    render::makeOutputFolder(o_.outDir);
     section_.id = "scene";
     section_.title = fs::path(o_.scenePath).filename().string();
     section_.links = {{"scene file", fs::relative(fs::absolute(o_.scenePath), fs::absolute(o_.outDir)).string()}};
@@ -170,7 +173,7 @@ class Loop {
   void passSurviving() {
     try {
       std::error_code ec;
-      fs::create_directories(o_.outDir, ec);
+      render::makeOutputFolder(o_.outDir);
       if (!viewerMissing_ && !fs::exists(out("factstudio-viewer.js"), ec)) {  // again if the folder was removed
         viewer_ = installViewer(o_.outDir);
         viewerMissing_ = !viewer_;

@@ -2,15 +2,19 @@
 // Internal to the app library: reading YAML with a file name and a field path, so every
 // error can name the file, line, column and field (SceneError).
 
+#include <cctype>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <functional>
+#include <iostream>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "app/scene.h"
+#include "geometry/file_access.h"
 
 namespace app::detail {
 
@@ -36,6 +40,7 @@ class Reader {
   // A mapping's key: plain text (a complex key such as `? {k: v}` is an error at its line).
   std::string key(const YAML::Node& k, const std::string& field) const {
     if (!k.IsScalar()) fail(k, field, "a key must be plain text");
+    plainText(k, field);
     return k.Scalar();
   }
 
@@ -69,7 +74,31 @@ class Reader {
 
   std::string string(const YAML::Node& n, const std::string& field) const {
     if (!n.IsScalar()) fail(n, field, "expected a text value");
+    plainText(n, field);
     return n.Scalar();
+  }
+
+  /// A name that names output files (views, animations, turntables): ASCII letters, digits
+  /// and - _ . +, starting with a letter or digit, at most 64 characters. Other names are
+  /// any text without control characters; each output escapes them as it needs (render/escape.h).
+  std::string fileName(const YAML::Node& n, const std::string& field, const std::string& what) const {
+    const std::string v = string(n, field);
+    bool ok = !v.empty() && v.size() <= 64 && std::isalnum(static_cast<unsigned char>(v[0]));
+    for (char c : v) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '+');
+    if (!ok)
+      fail(n, field, "a " + what + " name names its output files: use 1 to 64 ASCII letters, digits and - _ . +, starting with a letter or digit");
+    return v;
+  }
+
+  // Text in a scene holds no control characters but newline and tab: a name or a
+  // description that could rewrite a terminal line or break an SVG is refused where it is.
+  void plainText(const YAML::Node& n, const std::string& field) const {
+    const std::string& t = n.Scalar();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const auto c = static_cast<unsigned char>(t[i]);
+      if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f || (c == 0xC2 && i + 1 < t.size() && static_cast<unsigned char>(t[i + 1]) >= 0x80 && static_cast<unsigned char>(t[i + 1]) <= 0x9F))
+        fail(n, field, "the text holds a control character (byte " + std::to_string(i) + "); text in a scene may hold newlines and tabs, no other control characters");
+    }
   }
 
   double quantity(const YAML::Node& n, const std::string& field, Dimension dim, const UnitSystem& u) const {
@@ -107,13 +136,27 @@ class Reader {
   std::string file_;
 };
 
-/// The text of `path`; SceneError "cannot open the <what>" when it cannot be read.
-inline std::string readTextFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError({path, 0, 0}, "", "cannot open the " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+/// The text of `path`, by the rules of geometry/file_access.h (a regular file, inside the
+/// confinement, at most 64 MiB); SceneError naming the file and why when it cannot be read.
+inline std::string readTextFile(const std::string& path, const std::string& what, std::uintmax_t maxBytes = geometry::kMaxTextFileBytes) {
+  try {
+    return geometry::readFileChecked(path, what, maxBytes);
+  } catch (const geometry::ReadRefused& e) {
+    throw SceneError({path, 0, 0}, "", e.reason());
+  }
+}
+
+/// Standard input as text, up to the same cap (a scene piped from /dev/zero ends here).
+inline std::string readStandardInput(const std::string& what, std::uintmax_t maxBytes = geometry::kMaxTextFileBytes) {
+  std::string text;
+  char buf[1 << 16];
+  while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(std::cin.gcount()));
+    if (text.size() > maxBytes)
+      throw SceneError({"<stdin>", 0, 0}, "", "the " + what + " on standard input is over the limit of " + std::to_string(maxBytes >> 20) + " MiB");
+  }
+  if (std::cin.bad()) throw SceneError({"<stdin>", 0, 0}, "", "cannot read the " + what + " from standard input");
+  return text;
 }
 
 /// The YAML document in `text`; syntax errors and an empty document become SceneErrors at
@@ -134,6 +177,27 @@ inline std::optional<std::pair<int, int>> firstNonUtf8(const std::string& text) 
   return std::nullopt;
 }
 
+/// The most values a YAML document may hold once its aliases are expanded. A few lines of
+/// aliases of aliases ("billion laughs") expand to billions, and studies copy the tree.
+inline constexpr std::size_t kMaxExpandedNodes = 1'000'000;
+
+/// True when `n` expands to at most `budget` values; stops counting once past it.
+inline bool withinExpandedSize(const YAML::Node& n, std::size_t budget = kMaxExpandedNodes) {
+  std::size_t left = budget;
+  const std::function<bool(const YAML::Node&)> count = [&](const YAML::Node& at) {
+    if (left == 0) return false;
+    --left;
+    if (at.IsSequence())
+      for (const auto& e : at)
+        if (!count(e)) return false;
+    if (at.IsMap())
+      for (const auto& kv : at)
+        if (!count(kv.first) || !count(kv.second)) return false;
+    return true;
+  };
+  return count(n);
+}
+
 inline YAML::Node parseYaml(const std::string& text, const std::string& path, const std::string& what) {
   // Reports and pages are UTF-8: refuse other encodings here, where the line is known.
   if (const auto bad = firstNonUtf8(text))
@@ -145,6 +209,8 @@ inline YAML::Node parseYaml(const std::string& text, const std::string& path, co
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw SceneError({path, 1, 1}, "", "the " + what + " is empty");
+  if (!withinExpandedSize(root))
+    throw SceneError({path, 1, 1}, "", "the " + what + " expands to more than " + std::to_string(kMaxExpandedNodes) + " values through its aliases (*name)");
   return root;
 }
 

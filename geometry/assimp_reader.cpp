@@ -3,23 +3,66 @@
 // and the libraries it brings. The file has passed mesh_import.cpp's checks already.
 #include "geometry/assimp_reader.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <sys/stat.h>
 
+#include <cstring>
+#include <filesystem>
 #include <functional>
 
 namespace geometry {
 
 namespace {
 
-const aiScene* load(Assimp::Importer& importer, const std::string& file) {
+// assimp opens the files a mesh names (glTF buffers and images, an OBJ's .mtl) through its
+// IOSystem: this one opens only regular files inside the mesh file's own folder tree, links
+// resolved, within the size cap, and only for reading. A refused file "does not exist" to
+// assimp, whether it exists or not.
+class ConfinedIo : public Assimp::DefaultIOSystem {
+ public:
+  explicit ConfinedIo(const MeshReadRules& rules) : rules_(rules) {}
+
+  bool Exists(const char* file) const override { return allowed(file) && Assimp::DefaultIOSystem::Exists(file); }
+
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (std::strpbrk(mode, "wa+") || !allowed(file)) return nullptr;
+    return Assimp::DefaultIOSystem::Open(file, mode);
+  }
+
+  mutable std::string refusal;  ///< the first file refused, for the error
+
+ private:
+  bool allowed(const char* file) const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(fs::absolute(file, ec), ec);
+    const fs::path rel = ec ? fs::path() : p.lexically_relative(rules_.root);
+    struct stat st {};
+    if (rel.empty() || *rel.begin() == ".." || ::stat(p.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || static_cast<unsigned long long>(st.st_size) > rules_.maxBytes) {
+      if (refusal.empty() && !ec && !(rel.empty() || *rel.begin() == ".."))
+        refusal = std::string(file) + " is not a regular file within the size limit";
+      else if (refusal.empty())
+        refusal = std::string(file) + " lies outside the mesh's folder " + rules_.root;
+      return false;
+    }
+    return true;
+  }
+
+  MeshReadRules rules_;
+};
+
+const aiScene* load(Assimp::Importer& importer, const std::string& file, const MeshReadRules& rules) {
+  auto* io = new ConfinedIo(rules);
+  importer.SetIOHandler(io);  // the importer owns it
   // ValidateDataStructure rejects scenes whose indices or counts do not hold together. No
   // other post-processing: assimp's triangulation asserts (aborts the process) on faces a
   // broken file leaves inconsistent, so polygons are fanned into triangles here instead.
   const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw MeshImportError(file + ": cannot read the mesh (" + std::string(importer.GetErrorString()) + ")");
+    throw MeshImportError(file + ": cannot read the mesh (" + (io->refusal.empty() ? std::string(importer.GetErrorString()) : io->refusal) + ")");
   return scene;
 }
 
@@ -36,9 +79,9 @@ aiMatrix4x4 globalTransform(const aiNode* node) {
   return m;
 }
 
-std::vector<std::string> nodeNames(const std::string& file) {
+std::vector<std::string> nodeNames(const std::string& file, const MeshReadRules& rules) {
   Assimp::Importer importer;
-  const aiScene* scene = load(importer, file);
+  const aiScene* scene = load(importer, file, rules);
   std::vector<std::string> names;
   const std::function<void(const aiNode*)> walk = [&](const aiNode* n) {
     if (n->mName.length > 0) names.emplace_back(n->mName.C_Str());
@@ -48,15 +91,16 @@ std::vector<std::string> nodeNames(const std::string& file) {
   return names;
 }
 
-TriangleMesh readMesh(const std::string& file, const std::string& nodeName, double scale, unsigned long long maxVertices) {
+TriangleMesh readMesh(const std::string& file, const std::string& nodeName, double scale, const MeshReadRules& rules) {
+  const unsigned long long maxVertices = rules.maxVertices;
   Assimp::Importer importer;
-  const aiScene* scene = load(importer, file);
+  const aiScene* scene = load(importer, file, rules);
   const aiNode* root = scene->mRootNode;
   if (!nodeName.empty()) {
     root = findNode(scene->mRootNode, nodeName);
     if (!root) {
       std::string names;
-      for (const std::string& n : nodeNames(file)) names += (names.empty() ? "" : ", ") + n;
+      for (const std::string& n : nodeNames(file, rules)) names += (names.empty() ? "" : ", ") + n;
       throw MeshImportError(file + ": no node named '" + nodeName + "' (the file has: " + names + ")");
     }
   }
@@ -99,10 +143,11 @@ TriangleMesh readMesh(const std::string& file, const std::string& nodeName, doub
 
 // The module's entry points (the only symbols it exports).
 extern "C" __attribute__((visibility("default"))) void factstudio_assimp_read_mesh(const std::string& file, const std::string& node, double scale,
-                                                                                   unsigned long long maxVertices, geometry::TriangleMesh& out) {
-  out = geometry::readMesh(file, node, scale, maxVertices);
+                                                                                   const geometry::MeshReadRules& rules, geometry::TriangleMesh& out) {
+  out = geometry::readMesh(file, node, scale, rules);
 }
 
-extern "C" __attribute__((visibility("default"))) void factstudio_assimp_node_names(const std::string& file, std::vector<std::string>& out) {
-  out = geometry::nodeNames(file);
+extern "C" __attribute__((visibility("default"))) void factstudio_assimp_node_names(const std::string& file, const geometry::MeshReadRules& rules,
+                                                                                    std::vector<std::string>& out) {
+  out = geometry::nodeNames(file, rules);
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "geometry/assimp_reader.h"
+#include "geometry/file_access.h"
 #include "geometry/isolated_import.h"
 #include "geometry/mesh_file_checks.h"
 #include "geometry/module.h"
@@ -36,18 +37,24 @@ std::pair<std::string, std::string> splitMeshSpec(const std::string& spec) {
 
 namespace {
 
-// The checks that come before assimp sees a file: it exists, is within the size limit, and
-// a PLY or glTF file holds together (mesh_file_checks.h).
-void checkMeshFile(const std::string& file) {
+// The checks that come before assimp sees a file: it may be read (file_access.h), is within
+// the size limit, and a PLY or glTF file holds together (mesh_file_checks.h). Returns what
+// assimp may read for it.
+MeshReadRules checkMeshFile(const std::string& file) {
+  const MeshLimits limits = meshLimits();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw MeshImportError(file + ": no such mesh file");
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  if (ec) throw MeshImportError(file + ": cannot read the mesh (" + ec.message() + ")");
-  if (size > meshLimits().maxBytes)
-    throw MeshImportError(file + ": the mesh file is " + std::to_string(size >> 20) + " MiB, over the limit of " + std::to_string(meshLimits().maxBytes >> 20) +
-                          " MiB (FACTSTUDIO_MESH_MAX_MB raises it)");
-  checkPlyFile(file, size, meshLimits().maxVertices);
+  if (readAllowed(file) && !std::filesystem::exists(file, ec)) throw MeshImportError(file + ": no such mesh file");
+  std::string real;
+  try {
+    real = checkedReadPath(file, "mesh file", limits.maxBytes);
+  } catch (const ReadRefused& e) {
+    const std::string why = e.what();
+    throw MeshImportError(why + (why.find("over the limit") != std::string::npos ? " (FACTSTUDIO_MESH_MAX_MB raises it)" : ""));
+  }
+  const std::uintmax_t size = std::filesystem::file_size(real);
+  checkPlyFile(file, size, limits.maxVertices);
   checkGltfFile(file, size);
+  return {std::filesystem::path(real).parent_path().string(), limits.maxBytes, limits.maxVertices};
 }
 
 template <typename F>
@@ -61,18 +68,18 @@ F assimpEntry(const char* symbol) {
 
 TriangleMesh importWith(ReadMesh read, const std::string& spec, double scale) {
   const auto [file, node] = splitMeshSpec(spec);
-  checkMeshFile(file);
+  const MeshReadRules rules = checkMeshFile(file);
   TriangleMesh mesh;
-  read(file, node, scale, meshLimits().maxVertices, mesh);
+  read(file, node, scale, rules, mesh);
   return mesh;
 }
 
 }  // namespace
 
 std::vector<std::string> meshNodeNames(const std::string& file) {
-  checkMeshFile(file);
+  const MeshReadRules rules = checkMeshFile(file);
   std::vector<std::string> names;
-  assimpEntry<MeshNodeNames>(kMeshNodeNamesSymbol)(file, names);
+  assimpEntry<MeshNodeNames>(kMeshNodeNamesSymbol)(file, rules, names);
   return names;
 }
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 namespace render {
@@ -42,7 +43,67 @@ void removeStale(const fs::path& target) {
   }
 }
 
+// The mode of a new file under the process's umask. The umask is read from
+// /proc/self/status, which leaves it unchanged; umask(2) itself can only be read by setting
+// it, which would race with other threads creating files.
+mode_t newFileMode() {
+  static const mode_t mode = [] {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("Umask:", 0) == 0) return static_cast<mode_t>(0666 & ~std::stoul(line.substr(6), nullptr, 8));
+    const mode_t mask = ::umask(022);
+    ::umask(mask);
+    return static_cast<mode_t>(0666 & ~mask);
+  }();
+  return mode;
+}
+
+std::string systemError(int err) { return std::strerror(err); }
+
 }  // namespace
+
+namespace {
+
+// The folder checks of makeOutputFolder; with `make` false, a missing folder ends the walk
+// (the write that follows then fails with the system's "No such file or directory").
+void walkOutputFolder(const std::string& dir, bool make) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  const fs::path p = fs::absolute(dir, ec).lexically_normal();
+  if (ec) throw ImageError(dir + ": cannot make the output folder (" + ec.message() + ")");
+  // Links are refused at the folder itself and at every folder between the working folder
+  // and it: that is where a checkout's committed links live. Links above the working folder
+  // (a home folder that is a link, /var/run) are the machine's, and are followed.
+  const fs::path cwd = fs::current_path(ec);
+  const fs::path inside = ec ? fs::path() : p.lexically_relative(cwd);
+  const bool belowCwd = !inside.empty() && *inside.begin() != "..";
+  const std::size_t checkedFrom = belowCwd ? std::distance(cwd.begin(), cwd.end()) : std::distance(p.begin(), p.end()) - 1;
+  fs::path at;
+  std::size_t index = 0;
+  for (const fs::path& part : p) {
+    at /= part;
+    const bool checked = index++ >= checkedFrom;
+    struct stat st {};
+    if (::lstat(at.c_str(), &st) == 0) {
+      if (S_ISDIR(st.st_mode)) continue;
+      if (S_ISLNK(st.st_mode) && !checked) {
+        if (fs::is_directory(at, ec)) continue;
+      } else if (S_ISLNK(st.st_mode)) {
+        const fs::path real = fs::canonical(at, ec);
+        throw ImageError(at.string() + ": will not write into a symbolic link" +
+                         (ec ? std::string() : " (name the folder it points to, " + real.string() + ", if the output belongs there)"));
+      }
+      throw ImageError(at.string() + ": cannot make the output folder here: it is " + kindOf(st.st_mode));
+    }
+    if (!make) return;
+    if (::mkdir(at.c_str(), 0777) != 0 && errno != EEXIST)
+      throw ImageError(at.string() + ": cannot make the output folder (" + systemError(errno) + ")");
+  }
+}
+
+}  // namespace
+
+void makeOutputFolder(const std::string& dir) { walkOutputFolder(dir, true); }
 
 void checkReplaceable(const std::string& path) {
   struct stat st {};
@@ -54,6 +115,7 @@ void checkReplaceable(const std::string& path) {
 OutputFile::OutputFile(const std::string& target, const std::string& suffix) : target_(target) {
   checkReplaceable(target);
   const fs::path t(target);
+  walkOutputFolder(t.parent_path().string(), false);
   removeStale(t);
   std::string pattern = (t.parent_path() / (temporaryPrefix(t) + "XXXXXX.part" + suffix)).string();
   std::vector<char> buf(pattern.begin(), pattern.end());
@@ -62,7 +124,7 @@ OutputFile::OutputFile(const std::string& target, const std::string& suffix) : t
   const int fd = ::mkstemps(buf.data(), static_cast<int>(std::string(".part").size() + suffix.size()));
   if (fd < 0) throw ImageError(target + ": cannot write here (" + std::string(std::strerror(errno)) + ")");
   temp_ = buf.data();
-  ::fchmod(fd, 0644);
+  ::fchmod(fd, newFileMode());
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     ::close(fd);
@@ -101,8 +163,18 @@ void OutputFile::commit() {
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
   OutputFile out(path);
   if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), out.stream()) != bytes.size())
-    throw ImageError(path + ": write failed (" + std::string(std::strerror(errno)) + "); nothing was written there");
+    throw ImageError(path + ": write failed (" + systemError(errno) + "); nothing was written there");
   out.commit();
+}
+
+void copyFileAtomically(const std::string& source, const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(source, ec);
+  if (ec || !fs::is_regular_file(st)) throw ImageError(source + ": cannot copy it: not a regular file");
+  std::ifstream in(source, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw ImageError(source + ": cannot read it (" + systemError(errno) + ")");
+  writeFileAtomically(path, bytes);
 }
 
 }  // namespace render

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "render/image.h"
+#include "render/escape.h"
 
 namespace render {
 
@@ -109,12 +110,6 @@ void drawPlot(const Plot& plot, const Font& font, const Canvas& c) {
 
 int plotHeight(const Plot& plot) { return static_cast<int>(plot.panels.size()) * plot.panelHeight + 24; }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) out += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : ch == '&' ? "&amp;" : std::string(1, ch);
-  return out;
-}
-
 Rgba fromHex(const std::string& hex) {
   unsigned r = 0, g = 0, b = 0;
   std::sscanf(hex.c_str(), "#%02x%02x%02x", &r, &g, &b);
@@ -155,7 +150,7 @@ std::string plotSvg(const Plot& plot, const Font& font) {
   c.text = [&](double x, double y, const std::string& text, const std::string& colour, int anchor) {
     std::snprintf(buf, sizeof buf, "<text x=\"%.2f\" y=\"%.2f\" fill=\"%s\"%s>", x, y, colour.c_str(),
                   anchor < 0 ? "" : anchor == 0 ? " text-anchor=\"middle\"" : " text-anchor=\"end\"");
-    svg += buf + escape(text) + "</text>\n";
+    svg += buf + xmlEscape(text) + "</text>\n";
   };
   c.panel = [&](bool begin) { svg += begin ? "<g class=\"panel\">\n" : "</g>\n"; };
   drawPlot(plot, font, c);

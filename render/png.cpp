@@ -4,7 +4,9 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <unistd.h>
@@ -17,7 +19,11 @@ void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, co
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
+    // libpng's writer stops at a short fwrite: say why, as the system says it.
+    const int err = errno;
+    const bool writeFailed = std::ferror(out.stream());
     png_destroy_write_struct(&png, &info);
+    if (writeFailed) throw ImageError(path + ": write failed (" + std::strerror(err) + "); nothing was written there");
     throw ImageError(path + ": PNG encoding failed");
   }
   png_init_io(png, out.stream());
@@ -75,6 +81,14 @@ Png readPng(const std::string& path) {
     png_image_free(&img);
     if (!std::filesystem::exists(path)) throw ImageError(path + ": no such file");
     throw ImageError(path + ": not a readable PNG (" + why + ")");
+  }
+  // The header's size, before a byte is decoded: a 69-byte file can claim 60000 x 60000
+  // pixels, 14 GB to decode. Images FACT Studio reads are ones it renders (16384 a side).
+  if (img.width > kMaxPngSide || img.height > kMaxPngSide || std::uint64_t(img.width) * img.height > kMaxPngPixels) {
+    const std::string size = std::to_string(img.width) + "x" + std::to_string(img.height);
+    png_image_free(&img);
+    throw ImageError(path + ": the PNG says it is " + size + " pixels, over the limit of " + std::to_string(kMaxPngSide) + " a side and " +
+                     std::to_string(kMaxPngPixels / 1000000) + " million pixels");
   }
   img.format = PNG_FORMAT_RGBA;
   Png out;

@@ -29,7 +29,12 @@ struct Png {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
 };
-/// Throws ImageError naming the file for a missing, unreadable or corrupt file.
+/// The largest PNG readPng decodes: as large a side as a render may have, and at most this
+/// many pixels (1 GiB of RGBA).
+inline constexpr std::uint32_t kMaxPngSide = 16384;
+inline constexpr std::uint64_t kMaxPngPixels = 268'435'456;
+/// Throws ImageError naming the file for a missing, unreadable or corrupt file, or one
+/// whose header claims more pixels than the limits above (checked before decoding).
 Png readPng(const std::string& path);
 /// Writes raw 8-bit RGBA pixels (used for heat maps).
 void writePng(const Png& png, const std::string& path);

@@ -1,6 +1,7 @@
 #include "render/ray_tracer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "geometry/module.h"
@@ -29,6 +30,27 @@ struct RayTracer::Impl {
   std::unique_ptr<RayTracerBackend> backend;
 };
 
+namespace {
+
+// Embree asserts (and aborts the process) on rays whose origin or length leave the float
+// range it traces in, and a figure's far vertex puts the camera there. Everything it sees
+// is checked first, in the figure's units (metres), against a bound that no robot reaches.
+std::string where(const fact::Vec3& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g) m", p.x(), p.y(), p.z());
+  return buf;
+}
+
+void checkInRange(const geometry::Figure& figure) {
+  for (const geometry::Part& part : figure.parts)
+    for (const geometry::Point3& v : part.mesh.positions)
+      if (!(std::abs(v.x()) <= kMaxCoordinate && std::abs(v.y()) <= kMaxCoordinate && std::abs(v.z()) <= kMaxCoordinate))
+        throw RenderError("'" + part.name + "' has a vertex at " + where(v.cast<double>()) + ", beyond the " + std::to_string(int(kMaxCoordinate)) +
+                          " m from the origin that a figure may span (a mesh in other units than its mesh_units, or a damaged file?)");
+}
+
+}  // namespace
+
 RayTracer::RayTracer(const geometry::Figure& figure) : impl_(std::make_unique<Impl>()) {
   MakeRayTracer make = nullptr;
   try {
@@ -36,6 +58,7 @@ RayTracer::RayTracer(const geometry::Figure& figure) : impl_(std::make_unique<Im
   } catch (const geometry::ModuleError& e) {
     throw RenderError(e.what());
   }
+  checkInRange(figure);
   impl_->backend.reset(make(figure));
 }
 
@@ -43,6 +66,10 @@ RayTracer::~RayTracer() = default;
 
 Image RayTracer::render(const Camera& camera, const RenderSettings& settings, const Progress& progress, RenderStats* stats, RayLog* log) const {
   settings.validate();
+  for (const fact::Vec3& p : {camera.eye, camera.target})
+    if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= 100 * kMaxCoordinate)) throw RenderError("the camera stands at " + where(p) + ", out of the range a figure is traced in");
+  if (!(std::isfinite(camera.fovDegrees) && std::isfinite(camera.orthoHeight) && camera.orthoHeight <= 100 * kMaxCoordinate))
+    throw RenderError("the camera's field of view is out of range");
   return impl_->backend->render(camera, settings, progress, stats, log);
 }
 

@@ -80,6 +80,10 @@ class RenderCancelled : public RenderError {
   RenderCancelled() : RenderError("rendering cancelled") {}
 };
 
+/// How far from the origin, in metres, a traced figure's vertices may lie (and its camera a
+/// hundred times that): far beyond any robot, well inside the float range Embree traces in.
+inline constexpr double kMaxCoordinate = 1e6;
+
 class RayTracer {
  public:
   /// Builds the acceleration structure once; render() may then be called for many cameras.

@@ -46,12 +46,21 @@ std::string writeFrames(int frames, const std::function<Image(int)>& frame, cons
     encoder->finish();
     return output;
   }
-  fs::create_directories(folder);
+  makeOutputFolder(folder.string());
   for (int k = 0; k < frames; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame-%04d.png", k);
     writePng(frame(k), (folder / name).string(), alpha);
     if (progress) progress(double(k + 1) / frames);
+  }
+  // Frames of a longer earlier run would read as part of this one: they go.
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    int k = -1;
+    char tail = 0;
+    if (name.size() == 14 && std::sscanf(name.c_str(), "frame-%4d.png%c", &k, &tail) == 1 && k >= frames && it->is_regular_file(ec) && !it->is_symlink(ec))
+      fs::remove(it->path(), ec);
   }
   return folder.string();
 }

@@ -17,7 +17,7 @@
 #include "render/output_file.h"
 #include "render/png.h"
 #include "render/ray_tracer.h"  // RenderError
-#include "render/xml_text.h"
+#include "render/escape.h"
 
 extern char** environ;
 

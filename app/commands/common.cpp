@@ -10,6 +10,7 @@
 #include "fact/mechanism.h"
 #include "render/png.h"
 #include "render/ray_tracer.h"
+#include "geometry/file_access.h"
 
 #include <filesystem>
 
@@ -68,7 +69,7 @@ std::optional<std::string> userError(const std::exception& e) {
   if (dynamic_cast<const fact::MechanismError*>(&e)) return (gLoadedScene.empty() ? "" : gLoadedScene + ": ") + e.what();
   if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const UnitError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e) ||
       dynamic_cast<const render::ImageError*>(&e) || dynamic_cast<const render::RenderError*>(&e) ||
-      dynamic_cast<const std::filesystem::filesystem_error*>(&e))
+      dynamic_cast<const std::filesystem::filesystem_error*>(&e) || dynamic_cast<const geometry::ReadRefused*>(&e))
     return std::string(e.what());
   return std::nullopt;
 }

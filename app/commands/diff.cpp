@@ -6,6 +6,7 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
+#include "app/units.h"
 #include "render/image_diff.h"
 #include "render/png.h"
 
@@ -32,6 +33,9 @@ Command diffCommand() {
             cli.add_option("--heatmap", o->heatmap, "write a heat map of the differences to this PNG");
             cli.add_flag("--json", o->json, "print JSON");
             return [o]() {
+              if (!(std::isfinite(o->maxRmse) && o->maxRmse >= 0)) throw UnitError("--max-rmse: must be a number from 0 up (0-255 scale)");
+              if (!(o->maxFraction >= 0 && o->maxFraction <= 1)) throw UnitError("--max-pixel-fraction: must be between 0 and 1");
+              if (o->threshold < 0 || o->threshold > 255) throw UnitError("--threshold: must be between 0 and 255 (a channel's difference)");
               const render::Png a = render::readPng(o->a), b = render::readPng(o->b);
               const render::DiffStats d = render::compare(a, b, o->threshold);
               if (!o->heatmap.empty()) render::writePng(render::heatMap(a, b), o->heatmap);

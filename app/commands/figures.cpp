@@ -23,6 +23,7 @@
 #include "app/units.h"
 #include "app/yaml_reader.h"
 #include "fact/analysis.h"
+#include "render/output_file.h"
 
 namespace app::commands {
 
@@ -38,8 +39,23 @@ struct Batch {
   bool incomplete = false;  // a large-deflection solve stopped short somewhere
 };
 
+// One output of a scene: a user error in it (a mesh out of range, an output that cannot be
+// written) is that output's failure, said in the section and at the end, and the scene's
+// other outputs are still drawn.
+template <typename Draw>
+void attempt(const Scene& scene, const std::string& what, GallerySection& sec, std::vector<std::string>& failures, Draw draw) {
+  try {
+    draw();
+  } catch (const std::exception& e) {
+    const std::optional<std::string> why = userError(e);
+    if (!why) throw;
+    failures.push_back(scene.path + ": " + what + ": " + *why);
+    sec.error += (sec.error.empty() ? "" : "\n") + failures.back();
+  }
+}
+
 // The scene's figures, animations and turntables into the batch's folder, and its section.
-void drawScene(const Scene& scene, Batch& b, GallerySection& sec) {
+void drawScene(const Scene& scene, Batch& b, GallerySection& sec, std::vector<std::string>& failures) {
   const fact::Analysis a = fact::analyze(scene.mechanism);
   const std::string stem = fs::path(scene.path).stem().string();
   const SceneMotions motions = computeMotions(scene, a);
@@ -52,22 +68,25 @@ void drawScene(const Scene& scene, Batch& b, GallerySection& sec) {
   // The page links only to files inside the output folder, so the folder can be published
   // or opened from file:// as it is.
   const std::string sceneCopy = "scenes/" + fs::path(scene.path).filename().string();
-  fs::copy_file(scene.path, b.outDir / sceneCopy, fs::copy_options::overwrite_existing);
+  render::copyFileAtomically(scene.path, (b.outDir / sceneCopy).string());
   writeFileAtomically((b.outDir / (stem + "-analysis.json")).string(), jsonText(report) + "\n");
   writeFileAtomically((b.outDir / (stem + "-analysis.txt")).string(), analysisText(report));
   sec.links = {{"scene file", sceneCopy}, {"analysis (JSON)", stem + "-analysis.json"}, {"analysis (text)", stem + "-analysis.txt"}};
   for (const ViewSpec& view : viewsOf(scene)) {
-    const std::string file = stem + "-" + view.name + ".png";
-    const geometry::Figure drawn = renderView(scene, a, view, b.ro, (b.outDir / file).string());
-    sec.items.push_back({file, view.name, viewCaption(scene, view, report), GalleryItem::Kind::Image});
-    if (b.viewer) {
-      sec.items.back().model = stem + "-" + view.name + ".glb";
-      exportViewForGallery(scene, view, drawn, b.outDir.string(), sec.items.back().model);
-    }
-    ++b.count;
+    attempt(scene, "view " + view.name, sec, failures, [&] {
+      const std::string file = stem + "-" + view.name + ".png";
+      const geometry::Figure drawn = renderView(scene, a, view, b.ro, (b.outDir / file).string());
+      GalleryItem item{file, view.name, viewCaption(scene, view, report), GalleryItem::Kind::Image};
+      if (b.viewer) {
+        item.model = stem + "-" + view.name + ".glb";
+        exportViewForGallery(scene, view, drawn, b.outDir.string(), item.model);
+      }
+      sec.items.push_back(item);
+      ++b.count;
+    });
   }
   const auto rel = [&](const std::string& f) { return fs::relative(f, b.outDir).string(); };
-  for (const Scene::AnimationSpec& an : scene.animations) {
+  for (const Scene::AnimationSpec& an : scene.animations) attempt(scene, "animation " + an.name, sec, failures, [&] {
     RenderOptions aro = b.ro;
     if (!b.sppGiven) aro.spp = 4;
     const std::string base = stem + "-" + an.name;
@@ -92,8 +111,8 @@ void drawScene(const Scene& scene, Batch& b, GallerySection& sec) {
                          {{"data (CSV)", rel(fs::path(outs.plot).replace_extension(".csv").string())},
                           {"PNG", rel(fs::path(outs.plot).replace_extension(".png").string())}}});
     ++b.count;
-  }
-  for (const Scene::TurntableSpec& tt : scene.turntables) {
+  });
+  for (const Scene::TurntableSpec& tt : scene.turntables) attempt(scene, "turntable " + tt.name, sec, failures, [&] {
     RenderOptions tro = b.ro;
     if (!b.sppGiven) tro.spp = 4;
     const ViewSpec view = tt.view.empty() ? viewsOf(scene).front() : findView(scene, tt.view);
@@ -102,7 +121,7 @@ void drawScene(const Scene& scene, Batch& b, GallerySection& sec) {
     sec.items.push_back({rel(written), tt.name, fmt::format("The camera orbits view {} once in {} frames. ", view.name, tt.frames) + viewCaption(scene, view, report),
                          GalleryItem::Kind::Animation});
     ++b.count;
-  }
+  });
 }
 
 }  // namespace
@@ -153,7 +172,8 @@ Command figuresCommand() {
               b.outDir = o->out;
               b.ro = o->ro;
               b.sppGiven = cli.count("--spp") > 0;
-              fs::create_directories(b.outDir / "scenes");
+              render::makeOutputFolder(b.outDir.string());  // first: the folder named is checked, then what is made in it
+              render::makeOutputFolder((b.outDir / "scenes").string());
               b.viewer = installViewer(o->out);
               std::vector<GallerySection> sections;
               std::vector<std::string> failures;
@@ -171,7 +191,7 @@ Command figuresCommand() {
                   o->model.applyTo(scene.model);
                   sec.title = scene.name;
                   sec.description = scene.description;
-                  drawScene(scene, b, sec);
+                  drawScene(scene, b, sec, failures);
                   ++scenesDrawn;
                 } catch (const std::exception& e) {
                   const std::optional<std::string> why = userError(e);
@@ -190,10 +210,10 @@ Command figuresCommand() {
                 for (const std::string& f : failures) fails.push_back(f);
                 const Json part{{"sections", secs}, {"scenes_drawn", scenesDrawn}, {"failures", fails}, {"incomplete", b.incomplete}};
                 writeFileAtomically((b.outDir / kFiguresPartFile).string(),
-                                    partHeaderLine({"figures", shard, digest, Json{{"spp", o->ro.spp}, {"viewer", b.viewer}}}) + part.dump() + "\n");
+                                    partText({"figures", shard, digest, Json{{"spp", o->ro.spp}, {"viewer", b.viewer}}}, part.dump() + "\n"));
                 if (!o->ro.quiet) std::cerr << "figures: part " << shard.k << "/" << shard.n << ": " << b.count << " images and animations in " << o->out << "\n";
               } else {
-                writeFileAtomically((b.outDir / "index.html").string(), figuresPageHtml(sections, scenesDrawn, failures.size(), o->ro.spp, b.viewer));
+                writeFileAtomically((b.outDir / "index.html").string(), figuresPageHtml(sections, scenesDrawn, failedScenes(sections), o->ro.spp, b.viewer));
                 if (!o->ro.quiet)
                   std::cerr << "figures: " << b.count << " images and animations in " << o->out << ", gallery " << (b.outDir / "index.html").string() << "\n";
               }

@@ -16,6 +16,7 @@
 #include "app/study.h"
 #include "app/sweep.h"
 #include "app/tolerance.h"
+#include "render/output_file.h"
 
 namespace app::commands {
 
@@ -27,23 +28,24 @@ namespace fs = std::filesystem;
 void mergeFigures(const std::vector<Part>& parts, const std::string& out) {
   std::vector<GallerySection> sections;
   int drawn = 0;
-  std::size_t failed = 0;
   bool incomplete = false;
   for (const Part& p : parts) {
     if (p.lines.size() != 1) throw UnitError(p.file + ": the part is damaged (expected one line after its header)");
     const Json j = Json::parse(p.lines.front());
     for (const Json& s : j.at("sections")) sections.push_back(sectionFromJson(s));
     drawn += j.at("scenes_drawn").get<int>();
-    failed += j.at("failures").size();
     incomplete = incomplete || j.at("incomplete").get<bool>();
   }
-  fs::create_directories(out);
+  render::makeOutputFolder(out);
   for (const Part& p : parts) {
     const fs::path dir = fs::path(p.file).parent_path();
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
       const fs::path rel = fs::relative(e.path(), dir), target = fs::path(out) / rel;
+      // A part holds only what a figures run wrote: a link or a FIFO there is not read.
+      if (e.is_symlink() || (!e.is_directory() && !e.is_regular_file()))
+        throw UnitError(e.path().string() + ": not a regular file or folder; a part of a figures run holds only what that run wrote");
       if (e.is_directory()) {
-        fs::create_directories(target);
+        render::makeOutputFolder(target.string());
         continue;
       }
       if (rel == kFiguresPartFile || rel == "index.html") continue;
@@ -53,7 +55,7 @@ void mergeFigures(const std::vector<Part>& parts, const std::string& out) {
     }
   }
   const Json& run = parts.front().header.run;
-  writeFileAtomically((fs::path(out) / "index.html").string(), figuresPageHtml(sections, drawn, failed, run.at("spp").get<int>(), run.at("viewer").get<bool>()));
+  writeFileAtomically((fs::path(out) / "index.html").string(), figuresPageHtml(sections, drawn, failedScenes(sections), run.at("spp").get<int>(), run.at("viewer").get<bool>()));
   if (incomplete) std::cerr << "factstudio: merge: a large-deflection solve stopped short in one of the parts (its log says where)\n";
 }
 
@@ -67,6 +69,15 @@ int merge(const std::vector<Part>& parts, const MergeOptions& o) {
   const std::string& command = parts.front().header.command;
   if (command == "sweep") {
     if (!o.figures.empty()) throw UnitError("merge --figures: a sweep's parts have no figures");
+    const bool csv = parts.front().header.run.at("format") == "csv";
+    for (const Part& p : parts)
+      checkPartRows(p, p.header.run.at("designs").get<std::size_t>(), [&](const std::string& line) -> std::size_t {
+        if (!csv) return Json::parse(line).at("design").get<std::size_t>();
+        std::size_t used = 0;
+        const unsigned long long i = std::stoull(line.substr(0, line.find(',')), &used);
+        if (used != line.find(',')) throw std::invalid_argument("not an index");
+        return i;
+      });
     writeOutput(o.output, mergeSweep(parts));
     return 0;
   }
@@ -77,6 +88,8 @@ int merge(const std::vector<Part>& parts, const MergeOptions& o) {
   }
   if (command != "tolerance") throw UnitError(parts.front().file + ":1: a part of '" + command + "', which merge does not know");
   const Json& run = parts.front().header.run;
+  for (const Part& p : parts)
+    checkPartRows(p, run.at("samples").get<std::size_t>(), [](const std::string& line) { return Json::parse(line).at(0).get<std::size_t>(); });
   std::vector<std::string> lines;
   for (const Part& p : parts) lines.insert(lines.end(), p.lines.begin(), p.lines.end());
   if (lines.size() != run.at("samples").get<std::size_t>())

@@ -76,7 +76,7 @@ Command sweepCommand() {
                 const PartHeader h{"sweep", shard, digestOf(study.identity() + run.dump() + o->scene.model.model + o->scene.model.activeLegs +
                                                             std::to_string(o->scene.model.segments)),
                                    run};
-                writeOutput(o->output, partHeaderLine(h) + rows);
+                writeOutput(o->output, partText(h, rows));
               } else {
                 writeOutput(o->output, sweep.header() + rows);
               }

@@ -75,9 +75,9 @@ Command toleranceCommand() {
                                   {"format", o->json ? "json" : "text"},
                                   {"samples", o->tolerance.samples},
                                   {"description", run}};
-                std::string text = partHeaderLine({"tolerance", shard, digest, header});
-                for (const std::string& l : lines) text += l + "\n";
-                writeOutput(o->output, text);
+                std::string body;
+                for (const std::string& l : lines) body += l + "\n";
+                writeOutput(o->output, partText({"tolerance", shard, digest, header}, body));
                 return 0;
               }
               const Json report = toleranceReport(run, lines);

@@ -331,13 +331,13 @@ TEST_CASE("shards: a part cut short or edited is an error, not a crash", "[study
   tmp.write("cut", whole.substr(0, whole.size() - 40));  // the last sample line cut in the middle
   const testing::Run cut = testing::factstudio("merge " + tmp.file("p1") + " " + tmp.file("cut"));
   CHECK(cut.exitCode == 2);
-  CHECK_THAT(cut.err, Catch::Contains("a part is damaged"));
+  CHECK_THAT(cut.err, Catch::Contains("the part ends in the middle of a line: it was cut short"));
   CHECK(cut.out.empty());
   std::string lines = whole.substr(0, whole.find('\n') + 1) + whole.substr(whole.find('\n', whole.find('\n') + 1) + 1);  // one sample dropped
   tmp.write("short", lines);
   const testing::Run shorter = testing::factstudio("merge " + tmp.file("p1") + " " + tmp.file("short"));
   CHECK(shorter.exitCode == 2);
-  CHECK_THAT(shorter.err, Catch::Contains("the parts hold 9 samples, but the run has 10"));
+  CHECK_THAT(shorter.err, Catch::Contains("short: the part holds 4 lines between its header and its closing line, which says 5"));
 }
 
 TEST_CASE("shards: a sharded figures batch merges into the unsharded folder", "[study][shards]") {
