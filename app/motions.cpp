@@ -255,6 +255,9 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
   out.iterations = r.iterations;
   out.loadSteps = r.loadSteps;
   out.residual = r.residual;
+  out.stable = r.stable;
+  out.lowestStiffness = r.lowestStiffness;
+  if (r.limitPoint >= 0.0) out.limitPoint = r.limitPoint;
   out.equilibrium = solver.equilibrium();
   out.idealActuator = ideal;
   const fact::RigidTransform rest = base ? solvers_->sag[ideal] : fact::RigidTransform();

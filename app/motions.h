@@ -40,6 +40,11 @@ struct LargeMotion {
   fact::Twist threePoint;    ///< ...and the twist it gives for the solved pose
   int iterations = 0, loadSteps = 0;
   double residual = 0.0;
+  /// The equilibrium's stability: the lowest eigenvalue of the stage's tangent stiffness, in
+  /// the robot's force and length scales (fact::RobotSolveReport::lowestStiffness).
+  bool stable = false;
+  double lowestStiffness = 0.0;
+  std::optional<double> limitPoint;  ///< fraction of the load where a limit point ended the solve
   Json load;  ///< the large model's loads (a matched load differs from the linear model's)
 };
 

@@ -130,7 +130,9 @@ Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& sc
          {"reference_displacement", vec((moved - ref) / L)},
          {"minus_linear", Json{{"rotation", vec(lm.threePoint.angular() - linear.angular())},
                                {"translation", vec((lm.threePoint.displacementAt(ref) - linear.displacementAt(ref)) / L)}}},
-         {"solver", Json{{"iterations", lm.iterations}, {"load_steps", lm.loadSteps}, {"residual", lm.residual}, {"segments_per_rod", segments}}}};
+         {"solver", Json{{"iterations", lm.iterations}, {"load_steps", lm.loadSteps}, {"residual", lm.residual}, {"segments_per_rod", segments}}},
+         {"stability", Json{{"stable", lm.stable}, {"lowest_stiffness", lm.lowestStiffness}}}};
+  if (lm.limitPoint) j["limit_point"] = *lm.limitPoint;
   if (lm.sag) {
     // Under gravity the motion is measured from here, as an experiment would measure it.
     j["sag"] = Json{{"rotation_vector", vec(fact::rotationLog(lm.sag->rotation()))},
@@ -285,6 +287,10 @@ void largeText(const Json& g, const std::string& L, const Line& line) {
     line("    LARGE DEFLECTION: " + g["message"].get<std::string>());
     line(fmt::format("      shown: the equilibrium reached at {:.1f} % of the load", 100.0 * g["load_reached"].get<double>()));
   }
+  if (g.contains("stability") && !g["stability"]["stable"].get<bool>())
+    line(fmt::format("    UNSTABLE equilibrium: the stage's tangent stiffness has a negative eigenvalue ({:.4g} in the robot's stiffness scale); a disturbance "
+                     "moves the stage away from it",
+                     g["stability"]["lowest_stiffness"].get<double>()));
   const Json& t = g["three_point"];
   std::string legs;
   for (const Json& leg : g["legs"]) legs += (legs.empty() ? "" : ", ") + leg["name"].get<std::string>() + " " + leg["model"].get<std::string>();

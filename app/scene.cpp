@@ -390,6 +390,8 @@ class SceneReader {
   void readConstraints() {
     const YAML::Node cs = rd.require(root, "constraints", "");
     if (!cs.IsSequence() || cs.size() == 0) rd.fail(cs, "constraints", "expected a non-empty list of constraints");
+    if (cs.size() > kMaxConstraints)
+      rd.fail(cs, "constraints", "a scene holds at most " + std::to_string(kMaxConstraints) + " constraints (this one has " + std::to_string(cs.size()) + ")");
     for (std::size_t i = 0; i < cs.size(); ++i) readConstraint(cs[i], i);
   }
 

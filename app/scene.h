@@ -25,6 +25,11 @@ struct SceneLocation {
 };
 
 /// A problem in a scene file. what() is one line: "file:line:col: field: message".
+/// The most constraints a scene may hold. Both models scale with the number of legs (the
+/// large one by its Schur complement): 10,000 legs take seconds; this bound keeps a stray
+/// pattern or a hostile file from asking for hours.
+inline constexpr std::size_t kMaxConstraints = 20'000;
+
 class SceneError : public std::runtime_error {
  public:
   SceneError(const SceneLocation& where, const std::string& field, const std::string& message);

@@ -281,6 +281,12 @@ void applyOverride(YAML::Node& root, const SceneOverride& o, const std::string& 
   YAML::Node value;
   try {
     const YAML::Node parsed = YAML::Load(o.value);
+    // yaml-cpp stops at the end of a flow collection and drops what follows ("[0,0,50]x").
+    const auto last = o.value.find_last_not_of(" \t");
+    if (parsed.IsSequence() && parsed.Style() == YAML::EmitterStyle::Flow && last != std::string::npos && o.value[last] != ']')
+      throw UnitError("--set " + o.path + ": the value \"" + o.value + "\" has text after its closing ]");
+    if (parsed.IsMap() && parsed.Style() == YAML::EmitterStyle::Flow && last != std::string::npos && o.value[last] != '}')
+      throw UnitError("--set " + o.path + ": the value \"" + o.value + "\" has text after its closing }");
     // Before it is copied: a value of aliases of aliases expands to billions of values.
     if (!detail::withinExpandedSize(parsed, 10'000))
       throw UnitError("--set " + o.path + ": the value expands to more than 10000 values through its aliases (*name)");

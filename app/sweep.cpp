@@ -45,7 +45,7 @@ std::string num(double x) { return exactText(x); }
 double SweepFactor::at(int k) const {
   if (count <= 1 || k == 0) return from;
   if (k == count - 1) return to;
-  return from + (to - from) * static_cast<double>(k) / static_cast<double>(count - 1);
+  return from + (to - from) * (static_cast<double>(k) / static_cast<double>(count - 1));  // t in [0, 1] first: no overflow on wide ranges
 }
 
 bool isRange(const std::string& value) { return value.find(':') != std::string::npos; }
@@ -76,6 +76,9 @@ SweepFactor parseSweepFactor(const std::string& text, bool random) {
   splitBound(parts[1], what, f.to, ub);
   if (!ua.empty() && !ub.empty() && ua != ub) throw UnitError(what + ": give both ends in the same unit ('" + ua + "' and '" + ub + "')");
   f.unit = ua.empty() ? ub : ua;
+  // The values between the ends are a + (b - a) t: the span must be a number too (1:1e308
+  // once gave inf).
+  if (!std::isfinite(f.to - f.from)) throw UnitError(what + ": the range from " + parts[0] + " to " + parts[1] + " is too wide to divide");
   return f;
 }
 

@@ -133,6 +133,11 @@ ToleranceStudy::ToleranceStudy(const Study& study, ToleranceOptions options) : s
         if (n.unit == t.unit) p.nominal = n.value;  // no conversion, no rounding
         p.halfWidth = t.amount;
       }
+      // A tolerance beyond any value's reach would overflow the variances (and the samples'
+      // text): at most a million times the value, or a million where the value is below 1.
+      if (!(p.halfWidth <= 1e6 * std::max(1.0, std::abs(p.nominal))))
+        throw UnitError("--tolerance " + t.pattern + ": ±" + exactText(p.halfWidth) + (p.unit.empty() ? "" : " " + p.unit) + " on " + p.path + " (" +
+                        p.textOf(p.nominal) + ") is out of range: a tolerance may be at most a million times its value (a million, for values below 1)");
       for (const ToleranceParameter& q : parameters_)
         if (q.path == p.path) throw UnitError("--tolerance " + t.pattern + ": " + p.path + " has a tolerance already");
       parameters_.push_back(p);

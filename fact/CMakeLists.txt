@@ -16,6 +16,7 @@ add_library(factstudio_fact_objects OBJECT
   analysis.cpp
   synthesis.cpp
   rod.cpp
+  arrowhead.cpp
   large_deflection.cpp
   least_squares.cpp)
 set_target_properties(factstudio_fact_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,13 +1,24 @@
 #include "fact/large_deflection.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
+#include "fact/arrowhead.h"
 #include "fact/mechanism.h"
 
 namespace fact {
+
+namespace {
+const char* const kFreeStage =
+    "the rods that are not ideal actuators leave the stage free in some direction, so these loads have no equilibrium "
+    "(Eq. (10)'s ideal actuators add no stiffness; model the driven legs as rods)";
+}  // namespace
 
 RobotLoading RobotLoading::none(std::size_t legs) {
   RobotLoading l;
@@ -59,35 +70,44 @@ Rod loadedRod(const Rod& r, const RobotLoading& l, std::size_t i) {
 
 }  // namespace
 
-// One Newton solve at a fixed load, from the current state. The unknowns are the stage's
-// rotation and translation increments (world axes; R <- exp(dphi) R, t <- t + dt), then per
-// carrying rod the base force and moment.
-LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& load) {
+// The unknowns are the stage's rotation and translation increments (world axes;
+// R <- exp(dphi) R, t <- t + dt), then per carrying rod the base force and moment. Unknowns
+// and residuals are scaled by L, F and F L, so that one tolerance fits all rows.
+struct LargeDeflectionSolver::System {
+  const LargeDeflectionSolver& solver;
   std::vector<std::size_t> carrying;
-  for (std::size_t i = 0; i < robot_.rods.size(); ++i)
-    if (!robot_.idealActuator[i]) carrying.push_back(i);
-  const auto n = static_cast<Eigen::Index>(6 + 6 * carrying.size());
-  const double L = robot_.lengthScale, F = robot_.forceScale;
+  Eigen::VectorXd unknownScale, residualScale;
 
-  // Unknowns and residuals in units of L, F and F L, so that one tolerance fits all rows.
-  Eigen::VectorXd unknownScale(n), residualScale(n);
-  unknownScale.head<6>() << 1, 1, 1, L, L, L;
-  residualScale.head<6>() << 1 / F, 1 / F, 1 / F, 1 / (F * L), 1 / (F * L), 1 / (F * L);
-  for (std::size_t k = 0; k < carrying.size(); ++k) {
-    const auto o = static_cast<Eigen::Index>(6 + 6 * k);
-    unknownScale.segment<6>(o) << F, F, F, F * L, F * L, F * L;
-    residualScale.segment<6>(o) << 1 / L, 1 / L, 1 / L, 1, 1, 1;
+  explicit System(const LargeDeflectionSolver& s) : solver(s) {
+    const RobotRods& robot = s.robot_;
+    for (std::size_t i = 0; i < robot.rods.size(); ++i)
+      if (!robot.idealActuator[i]) carrying.push_back(i);
+    const auto n = static_cast<Eigen::Index>(6 + 6 * carrying.size());
+    const double L = robot.lengthScale, F = robot.forceScale;
+    unknownScale.resize(n);
+    residualScale.resize(n);
+    unknownScale.head<6>() << 1, 1, 1, L, L, L;
+    residualScale.head<6>() << 1 / F, 1 / F, 1 / F, 1 / (F * L), 1 / (F * L), 1 / (F * L);
+    for (std::size_t k = 0; k < carrying.size(); ++k) {
+      const auto o = static_cast<Eigen::Index>(6 + 6 * k);
+      unknownScale.segment<6>(o) << F, F, F, F * L, F * L, F * L;
+      residualScale.segment<6>(o) << 1 / L, 1 / L, 1 / L, 1, 1, 1;
+    }
   }
 
-  const auto evaluate = [&](const RobotEquilibrium& s, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
-    r.setZero(n);
-    if (J) J->setZero(n, n);
+  Eigen::Index size() const { return unknownScale.size(); }
+
+  // The scaled residual at `s` under `load`, and with `J` its scaled Jacobian.
+  void evaluate(const RobotEquilibrium& s, const RobotLoading& load, Eigen::VectorXd& r, ArrowheadMatrix* J) const {
+    const RobotRods& robot = solver.robot_;
+    r.setZero(size());
+    if (J) *J = ArrowheadMatrix(carrying.size());
     const Mat3& Rs = s.stage.rotation();
     const Vec3& ts = s.stage.translation();
     Vec3 f = Vec3::Zero(), tau = Vec3::Zero();  // net wrench on the stage, about the origin
     for (std::size_t k = 0; k < carrying.size(); ++k) {
       const std::size_t i = carrying[k];
-      const Rod rod = loadedRod(robot_.rods[i], load, i);
+      const Rod rod = loadedRod(robot.rods[i], load, i);
       const RodActuation& a = load.actuation[i];
       // The tip's derivatives only when the Jacobian is wanted: a line-search trial needs the
       // residual alone (the same tip, bit for bit, at a fifth of the cost).
@@ -97,7 +117,7 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& 
       else
         tj.tip = integrateRod(rod, a, s.baseForce[i], s.baseMoment[i]);
       const RodNode& tip = tj.tip;
-      const Vec3 attach = Rs * (rod.tipAtRest() - Vec3::Zero()) + ts;
+      const Vec3 attach = Rs * rod.tipAtRest() + ts;
       const Mat3 targetFrame = Rs * rod.frame;
       const auto o = static_cast<Eigen::Index>(6 + 6 * k);
       r.segment<3>(o) = tip.position - attach;
@@ -107,14 +127,17 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& 
       tau -= tip.moment + tip.position.cross(tip.force);
       if (!J) continue;
       const Mat3 A = tip.frame * targetFrame.transpose();
-      J->block<3, 6>(o, o) = tj.d.topRows<3>();
-      J->block<3, 6>(o + 3, o) = 0.5 * traceMinus(A) * tj.d.middleRows<3>(3);
-      J->block<3, 3>(o, 0) = skew(Rs * rod.tipAtRest());
-      J->block<3, 3>(o, 3) = -Mat3::Identity();
-      J->block<3, 3>(o + 3, 0) = -0.5 * traceMinus(A.transpose());
+      Mat6& D = J->rod[k];
+      D.topRows<3>() = tj.d.topRows<3>();
+      D.bottomRows<3>() = 0.5 * traceMinus(A) * tj.d.middleRows<3>(3);
+      Mat6& C = J->rodByStage[k];
+      C.block<3, 3>(0, 0) = skew(Rs * rod.tipAtRest());
+      C.block<3, 3>(0, 3) = -Mat3::Identity();
+      C.block<3, 3>(3, 0) = -0.5 * traceMinus(A.transpose());
       const Eigen::Matrix<double, 3, 6> dp = tj.d.topRows<3>(), dn = tj.d.middleRows<3>(6), dm = tj.d.bottomRows<3>();
-      J->block<3, 6>(0, o) = -dn;
-      J->block<3, 6>(3, o) = -dm + skew(tip.force) * dp - skew(tip.position) * dn;
+      Mat6& B = J->stageByRod[k];
+      B.topRows<3>() = -dn;
+      B.bottomRows<3>() = -dm + skew(tip.force) * dp - skew(tip.position) * dn;
     }
     // The follower load moves with the stage (co-adjoint of its pose).
     const Vec3 ff = Rs * load.follower.force(), fm = Rs * load.follower.moment();
@@ -125,66 +148,94 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& 
     tau += deadAt.cross(load.deadForce);
     r.head<3>() = f;
     r.segment<3>(3) = tau;
+    r = r.cwiseProduct(residualScale);
     if (J) {
-      J->block<3, 3>(0, 0) += -skew(ff);
-      J->block<3, 3>(3, 0) += -skew(fm) - skew(ts) * skew(ff) + skew(load.deadForce) * skew(Rs * load.deadPoint);
-      J->block<3, 3>(3, 3) += -skew(ff) - skew(load.deadForce);
+      J->stage.block<3, 3>(0, 0) += -skew(ff);
+      J->stage.block<3, 3>(3, 0) += -skew(fm) - skew(ts) * skew(ff) + skew(load.deadForce) * skew(Rs * load.deadPoint);
+      J->stage.block<3, 3>(3, 3) += -skew(ff) - skew(load.deadForce);
+      J->scale(residualScale, unknownScale);
     }
-  };
+  }
 
-  const auto scaledNorm = [&](const Eigen::VectorXd& r) {
+  static double norm(const Eigen::VectorXd& r) {
     // A NaN would slip through a max-norm; a non-finite residual is no equilibrium.
-    return r.allFinite() ? r.cwiseProduct(residualScale).lpNorm<Eigen::Infinity>() : std::numeric_limits<double>::infinity();
-  };
-  const auto step = [&](const RobotEquilibrium& s, const Eigen::VectorXd& dx, double alpha) {
+    return r.allFinite() ? r.lpNorm<Eigen::Infinity>() : std::numeric_limits<double>::infinity();
+  }
+
+  // `s` moved by the scaled increment `dz` (times alpha).
+  RobotEquilibrium step(const RobotEquilibrium& s, const Eigen::VectorXd& dz, double alpha = 1.0) const {
+    const Eigen::VectorXd dx = alpha * unknownScale.cwiseProduct(dz);
     RobotEquilibrium t = s;
-    const Vec3 dphi = alpha * dx.head<3>();
-    t.stage = RigidTransform(exp(Twist(dphi, Vec3::Zero())).rotation() * s.stage.rotation(), s.stage.translation() + alpha * dx.segment<3>(3));
+    t.stage = RigidTransform(exp(Twist(Vec3(dx.head<3>()), Vec3::Zero())).rotation() * s.stage.rotation(), s.stage.translation() + dx.segment<3>(3));
     for (std::size_t k = 0; k < carrying.size(); ++k) {
       const auto o = static_cast<Eigen::Index>(6 + 6 * k);
-      t.baseForce[carrying[k]] += alpha * dx.segment<3>(o);
-      t.baseMoment[carrying[k]] += alpha * dx.segment<3>(o + 3);
+      t.baseForce[carrying[k]] += dx.segment<3>(o);
+      t.baseMoment[carrying[k]] += dx.segment<3>(o + 3);
     }
     return t;
-  };
+  }
 
+  // The scaled difference a - b, in the coordinates of `step` (rotation by its log).
+  Eigen::VectorXd difference(const RobotEquilibrium& a, const RobotEquilibrium& b) const {
+    Eigen::VectorXd d(size());
+    d.head<3>() = rotationLog(a.stage.rotation() * b.stage.rotation().transpose());
+    d.segment<3>(3) = a.stage.translation() - b.stage.translation();
+    for (std::size_t k = 0; k < carrying.size(); ++k) {
+      const auto o = static_cast<Eigen::Index>(6 + 6 * k);
+      d.segment<3>(o) = a.baseForce[carrying[k]] - b.baseForce[carrying[k]];
+      d.segment<3>(o + 3) = a.baseMoment[carrying[k]] - b.baseMoment[carrying[k]];
+    }
+    return d.cwiseQuotient(unknownScale);
+  }
+
+  // dR/dlambda along the load path from `a` to `b`, at lambda: the residual is not linear in
+  // the load where rods carry it (their shapes change), so by central differences.
+  Eigen::VectorXd loadDerivative(const RobotEquilibrium& s, const RobotLoading& a, const RobotLoading& b, double lambda) const {
+    const double h = 1e-6;
+    Eigen::VectorXd rp, rm;
+    evaluate(s, RobotLoading::between(a, b, lambda + h), rp, nullptr);
+    evaluate(s, RobotLoading::between(a, b, lambda - h), rm, nullptr);
+    return (rp - rm) / (2 * h);
+  }
+};
+
+// One Newton solve at a fixed load, from `s`: an exact Jacobian (solved by its Schur
+// complement, O(legs)) and a backtracking line search.
+LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const System& sys, RobotEquilibrium s, const RobotLoading& load, bool polishing) const {
   Newton out;
   Eigen::VectorXd r;
-  Eigen::MatrixXd J;
-  RobotEquilibrium s = state_;
-  evaluate(s, r, &J);
-  double norm = scaledNorm(r);
+  ArrowheadMatrix J;
+  sys.evaluate(s, load, r, &J);
+  double norm = System::norm(r);
   int polish = 0;
   double lastNorm = std::numeric_limits<double>::infinity();
   for (int it = 0; it < options_.maxNewtonIterations; ++it) {
     if (!std::isfinite(norm)) break;
     if (norm <= options_.tolerance) {
       out.converged = true;
-      // Within tolerance; go on while Newton still gains (quadratically, one step or two
-      // reach round-off), so that a tiny load's motion is as exact as a large one's.
-      if (polish++ >= 3 || norm > 0.25 * lastNorm || norm == 0.0) break;
+      // Within tolerance; at the load asked for, go on while Newton still gains (quadratically,
+      // one step or two reach round-off), so that a tiny load's motion is as exact as a large one's.
+      if (!polishing || polish++ >= 3 || norm > 0.25 * lastNorm || norm == 0.0) break;
     }
     lastNorm = norm;
-    const Eigen::MatrixXd Js = residualScale.asDiagonal() * J * unknownScale.asDiagonal();
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu(Js);
+    const ArrowheadLu lu(J);
     // A stage that the rods leave free in some direction (every leg an ideal actuator,
     // say) makes the scaled Jacobian singular: no Newton step exists.
-    const Eigen::VectorXd pivots = lu.matrixLU().diagonal().cwiseAbs();
-    if (!(pivots.minCoeff() > 1e-13 * pivots.maxCoeff())) {
+    if (lu.singular()) {
       out.singular = true;
       break;
     }
-    const Eigen::VectorXd dx = unknownScale.cwiseProduct(lu.solve(Eigen::VectorXd(-residualScale.cwiseProduct(r))));
-    if (!dx.allFinite()) break;
+    const Eigen::VectorXd dz = lu.solve(-r);
+    if (!dz.allFinite()) break;
     ++out.iterations;
     // Backtrack until the scaled residual drops (the first trial is the full Newton step).
     double alpha = 1.0, trialNorm = 0.0;
     RobotEquilibrium trial;
     Eigen::VectorXd tr;
     for (int back = 0; back < 12; ++back, alpha *= 0.5) {
-      trial = step(s, dx, alpha);
-      evaluate(trial, tr, nullptr);
-      trialNorm = scaledNorm(tr);
+      trial = sys.step(s, dz, alpha);
+      sys.evaluate(trial, load, tr, nullptr);
+      trialNorm = System::norm(tr);
       if (std::isfinite(trialNorm) && trialNorm < norm) break;
     }
     if (!(std::isfinite(trialNorm) && trialNorm < norm)) {
@@ -193,73 +244,264 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const RobotLoading& 
       break;
     }
     s = trial;
-    evaluate(s, r, &J);
-    norm = scaledNorm(r);
+    sys.evaluate(s, load, r, &J);
+    norm = System::norm(r);
   }
   if (!out.converged && std::isfinite(norm) && norm <= options_.tolerance) out.converged = true;
   out.residual = norm;
-  if (out.converged) state_ = s;
+  out.state = s;
+  if (out.converged) {
+    out.jacobian = std::make_shared<const ArrowheadLu>(J);
+    out.blockSigns = out.jacobian->blockSigns();
+    int negative = 0;
+    out.lowestStiffness = lowestStiffness(out.jacobian->schur(), sys, &negative);
+    out.blockSigns.push_back(negative);
+  }
   return out;
 }
 
+// The stage's tangent stiffness at an equilibrium, as the rods hold it: -S, with S the Schur
+// complement of the scaled Jacobian. Its rows are made the wrench [moment; force] conjugate
+// to the pose increments [rotation; translation] (so that the work pairing is the identity),
+// it is made dimensionless by F L with translations in units of L, and its symmetric part's
+// lowest eigenvalue is returned: negative, and the equilibrium is unstable (cf. Till and
+// Rucker on the elastic stability of parallel continuum robots).
+double LargeDeflectionSolver::lowestStiffness(const Mat6& schurScaled, const System& sys, int* negative) const {
+  const Vec6 rs = sys.residualScale.head<6>(), cs = sys.unknownScale.head<6>();
+  const Mat6 S = rs.cwiseInverse().asDiagonal() * schurScaled * cs.cwiseInverse().asDiagonal();
+  Mat6 K;
+  K.topRows<3>() = -S.bottomRows<3>();  // moment rows
+  K.bottomRows<3>() = -S.topRows<3>();  // force rows
+  const double L = robot_.lengthScale, F = robot_.forceScale;
+  Vec6 c;
+  c << 1, 1, 1, L, L, L;
+  const Mat6 H = c.asDiagonal() * K * c.asDiagonal() / (F * L);
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(0.5 * (H + H.transpose()), Eigen::EigenvaluesOnly);
+  if (negative) *negative = static_cast<int>((eig.eigenvalues().array() < 0.0).count());
+  return eig.eigenvalues()[0];
+}
+
+// Load control, each step from the tangent predictor, accepted only when it stays on the
+// branch it started on: Newton converged, the Jacobian's determinant kept its sign (a sign
+// change means the path crossed a limit point or a bifurcation), and the corrector ended
+// near the predictor (a jump to a far equilibrium of another branch moves far from it).
+// Where the steps shrink to nothing, arc-length continuation finds the limit point.
 RobotSolveReport LargeDeflectionSolver::solve(const RobotLoading& target) {
   RobotSolveReport report;
+  const System sys(*this);
   const RobotLoading start = loading_;
   double reached = 0.0, h = 1.0;
-  RobotEquilibrium previous = state_;
-  bool havePrevious = false;
-  double previousStep = 0.0;
+  const Newton here = newton(sys, state_, start, false);
+  if (!here.converged) {
+    // Not in equilibrium under its own load (a changed robot): nothing to continue from.
+    report.message = here.singular ? kFreeStage : "the current state is not an equilibrium of its load";
+    report.iterations = here.iterations;
+    finishLegs();
+    return report;
+  }
+  state_ = here.state;
+  std::vector<int> signs = here.blockSigns;
+  report.lowestStiffness = here.lowestStiffness;
+  // dz/dlambda at a converged solve, from the Jacobian it ended with.
+  const auto tangentAt = [&](const Newton& at, double lambda) -> Eigen::VectorXd {
+    if (!at.jacobian || at.jacobian->singular()) return Eigen::VectorXd();
+    return -at.jacobian->solve(sys.loadDerivative(at.state, start, target, lambda));
+  };
+  Eigen::VectorXd dzdl = tangentAt(here, 0.0);
+  if (dzdl.size() == 0 || !dzdl.allFinite()) {
+    report.message = kFreeStage;
+    finishLegs();
+    return report;
+  }
+  // The angle between the path's tangents (scaled unknowns and the load) at two points.
+  const auto turn = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const double dot = a.dot(b) + 1.0, na = std::sqrt(a.squaredNorm() + 1.0), nb = std::sqrt(b.squaredNorm() + 1.0);
+    return std::acos(std::clamp(dot / (na * nb), -1.0, 1.0));
+  };
   while (reached < 1.0) {
     const double next = std::min(1.0, reached + h);
     const RobotLoading load = RobotLoading::between(start, target, next);
-    const RobotEquilibrium before = state_;
-    // Secant predictor along the load path once two equilibria are known.
-    if (havePrevious && previousStep > 0.0) {
-      const double ratio = (next - reached) / previousStep;
-      RobotEquilibrium guess = state_;
-      const Vec3 dphi = rotationLog(state_.stage.rotation() * previous.stage.rotation().transpose());
-      guess.stage = RigidTransform(exp(Twist(ratio * dphi, Vec3::Zero())).rotation() * state_.stage.rotation(),
-                                   state_.stage.translation() + ratio * (state_.stage.translation() - previous.stage.translation()));
-      for (std::size_t i = 0; i < guess.baseForce.size(); ++i) {
-        guess.baseForce[i] += ratio * (state_.baseForce[i] - previous.baseForce[i]);
-        guess.baseMoment[i] += ratio * (state_.baseMoment[i] - previous.baseMoment[i]);
-      }
-      state_ = guess;
-    }
-    const Newton nw = newton(load);
+    const Eigen::VectorXd predicted = dzdl * (next - reached);
+    const Newton nw = newton(sys, sys.step(state_, predicted), load, next >= 1.0);
     report.iterations += nw.iterations;
-    if (nw.converged) {
-      previous = before;
-      havePrevious = true;
-      previousStep = next - reached;
-      reached = next;
-      loading_ = load;
-      report.residual = nw.residual;
-      ++report.loadSteps;
-      if (nw.iterations <= 4) h = std::min(1.0, 2.0 * h);
-      continue;
-    }
-    state_ = before;
-    // Singular where the solve starts, before any step: the stage is free there.
-    if (nw.singular && nw.iterations == 0 && reached == 0.0) {
-      report.message = "the rods that are not ideal actuators leave the stage free in some direction, so these loads have no equilibrium "
-                       "(Eq. (10)'s ideal actuators add no stiffness; model the driven legs as rods)";
-      break;
+    const Eigen::VectorXd change = sys.difference(nw.state, state_);
+    const double moved = change.head<6>().lpNorm<Eigen::Infinity>();
+    const double carried = change.tail(change.size() - 6).lpNorm<Eigen::Infinity>();
+    const double fromPredictor = (sys.difference(nw.state, state_) - predicted).lpNorm<Eigen::Infinity>();
+    // A singular point crossed (a block's determinant, or the count of the stage's negative
+    // stiffnesses, changed) is believed only from a short step: a long one that changes them
+    // has as likely landed on another branch, and is taken again in halves until the
+    // crossing is pinned down.
+    const bool crossing = nw.converged && nw.blockSigns != signs;
+    const bool onBranch = nw.converged && (!crossing || next - reached <= options_.minLoadStep) &&
+                          fromPredictor <= 0.5 * predicted.lpNorm<Eigen::Infinity>() + 1e-6 && moved <= options_.maxStepMotion &&
+                          (carried <= options_.maxStepWrench || next - reached <= options_.minLoadStep);
+    if (onBranch) {
+      const Eigen::VectorXd t = tangentAt(nw, next);
+      if (t.size() > 0 && t.allFinite() && turn(dzdl, t) <= options_.maxTangentTurn) {
+        state_ = nw.state;
+        dzdl = t;
+        signs = nw.blockSigns;
+        reached = next;
+        loading_ = load;
+        report.residual = nw.residual;
+        report.lowestStiffness = nw.lowestStiffness;
+        ++report.loadSteps;
+        if (nw.iterations <= 4) h = std::min(1.0, 2.0 * h);
+        continue;
+      }
     }
     h *= 0.5;
     if (h < options_.minLoadStep) {
+      // Load control cannot go on: a limit point, a bifurcation, or a step that only lands
+      // on other branches. Arc length follows the path from here.
+      const PathEnd path = followPath(sys, start, target, reached, dzdl, signs, options_.followSnapThrough);
+      report.iterations += path.iterations;
+      report.limitPoint = path.limit;
       std::ostringstream why;
       why.precision(4);
-      why << "did not converge at " << 100.0 * next << " % of the load step (equilibrium reached up to " << 100.0 * reached
-          << " %): the load may be past a limit point or a buckling load, where no nearby equilibrium exists";
+      if (path.reached) {
+        state_ = path.end.state;
+        loading_ = target;
+        reached = 1.0;
+        report.residual = path.end.residual;
+        report.lowestStiffness = path.end.lowestStiffness;
+        report.snappedThrough = path.limit >= 0.0;
+        if (report.snappedThrough)
+          why << "snapped through: a limit point at " << 100.0 * path.limit
+              << " % of the load step, past which the equilibrium path was followed by arc length to the asked load, on the far branch";
+      } else if (path.limit >= 0.0) {
+        why << "a limit point at " << 100.0 * path.limit << " % of the load step (equilibrium reached up to " << 100.0 * reached
+            << " %): past it there is no nearby equilibrium, and the stage snaps through or buckles";
+      } else {
+        why << "did not converge at " << 100.0 * next << " % of the load step (equilibrium reached up to " << 100.0 * reached
+            << " %): the load may be past a limit point or a buckling load, where no nearby equilibrium exists";
+      }
       report.message = why.str();
       break;
     }
   }
   report.converged = reached >= 1.0;
   report.loadReached = reached;
+  report.stable = report.lowestStiffness > 0.0;
   finishLegs();
   return report;
+}
+
+// One step of pseudo-arclength continuation (Keller; Crisfield's arc-length method in
+// structural mechanics): from the equilibrium (s0, lambda0) along the unit tangent `tau`
+// (scaled unknowns, then lambda) by `ds`, corrected by Newton on the equilibrium equations
+// and the plane tau . (X - X0) = ds, bordered: two solves with the Jacobian per iteration.
+LargeDeflectionSolver::ArcPoint LargeDeflectionSolver::arcStep(const System& sys, const RobotLoading& start, const RobotLoading& target, const ArcPoint& from,
+                                                               double ds) const {
+  const Eigen::Index n = sys.size();
+  ArcPoint p;
+  p.state = sys.step(from.state, ds * from.tangent.head(n));
+  p.lambda = from.lambda + ds * from.tangent[n];
+  Eigen::VectorXd offset = ds * from.tangent;
+  for (int it = 0; it < 20; ++it) {
+    Eigen::VectorXd r;
+    ArrowheadMatrix J;
+    sys.evaluate(p.state, RobotLoading::between(start, target, p.lambda), r, &J);
+    const double g = from.tangent.dot(offset) - ds;
+    const ArrowheadLu lu(J);
+    if (!r.allFinite() || lu.singular()) return p;
+    const Eigen::VectorXd rl = sys.loadDerivative(p.state, start, target, p.lambda);
+    const Eigen::VectorXd b = lu.solve(rl);
+    if (System::norm(r) <= options_.tolerance && std::abs(g) <= 1e-9 * std::max(1.0, ds)) {
+      p.converged = true;
+      p.blockSigns = lu.blockSigns();
+      int negative = 0;
+      p.lowestStiffness = lowestStiffness(lu.schur(), sys, &negative);
+      p.blockSigns.push_back(negative);
+      p.residual = System::norm(r);
+      // The new tangent: J dz + R_lambda dlambda = 0, oriented along the old one.
+      Eigen::VectorXd t(n + 1);
+      t.head(n) = -b;
+      t[n] = 1.0;
+      t.normalize();
+      if (t.dot(from.tangent) < 0) t = -t;
+      p.tangent = t;
+      return p;
+    }
+    ++p.iterations;
+    const Eigen::VectorXd a = lu.solve(-r);
+    const Eigen::VectorXd tz = from.tangent.head(n);
+    const double denominator = from.tangent[n] - tz.dot(b);
+    if (!(std::abs(denominator) > 1e-300)) return p;
+    const double dl = (-g - tz.dot(a)) / denominator;
+    const Eigen::VectorXd dz = a - b * dl;
+    if (!dz.allFinite()) return p;
+    p.state = sys.step(p.state, dz);
+    p.lambda += dl;
+    offset.head(n) += dz;
+    offset[n] += dl;
+  }
+  return p;
+}
+
+// Arc length from the last equilibrium that load control reached, along the equilibrium
+// path: through bifurcations (where a block of the Jacobian turns singular but the load
+// keeps rising) to the asked load, or to a limit point, where the path turns back in the
+// load (dlambda/ds changes sign). Near a fold the step shrinks; the load there comes from
+// the tangents either side (dlambda/ds taken linear in s between them). A step whose end
+// changed the sign of more than one block of the Jacobian has crossed two singular points
+// at once, which a short step on one path does not: it was a jump, and is taken shorter.
+// With `pastFolds`, the path is followed on past the limit point until it reaches the
+// asked load again: the far branch the stage snaps to.
+LargeDeflectionSolver::PathEnd LargeDeflectionSolver::followPath(const System& sys, const RobotLoading& start, const RobotLoading& target, double lambda,
+                                                                 const Eigen::VectorXd& dzdl, const std::vector<int>& signs, bool pastFolds) const {
+  const Eigen::Index n = sys.size();
+  PathEnd out;
+  ArcPoint at;
+  at.converged = true;
+  at.state = state_;
+  at.lambda = lambda;
+  at.blockSigns = signs;
+  at.tangent.resize(n + 1);
+  at.tangent << dzdl, 1.0;
+  at.tangent.normalize();
+  const auto flips = [](const std::vector<int>& a, const std::vector<int>& b) {
+    int k = 0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) k += a[i] != b[i];
+    return k;
+  };
+  double ds = 0.02;
+  const double dsMax = 0.1;
+  for (int k = 0; k < options_.maxArcSteps; ++k) {
+    const ArcPoint next = arcStep(sys, start, target, at, ds);
+    out.iterations += next.iterations;
+    if (!next.converged || (flips(next.blockSigns, at.blockSigns) > 0 && ds > 1e-4)) {
+      ds *= 0.5;
+      if (ds < 1e-9) return out;
+      continue;
+    }
+    if (next.tangent[n] < 0.0 && at.tangent[n] > 0.0 && out.limit < 0.0) {
+      if (ds > 1e-3) {  // close in on the fold from this side
+        ds *= 0.125;
+        continue;
+      }
+      const double t0 = at.tangent[n], t1 = next.tangent[n];
+      const double d = ds * t0 / (t0 - t1);
+      out.limit = at.lambda + t0 * d + (t1 - t0) * d * d / (2 * ds);
+      out.beforeLimit = at;
+      if (!pastFolds) return out;
+    }
+    if (next.lambda >= 1.0 && next.tangent[n] > 0.0) {
+      // Between `at` and `next` the path crosses the asked load: Newton at exactly that
+      // load from the point interpolated between them.
+      const double w = (1.0 - at.lambda) / (next.lambda - at.lambda);
+      const Newton nw = newton(sys, sys.step(at.state, w * sys.difference(next.state, at.state)), target);
+      out.iterations += nw.iterations;
+      if (!nw.converged) return out;
+      out.reached = true;
+      out.end = nw;
+      return out;
+    }
+    at = next;
+    if (next.iterations <= 3) ds = std::min(dsMax, 1.5 * ds);
+  }
+  return out;
 }
 
 namespace {

@@ -13,10 +13,14 @@
 // search, and continuation in the load from the current equilibrium (from rest, the first
 // Newton step is the linear FACT solve), halving the step where Newton fails.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "fact/arrowhead.h"
 #include "fact/rigid_transform.h"
 #include "fact/rod.h"
 
@@ -51,7 +55,22 @@ struct RobotLoading {
 struct RobotSolverOptions {
   int maxNewtonIterations = 30;
   double tolerance = 1e-12;        ///< on the scaled residual (infinity norm)
-  double minLoadStep = 1.0 / 4096;  ///< continuation gives up below this fraction of the step asked for
+  double minLoadStep = 1.0 / 4096;  ///< load control hands over to arc length below this fraction of the step asked for
+  /// The most one load step may move the stage: radians, and lengths of the robot's size.
+  double maxStepMotion = 0.5;
+  /// The most one load step may change a rod's base force and moment, in the robot's force
+  /// scale (EI / l^2) and F L: the steps that trace the path from rest, so that it is the
+  /// path that is followed and not an equilibrium of another branch that a long step from
+  /// rest lands on with the same Newton convergence (the shallow arch's far branch).
+  double maxStepWrench = 10.0;
+  /// The most the path's tangent may turn in one load step (rad): a path that bends more
+  /// is followed in shorter steps, and a step that lands on another branch (whose tangent
+  /// points elsewhere) is taken again shorter.
+  double maxTangentTurn = 0.2;
+  /// Past a limit point, follow the equilibrium path by arc length to the asked load on the
+  /// far branch (the snap-through); otherwise stop at the limit point and report it.
+  bool followSnapThrough = false;
+  int maxArcSteps = 4000;  ///< arc-length steps before it gives up
 };
 
 /// One solved leg.
@@ -79,6 +98,14 @@ struct RobotSolveReport {
   int loadSteps = 0;    ///< continuation steps accepted
   double residual = 0.0;  ///< scaled residual at the last accepted equilibrium
   std::string message;  ///< why it stopped, when it did not converge
+  /// The load (fraction of the step asked for) of the limit point that ended load control,
+  /// when one was found by arc length; negative when none.
+  double limitPoint = -1.0;
+  bool snappedThrough = false;  ///< followSnapThrough: the equilibrium is on the far branch
+  /// The lowest eigenvalue of the stage's tangent stiffness at the equilibrium kept, in units
+  /// of the robot's force and length scales (F L, translations in L); negative: unstable.
+  double lowestStiffness = 0.0;
+  bool stable = false;  ///< lowestStiffness > 0
 };
 
 /// Equilibria of one robot under changing loads. Each solve continues from the last
@@ -98,13 +125,40 @@ class LargeDeflectionSolver {
   void reset();
 
  private:
+  struct System;  // unknowns, residuals and their scales (large_deflection.cpp)
   struct Newton {
     bool converged = false;
     bool singular = false;  ///< the equilibrium equations have no unique solution here
     int iterations = 0;
     double residual = 0.0;
+    RobotEquilibrium state;  ///< where it ended
+    /// When converged: the signs of the Jacobian's blocks there (ArrowheadLu::blockSigns), then
+    /// the number of the stage's negative tangent stiffnesses: what changes only at a singular point.
+    std::vector<int> blockSigns;
+    double lowestStiffness = 0.0;
+    std::shared_ptr<const ArrowheadLu> jacobian;  ///< factorized at `state`, when converged
   };
-  Newton newton(const RobotLoading& load);
+  struct ArcPoint {  // a point of the equilibrium path, with its unit tangent
+    bool converged = false;
+    RobotEquilibrium state;
+    double lambda = 0.0;
+    Eigen::VectorXd tangent;
+    int iterations = 0;
+    std::vector<int> blockSigns;
+    double lowestStiffness = 0.0, residual = 0.0;
+  };
+  struct PathEnd {
+    bool reached = false;  ///< the asked load, at `end`
+    Newton end;
+    double limit = -1.0;   ///< the first limit point's load, when one was passed
+    ArcPoint beforeLimit;
+    int iterations = 0;
+  };
+  Newton newton(const System& sys, RobotEquilibrium from, const RobotLoading& load, bool polishing = true) const;
+  double lowestStiffness(const Mat6& schurScaled, const System& sys, int* negative = nullptr) const;
+  ArcPoint arcStep(const System& sys, const RobotLoading& start, const RobotLoading& target, const ArcPoint& from, double ds) const;
+  PathEnd followPath(const System& sys, const RobotLoading& start, const RobotLoading& target, double lambda, const Eigen::VectorXd& dzdl,
+                     const std::vector<int>& signs, bool pastFolds) const;
   void finishLegs();
 
   RobotRods robot_;

@@ -60,7 +60,12 @@ double PressureCalibration::force(double p) const {
 
 double PressureCalibration::pressure(double f) const {
   double lo = p_.front(), hi = p_.back();
-  if (f < force(lo) || f > force(hi)) {
+  // A force that the caller clamped to the table's range and then scaled back (x3 for the
+  // three chambers, a chamber's force scale) can land a rounding error outside it.
+  const double f0 = force(lo), f1 = force(hi), slack = 1e-9 * std::max(std::abs(f0), std::abs(f1));
+  if (f < f0 && f >= f0 - slack) f = f0;
+  if (f > f1 && f <= f1 + slack) f = f1;
+  if (f < f0 || f > f1) {
     if (outside_ != Outside::Extrapolate) throw CalibrationError("force " + std::to_string(f) + " N lies outside the calibration table");
     const std::size_t i = f < f_.front() ? 0 : p_.size() - 1;
     if (slope_[i] <= 0.0) throw CalibrationError("the calibration is flat at its end: no pressure gives that force");

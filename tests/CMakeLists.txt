@@ -26,7 +26,8 @@ fact_test_suite(fact_tests LIBS FactStudio::fact_static SOURCES
   fact/synthesis_test.cpp
   fact/rod_test.cpp
   fact/large_deflection_test.cpp
-  fact/fact_type_geometry_test.cpp)
+  fact/fact_type_geometry_test.cpp
+  fact/arrowhead_test.cpp)
 
 fact_test_suite(geometry_tests LIBS FactStudio::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/isolated_import_test.cpp geometry/tca_mesh_test.cpp geometry/part_frames_test.cpp)
 fact_test_suite(render_tests LIBS FactStudio::render SOURCES render/image_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp render/plot_test.cpp render/sample_sequence_test.cpp render/video_test.cpp)

@@ -40,7 +40,8 @@ Command animateCommand() {
               const fact::Analysis a = fact::analyze(scene.mechanism);
               if (cli.count("--spp") == 0) o->ro.spp = 4;
               const bool exaggerated = cli.count("--exaggeration") > 0;
-              if (exaggerated && !(o->exaggeration > 0)) throw UnitError("--exaggeration must be positive");
+              if (exaggerated && !(o->exaggeration > 0 && o->exaggeration <= 1e6))
+                throw UnitError("--exaggeration must be a positive number, at most 1e6 (an infinite one once drew empty frames)");
               const SweepOutputs outs = animateSweep(scene, a, o->view, o->actuation, o->sweep, o->frames, exaggerated ? o->exaggeration : 0.0, o->ro, o->out);
               if (outs.stopped.empty()) return 0;
               std::cerr << "factstudio: " << scene.path << ": " << outs.stopped << " (the frames below it are written)\n";

@@ -39,6 +39,12 @@ struct Command {
   std::function<std::function<int()>(CLI::App& cli)> define;
 };
 
+/// The most threads a --threads option takes: four per core. More only adds memory (each
+/// rendering thread keeps its tiles) and waiting; 100,000 once took 50 s and 1.3 GB.
+int maxThreads();
+/// The check of a --threads value: 0 (every core) to maxThreads().
+CLI::Validator threadCount();
+
 /// "factstudio 0.2.0" and the libraries it was built with, one per line.
 std::string versionText();
 

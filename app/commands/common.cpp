@@ -1,5 +1,6 @@
 // Options several commands share, and the helpers every command's report goes through.
 
+#include <thread>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -49,7 +50,7 @@ void addRenderOptions(CLI::App& cli, RenderOptions& ro) {
   cli.add_option("--noise", ro.noise,
                  "adaptive sampling: a pixel stops once the standard error of its brightness (0..1) is below this, and its neighbours' too "
                  "(default " + std::to_string(render::RenderSettings::kDefaultNoiseThreshold).substr(0, 5) + "; 0: every pixel takes --spp)");
-  cli.add_option("--threads", ro.threads, "rendering threads (default: every core)");
+  cli.add_option("--threads", ro.threads, "rendering threads (default: every core; at most " + std::to_string(maxThreads()) + ", 4 per core)")->check(threadCount());
   cli.add_option("--seed", ro.seed, "sampling seed (default 1)");
   cli.add_flag("--alpha", ro.alpha, "keep a transparent background (RGBA PNG)");
   cli.add_flag("-q,--quiet", ro.quiet, "no progress on stderr");
@@ -63,6 +64,26 @@ void printReport(const Json& j, bool json, const std::string& text) {
   const std::string checked = jsonText(j);  // every number checked before anything is written
   std::cout << (json ? checked + "\n" : text) << std::flush;
   if (!std::cout) throw std::runtime_error("could not write the report to standard output (" + std::string(std::strerror(errno)) + ")");
+}
+
+int maxThreads() { return 4 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+CLI::Validator threadCount() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int n = 0;
+        try {
+          std::size_t used = 0;
+          n = std::stoi(text, &used);
+          if (used != text.size()) return "expected a whole number of threads";
+        } catch (const std::exception&) {
+          return "expected a whole number of threads";
+        }
+        if (n < 0 || n > maxThreads())
+          return "at most " + std::to_string(maxThreads()) + " threads (4 per core), or 0 for every core; got " + text;
+        return "";
+      },
+      "0.." + std::to_string(maxThreads()));
 }
 
 std::optional<std::string> userError(const std::exception& e) {

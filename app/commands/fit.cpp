@@ -1,5 +1,6 @@
 // factstudio fit: scene parameters identified from the scene's measured motions.
 
+#include <cmath>
 #include <memory>
 
 #include "app/commands/command.h"
@@ -39,7 +40,10 @@ Command fitCommand() {
             cli.add_option("--write-scene", o->writeScene, "write the scene with the fitted values here (the file's comments and layout kept)");
             cli.add_flag("-q,--quiet", o->fit.quiet, "no notes on stderr");
             return [o, &cli]() {
-              if (cli.count("--noise")) o->fit.noise = o->noise;
+              if (cli.count("--noise")) {
+                if (!(std::isfinite(o->noise) && o->noise > 0)) throw UnitError("--noise: the measurement noise must be a positive number (in the scene's length unit)");
+                o->fit.noise = o->noise;
+              }
               std::vector<SceneOverride> fixed;
               for (const std::string& s : o->scene.sets) fixed.push_back(parseSceneOverride(s));
               const Study study(o->scene.path, fixed, o->scene.model, o->fit.free);

@@ -34,6 +34,8 @@ fact::Twist parseTwist(const std::string& text, const UnitSystem& u) {
       throw UnitError("--twist: \"" + (item.size() > 40 ? item.substr(0, 40) + "..." : item) + "\" is not a number");
     }
     if (!std::isfinite(x.back())) throw UnitError("--twist: \"" + item + "\" is not a finite number");
+    // Far beyond any motion a robot makes, and where the products of the solve overflow.
+    if (std::abs(x.back()) > 1e6) throw UnitError("--twist: \"" + item + "\" is out of range (each component at most 1e6 rad or scene lengths)");
   }
   if (x.size() != 6) throw UnitError("--twist: expected six numbers \"w1 w2 w3 v1 v2 v3\" (rad and " + u.length + "), got " + std::to_string(x.size()));
   return fact::Twist(fact::Vec3(x[0], x[1], x[2]), fact::Vec3(x[3], x[4], x[5]) * u.metresPerLength);
@@ -72,7 +74,10 @@ Command loadsCommand() {
               const bool large = scene.model.model == MotionModel::Large;
               if (o->pressures) {
                 std::optional<double> pmax;
-                if (!o->maxPressure.empty()) pmax = parseQuantity(o->maxPressure, Dimension::Pressure, scene.units);
+                if (!o->maxPressure.empty()) {
+                  pmax = parseQuantity(o->maxPressure, Dimension::Pressure, scene.units);
+                  if (!(pmax > 0)) throw UnitError("--max-pressure " + o->maxPressure + ": the largest chamber pressure must be positive");
+                }
                 Json r = pressuresJson(scene, a, desired, pmax);
                 if (large) r["large"] = largeLoadsJson(scene, a, desired, true, pmax);
                 printReport(r, o->json, o->json ? "" : pressuresText(r) + (large ? largeLoadsText(r["large"]) : ""));

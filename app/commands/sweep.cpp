@@ -49,7 +49,7 @@ Command sweepCommand() {
                            "also draw each design into this folder (design-NNNNNN.png, and an index.html when not sharded)");
             cli.add_option("--view", o->view, "--figures: the view to draw (default: the scene's first)");
             cli.add_option("--size", o->size, "--figures: image size WIDTHxHEIGHT (default 320x240)");
-            cli.add_option("--threads", o->sweep.threads, "designs solved at once (default: every core)");
+            cli.add_option("--threads", o->sweep.threads, "designs solved at once (default: every core; at most 4 per core)")->check(threadCount());
             cli.add_flag("-q,--quiet", o->sweep.quiet, "no progress on stderr");
             return [o]() {
               const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);

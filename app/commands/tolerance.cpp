@@ -42,7 +42,7 @@ Command toleranceCommand() {
             cli.add_option("-o,--output", o->output, "write the report (or, with --shard, the part) here instead of standard output");
             cli.add_option("--figures", o->figures, "also write histograms, the sampled axes and an index.html gallery into this folder");
             cli.add_option("--shard", o->shard, "K/N: compute the K-th of N equal blocks of samples and write it as a part for `factstudio merge`");
-            cli.add_option("--threads", o->tolerance.threads, "samples solved at once (default: every core)");
+            cli.add_option("--threads", o->tolerance.threads, "samples solved at once (default: every core; at most 4 per core)")->check(threadCount());
             cli.add_flag("-q,--quiet", o->tolerance.quiet, "no progress on stderr");
             return [o]() {
               const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);

@@ -99,23 +99,28 @@ TEST_CASE("analyze --model large is deterministic", "[large]") {
   checkFinite(Json::parse(a.out));
 }
 
-TEST_CASE("A load past a limit point: a plain 'did not converge at' and exit 1, with the equilibrium reached", "[large]") {
+TEST_CASE("A load past a limit point: its load, exit 1, and the equilibrium reached on the path from rest", "[large]") {
   testing::TempDir tmp;
   const std::string scene = tmp.write("arch.yaml", kArch);
   const Run linear = factstudio("analyze " + scene);
   CHECK(linear.exitCode == 0);  // the linear model knows no limit point
   const Run r = factstudio("analyze " + scene + " --model large --json");
   CHECK(r.exitCode == 1);
-  CHECK_THAT(r.err, Contains("push 100 N") && Contains("did not converge at"));
+  CHECK_THAT(r.err, Contains("push 100 N") && Contains("a limit point at"));
   const Json j = Json::parse(r.out);
   checkFinite(j);
   const Json& g = motionNamed(j, "push 100 N")["large"];
   CHECK_FALSE(g["converged"].get<bool>());
-  // Kept: the equilibrium at the load reached, about 36 N of the 100 N.
-  CHECK(g["load_reached"].get<double>() == Approx(0.363).margin(0.01));
+  // The limit of the path from rest is 20.79 N (an independent solver, displacement
+  // control, the load dead at the crown; the pusher's follower load differs by 0.2 %).
+  // Once 36.3 N: an equilibrium of a branch not connected to rest.
+  CHECK(g["limit_point"].get<double>() * 100 == Approx(20.79).epsilon(0.005));
+  CHECK(g["load_reached"].get<double>() <= g["limit_point"].get<double>());
+  CHECK(g["load_reached"].get<double>() * 100 == Approx(20.79).epsilon(0.01));
+  CHECK(g["stability"].contains("stable"));
   const Run text = factstudio("analyze " + scene + " --model large");
   CHECK(text.exitCode == 1);
-  CHECK_THAT(text.out, Contains("LARGE DEFLECTION: did not converge at"));
+  CHECK_THAT(text.out, Contains("LARGE DEFLECTION: a limit point at"));
 }
 
 TEST_CASE("Bad model choices fail with exit 2 and name the field", "[large]") {

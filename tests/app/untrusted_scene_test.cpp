@@ -359,3 +359,23 @@ TEST_CASE("diff reads a PNG's size before decoding it, and refuses limits that m
   rejected(factstudio("diff " + golden + " " + golden + " --threshold -5"), "--threshold: must be between 0 and 255");
   rejected(factstudio("diff " + golden + " " + golden + " --max-pixel-fraction 2"), "--max-pixel-fraction: must be between 0 and 1");
 }
+
+TEST_CASE("Numbers out of any robot's range are the user's mistake: exit 2 naming the option, never exit 3 or a silent result", "[untrusted][robust]") {
+  const std::string fig10 = source("scenes/fig10-tca-robot.yaml"), fig3 = source("scenes/fig3-three-wires.yaml");
+  // Each was exit 3 ("the report holds a non-finite number"), or accepted.
+  rejected(factstudio("tolerance " + fig10 + " --model linear --tolerance 'constraints[*].diameter=±1e308' --samples 4 -q"),
+           "±1e+308 on constraints[0].diameter (0.5298) is out of range");
+  rejected(factstudio("tolerance " + fig10 + " --model linear --tolerance 'materials.*.E=±1e300%' --samples 4 -q"), "on materials.silicone.E (316 kPa) is out of range");
+  rejected(factstudio("fit " + fig10 + " --model linear --measured 'FEA 5 psi (Table 3)' --free 'constraints[0].from[0]' --noise inf"),
+           "--noise: the measurement noise must be a positive number");
+  rejected(factstudio("loads " + fig3 + " --twist \"1e308 1e308 0 0 0 1\""), "--twist: \"1e308\" is out of range");
+  rejected(factstudio("loads " + fig10 + " --twist \"0 0 0 0 0 1\" --pressures --max-pressure -1"), "--max-pressure -1: the largest chamber pressure must be positive");
+  rejected(factstudio("analyze " + fig3 + " --set 'stage.reference_point=[0,0,50]x'"), "has text after its closing ]");
+  rejected(factstudio("render " + fig3 + " --threads 100000 -o never.png"), "--threads: at most");
+  rejected(factstudio("sweep " + fig3 + " --set 'constraints[*].diameter=0.8:1.2:3' --threads 100000"), "--threads: at most");
+  rejected(factstudio("animate " + fig10 + " --actuation leg1 --sweep 0:9.3psi --frames 2 --exaggeration inf -o never"), "--exaggeration must be a positive number");
+  // A sweep's values the scene cannot hold are rows that say why, never a number printed as inf.
+  const Run sweep = factstudio("sweep " + fig3 + " --set 'constraints[*].diameter=1:1e308:5' -q");
+  CHECK(sweep.out.find("inf") == std::string::npos);
+  CHECK_THAT(sweep.out, Contains("lies outside the range this tool accepts"));
+}

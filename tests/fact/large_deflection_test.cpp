@@ -157,26 +157,98 @@ TEST_CASE("Equal chamber pressures do not twist a TCA; turning the chambers by 1
   CHECK(oneTurned.stage.isApprox(expected, 1e-10));
 }
 
-TEST_CASE("A load past a limit point stops with what it reached, not a wrong pose") {
-  // A shallow arch of three wires: pushed down at its crown, it snaps through at about 36 N.
+namespace {
+// A shallow arch of three wires, pushed down at its crown through the stage's weight.
+Mechanism shallowArch() {
   Mechanism m;
   const double a = 0.05, h = 0.01, e = 0.002;
   m.constraints = {testing::wire("w1", {a, 0, 0}, {e, 0, h}), testing::wire("w2", {-a, 0, 0}, {-e, 0, h}), testing::wire("w3", {0, a, 0}, {0, e, h})};
-  const RobotRods rods = robotRods(m);
-  for (const double F : {50.0, 100.0}) {
+  return m;
+}
+RobotLoading crownLoad(double F) {
+  RobotLoading l = RobotLoading::none(3);
+  l.deadForce = Vec3(0, 0, -F);
+  l.deadPoint = Vec3(0, 0, 0.01);
+  return l;
+}
+// The limit point on the path from rest, found by an independent solver under
+// displacement control (the crown's height prescribed, the load its reaction).
+constexpr double kArchLimit = 20.79;  // N
+}  // namespace
+
+TEST_CASE("A load past a limit point stops at the limit of the path from rest, never on another branch") {
+  // Once: for 21.5-36 N a "converged" equilibrium of a branch not connected to rest
+  // (22.4-36.37 N), reached in one load step; above it, a stop at that branch's fold.
+  const RobotRods rods = robotRods(shallowArch());
+  for (const double F : {21.0, 21.5, 25.0, 30.0, 36.0, 50.0, 100.0}) {
+    INFO("F = " << F << " N");
     LargeDeflectionSolver solver(rods);
-    RobotLoading l = RobotLoading::none(3);
-    l.deadForce = Vec3(0, 0, -F);
-    l.deadPoint = Vec3(0, 0, h);
-    const RobotSolveReport r = solver.solve(l);
+    const RobotSolveReport r = solver.solve(crownLoad(F));
     CHECK_FALSE(r.converged);
-    CHECK(r.message.find("did not converge at") != std::string::npos);
-    // The same limit load whatever was asked for, and the equilibrium kept is the one reached.
-    CHECK(r.loadReached * F == Approx(36.3).margin(0.2));
+    CHECK(r.message.find("a limit point at") != std::string::npos);
+    CHECK(r.limitPoint * F == Approx(kArchLimit).epsilon(0.005));
+    CHECK(r.loadReached * F <= r.limitPoint * F);
+    CHECK(r.loadReached * F > 0.99 * kArchLimit);
+    // The equilibrium kept is the one on the path: the same as a solve to that load.
     LargeDeflectionSolver check(rods);
-    REQUIRE(check.solve(scaledLoading(l, r.loadReached)).converged);
-    CHECK(check.equilibrium().stage.isApprox(solver.equilibrium().stage, 1e-9));
+    REQUIRE(check.solve(scaledLoading(crownLoad(F), r.loadReached)).converged);
+    CHECK(check.equilibrium().stage.isApprox(solver.equilibrium().stage, 1e-8));
   }
+  // Below the limit, the path from rest: the crown sinks, and keeps its load step's sense.
+  LargeDeflectionSolver below(rods);
+  REQUIRE(below.solve(crownLoad(20.0)).converged);
+  CHECK(below.equilibrium().stage.translation().z() < 0.0);
+  CHECK(below.equilibrium().stage.translation().z() > -0.0005);
+}
+
+TEST_CASE("With arc length the snap-through is followed past the limit point to the far branch, and said") {
+  RobotSolverOptions o;
+  o.followSnapThrough = true;
+  LargeDeflectionSolver solver(robotRods(shallowArch()), o);
+  const RobotSolveReport r = solver.solve(crownLoad(25.0));
+  INFO(r.message);
+  CHECK(r.converged);
+  CHECK(r.snappedThrough);
+  CHECK(r.limitPoint * 25.0 == Approx(kArchLimit).epsilon(0.005));
+  CHECK(r.message.find("snapped through") != std::string::npos);
+  // The arch has turned inside out: the crown, 10 mm above its base at rest, is below it.
+  CHECK(solver.equilibrium().stage.translation().z() < -0.01);
+  CHECK(r.residual <= 1e-9);
+}
+
+TEST_CASE("Stability: a column's stage stiffness vanishes at Euler's load, pi^2 EI / 4 L^2") {
+  // A vertical cantilever with the stage's weight on its tip: a fixed-free column.
+  const double L = 0.3, EI = 2.0;
+  RobotRods rods;
+  rods.rods.push_back(Rod::between(Vec3::Zero(), Vec3(0, 0, L), BeamSection{EI, EI, EI / 1.3, 1e9 * EI / (L * L)}, 48));
+  rods.lengthScale = L;
+  rods.forceScale = EI / (L * L);
+  const double Pcr = M_PI * M_PI * EI / (4 * L * L);
+  const auto at = [&](double ratio) {
+    LargeDeflectionSolver s(rods);
+    RobotLoading l = RobotLoading::none(1);
+    l.deadForce = Vec3(0, 0, -ratio * Pcr);
+    l.deadPoint = Vec3(0, 0, L);
+    const RobotSolveReport r = s.solve(l);
+    REQUIRE(r.converged);
+    return r;
+  };
+  CHECK(at(0.0).stable);
+  CHECK(at(0.98).stable);
+  CHECK_FALSE(at(1.02).stable);
+  // The lowest stiffness falls linearly with the load and crosses zero at Pcr (within 0.2 %).
+  const double k0 = at(0.99).lowestStiffness, k1 = at(1.01).lowestStiffness;
+  CHECK(0.99 + 0.02 * k0 / (k0 - k1) == Approx(1.0).margin(0.002));
+  // Hung below its clamp, the same rod under the same load is stable.
+  RobotRods hung = rods;
+  hung.rods[0] = Rod::between(Vec3::Zero(), Vec3(0, 0, -L), BeamSection{EI, EI, EI / 1.3, 1e9 * EI / (L * L)}, 48);
+  LargeDeflectionSolver s(hung);
+  RobotLoading l = RobotLoading::none(1);
+  l.deadForce = Vec3(0, 0, -5 * Pcr);
+  l.deadPoint = Vec3(0, 0, -L);
+  const RobotSolveReport r = s.solve(l);
+  CHECK(r.converged);
+  CHECK(r.stable);
 }
 
 TEST_CASE("Solves are deterministic") {

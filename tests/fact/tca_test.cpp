@@ -126,3 +126,13 @@ TEST_CASE("PressureCalibration: monotonic interpolation, inverse, and clear erro
   const Mechanism m = testing::fig10Robot();
   CHECK_THROWS_WITH(chamberWrench(m.constraints[0], kChambers, c, {-1.0, 0, 0}), Contains("cannot be negative"));
 }
+
+TEST_CASE("PressureCalibration: a force a rounding error past the table's top is its top, not an error", "[tca]") {
+  // Once exit 3 in `loads --pressures`: a chamber force clamped to the table, scaled by 3 and
+  // back, landed 1 ulp outside ("force ... lies outside the calibration table").
+  const fact::PressureCalibration cal({0.0, 1000.0, 2000.0}, {0.0, 0.4, 1.0});
+  const double top = cal.force(cal.maxPressure());
+  CHECK(cal.pressure(top * (1 + 1e-13)) == Approx(2000.0));
+  CHECK(cal.pressure(-1e-16) == Approx(0.0));
+  CHECK_THROWS_AS(cal.pressure(top * 1.01), fact::CalibrationError);
+}
