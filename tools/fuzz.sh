@@ -2,7 +2,7 @@
 # Fuzzes FACT Studio's readers of user files: builds the libFuzzer harnesses in
 # tests/fuzz with clang (AddressSanitizer + UndefinedBehaviorSanitizer) in build-fuzz/, and
 # runs each for SECONDS (default 60): scene files, stage-point CSVs, quantities and
-# calibrations, and mesh files. Seed corpora come from scenes/, scenes/measured/ and
+# calibrations, mesh files, and mesh files drawn by the ray tracer. Seed corpora come from scenes/, scenes/measured/ and
 # tests/fuzz/{seeds,regressions}. A finding is left in build-fuzz/findings/NAME/; add it to
 # tests/fuzz/regressions/NAME/ once fixed, and every build replays it (ctest). Exit 1 on
 # any finding. FACT_FUZZ_SEED fixes libFuzzer's random seed (CI uses 1, so a run is
@@ -15,10 +15,10 @@ source tools/deps.sh
 fact_install_missing FACT_FUZZ_PACKAGES
 source tools/sanitizer-build.sh
 fact_sanitizer_configure
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene fuzz_points fuzz_units fuzz_mesh
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene fuzz_points fuzz_units fuzz_mesh fuzz_render
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 found=0
-for h in scene points units mesh; do
+for h in scene points units mesh render; do
   corpus="build-fuzz/corpus/$h" findings="build-fuzz/findings/$h"
   mkdir -p "$corpus" "$findings"
   case $h in

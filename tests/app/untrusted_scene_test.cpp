@@ -379,3 +379,28 @@ TEST_CASE("Numbers out of any robot's range are the user's mistake: exit 2 namin
   CHECK(sweep.out.find("inf") == std::string::npos);
   CHECK_THAT(sweep.out, Contains("lies outside the range this tool accepts"));
 }
+
+TEST_CASE("On a full disk nothing is left half-written, and the error is the system's", "[untrusted][output]") {
+  testing::TempDir tmp;
+  const std::string disk = tmp.file("disk");
+  fs::create_directories(disk);
+  // A 256 KiB file system of our own (the tests run as root, as CI does).
+  REQUIRE(std::system(("mount -t tmpfs -o size=256k tmpfs " + disk).c_str()) == 0);
+  struct Unmount {
+    std::string at;
+    ~Unmount() { (void)std::system(("umount " + at).c_str()); }
+  } unmount{disk};
+  std::ofstream(disk + "/filler", std::ios::binary) << std::string(200 << 10, 'x');
+  // Once "PNG encoding failed"; and once a truncated factstudio-viewer.js with a raw
+  // "filesystem error" (the viewer is larger than what is left).
+  const std::string scene = tmp.write("robot.yaml", smallScene());
+  const Run r = factstudio("render " + scene + " --size 640x480 --spp 1 -q -o " + disk + "/big.png");
+  rejected(r, "No space left on device");
+  const Run g = factstudio("figures --scenes " + tmp.file("") + " -o " + disk + "/gallery --size 32x24 --spp 1 -q");
+  CHECK(g.exitCode == 2);
+  CHECK_THAT(g.err, Contains("No space left on device"));
+  for (const auto& e : fs::recursive_directory_iterator(disk)) {
+    INFO(e.path().string());
+    CHECK((e.path().filename() == "filler" || e.is_directory()));  // no part, no temporary
+  }
+}

@@ -2,10 +2,12 @@
 # programs fuzz_NAME. In every build: replay_NAME runs the inputs kept in regressions/NAME
 # (what fuzzing once found) and the seeds, as CTest tests.
 option(FACT_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
-foreach(h scene points units mesh)
+foreach(h scene points units mesh render)
   set(lib FactStudio::app)
   if(h STREQUAL "mesh")
     set(lib FactStudio::geometry)
+  elseif(h STREQUAL "render")
+    set(lib FactStudio::render)
   endif()
   if(FACT_FUZZ)
     add_executable(fuzz_${h} ${h}_fuzz.cpp)
