@@ -189,7 +189,11 @@ LargeDeflectionModel::Setup LargeDeflectionModel::setupFor(const std::vector<Ter
   s.rods = rods_;
   s.rods.idealActuator = s.idealActuator;
   auto it = solvers_->byLegs.find(s.idealActuator);
-  if (it == solvers_->byLegs.end()) it = solvers_->byLegs.emplace(s.idealActuator, fact::LargeDeflectionSolver(s.rods)).first;
+  if (it == solvers_->byLegs.end()) {
+    fact::RobotSolverOptions o;
+    o.followSnapThrough = options_.followSnapThrough;
+    it = solvers_->byLegs.emplace(s.idealActuator, fact::LargeDeflectionSolver(s.rods, o)).first;
+  }
   s.solver = &it->second;
   return s;
 }

@@ -145,7 +145,7 @@ Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& sc
                                {"translation", vec(lm.operatingPose->translation() / L)},
                                {"reference_displacement", vec((lm.operatingPose->applyToPoint(ref) - ref) / L)}};
   }
-  if (!lm.converged) j["message"] = lm.message;
+  if (!lm.message.empty()) j["message"] = lm.message;
   return j;
 }
 
@@ -287,10 +287,7 @@ void largeText(const Json& g, const std::string& L, const Line& line) {
     line("    LARGE DEFLECTION: " + g["message"].get<std::string>());
     line(fmt::format("      shown: the equilibrium reached at {:.1f} % of the load", 100.0 * g["load_reached"].get<double>()));
   }
-  if (g.contains("stability") && !g["stability"]["stable"].get<bool>())
-    line(fmt::format("    UNSTABLE equilibrium: the stage's tangent stiffness has a negative eigenvalue ({:.4g} in the robot's stiffness scale); a disturbance "
-                     "moves the stage away from it",
-                     g["stability"]["lowest_stiffness"].get<double>()));
+
   const Json& t = g["three_point"];
   std::string legs;
   for (const Json& leg : g["legs"]) legs += (legs.empty() ? "" : ", ") + leg["name"].get<std::string>() + " " + leg["model"].get<std::string>();
@@ -335,6 +332,11 @@ void largeText(const Json& g, const std::string& L, const Line& line) {
   const Json& sv = g["solver"];
   line(fmt::format("      solver: {} Newton iterations, {} load steps, residual {:.2g}", sv["iterations"].get<int>(), sv["load_steps"].get<int>(),
                    sv["residual"].get<double>()));
+  if (g["converged"].get<bool>() && g.contains("message")) line("      " + g["message"].get<std::string>());  // a snap-through followed
+  if (g.contains("stability") && !g["stability"]["stable"].get<bool>())
+    line(fmt::format("      UNSTABLE equilibrium: the stage's tangent stiffness has a negative eigenvalue ({:.4g} in the robot's stiffness scale); a "
+                     "disturbance moves the stage away from it",
+                     g["stability"]["lowest_stiffness"].get<double>()));
 }
 
 std::string percentages(const Json& rel) {

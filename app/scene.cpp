@@ -159,6 +159,9 @@ void ModelOverride::applyTo(ModelOptions& o) const {
     if (segments < 2 || segments > 4096) throw UnitError("--segments: expected 2 to 4096 RK4 steps per rod, got " + std::to_string(segments));
     o.segments = segments;
   }
+  if (pastLimitPoints == "follow") o.followSnapThrough = true;
+  else if (pastLimitPoints == "stop") o.followSnapThrough = false;
+  else if (!pastLimitPoints.empty()) throw UnitError("--past-limit-points: expected stop or follow, got '" + pastLimitPoints + "'");
 }
 
 fact::Plane parsePlane(const std::string& text, const UnitSystem& units) {
@@ -289,7 +292,12 @@ class SceneReader {
     if (const YAML::Node m = root["model"]) s.model.model = modelName(rd, m, "model");
     if (const YAML::Node g = root["gravity"]) s.mechanism.gravity = rd.vec3(g, "gravity", Dimension::Acceleration, U);
     if (const YAML::Node ld = root["large_deflection"]) {
-      rd.expectMap(ld, "large_deflection", {"active_legs", "segments"});
+      rd.expectMap(ld, "large_deflection", {"active_legs", "segments", "past_limit_points"});
+      if (ld["past_limit_points"]) {
+        const std::string past = rd.string(ld["past_limit_points"], "large_deflection.past_limit_points");
+        if (past != "stop" && past != "follow") rd.fail(ld["past_limit_points"], "large_deflection.past_limit_points", "expected stop or follow, got '" + past + "'");
+        s.model.followSnapThrough = past == "follow";
+      }
       if (ld["active_legs"]) {
         const std::string legs = rd.string(ld["active_legs"], "large_deflection.active_legs");
         if (!parseActiveLegs(legs, s.model.activeLegs)) rd.fail(ld["active_legs"], "large_deflection.active_legs", "expected auto, rod or actuator, got '" + legs + "'");

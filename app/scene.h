@@ -130,6 +130,9 @@ struct ModelOptions {
   MotionModel model = MotionModel::Linear;
   ActiveLegModel activeLegs = ActiveLegModel::Auto;
   int segments = 24;  ///< RK4 steps per rod
+  /// Past a limit point: stop there and report it (false), or follow the equilibrium path by
+  /// arc length to the asked load on the branch the stage snaps to (true).
+  bool followSnapThrough = false;
   bool forced = false;  ///< the command line chose the model: views and animations may not change it
   /// These options with a view's or animation's own model, unless the command line chose.
   ModelOptions with(const std::optional<MotionModel>& own) const {
@@ -171,6 +174,7 @@ struct ModelOverride {
   std::string model;       ///< "", "linear" or "large"
   std::string activeLegs;  ///< "", "auto", "rod" or "actuator"
   int segments = 0;        ///< 0: the scene's
+  std::string pastLimitPoints;  ///< "", "stop" or "follow"
   /// Throws UnitError for a value that is not one of those.
   void applyTo(ModelOptions& options) const;
 };

@@ -20,7 +20,7 @@ const std::string kScene = std::string(FACT_SOURCE_DIR) + "/scenes/fig10-tca-rob
 void Direct(benchmark::State& state, const char* model) {
   for (auto _ : state) {
     app::Scene scene = app::loadScene(kScene);
-    app::ModelOverride{model, "", 0}.applyTo(scene.model);
+    app::ModelOverride{model, "", 0, ""}.applyTo(scene.model);
     const fact::Analysis a = fact::analyze(scene.mechanism);
     benchmark::DoNotOptimize(app::computeMotions(scene, a, scene.model));
   }
@@ -28,7 +28,7 @@ void Direct(benchmark::State& state, const char* model) {
 }
 
 void Samples(benchmark::State& state, const char* model) {
-  const app::Study study(kScene, {}, app::ModelOverride{model, "", 0});
+  const app::Study study(kScene, {}, app::ModelOverride{model, "", 0, ""});
   app::ToleranceOptions o;
   o.specs = {app::parseTolerance("constraints[*].from=±0.02 in"), app::parseTolerance("constraints[*].diameter=±2%"), app::parseTolerance("materials.*.E=±5%")};
   o.quiet = true;

@@ -327,15 +327,14 @@ RobotSolveReport LargeDeflectionSolver::solve(const RobotLoading& target) {
     const Eigen::VectorXd change = sys.difference(nw.state, state_);
     const double moved = change.head<6>().lpNorm<Eigen::Infinity>();
     const double carried = change.tail(change.size() - 6).lpNorm<Eigen::Infinity>();
-    const double fromPredictor = (sys.difference(nw.state, state_) - predicted).lpNorm<Eigen::Infinity>();
+    const double fromPredictor = (change - predicted).lpNorm<Eigen::Infinity>();
     // A singular point crossed (a block's determinant, or the count of the stage's negative
-    // stiffnesses, changed) is believed only from a short step: a long one that changes them
-    // has as likely landed on another branch, and is taken again in halves until the
-    // crossing is pinned down.
-    const bool crossing = nw.converged && nw.blockSigns != signs;
-    const bool onBranch = nw.converged && (!crossing || next - reached <= options_.minLoadStep) &&
-                          fromPredictor <= 0.5 * predicted.lpNorm<Eigen::Infinity>() + 1e-6 && moved <= options_.maxStepMotion &&
-                          (carried <= options_.maxStepWrench || next - reached <= options_.minLoadStep);
+    // stiffnesses, changed), and a large change in a rod's wrench, are believed only from a
+    // short step: a long one has as likely landed on another branch, and is taken again in
+    // halves until the crossing is pinned down.
+    const bool shortStep = next - reached <= options_.minLoadStep;
+    const bool onBranch = nw.converged && (nw.blockSigns == signs || shortStep) && (carried <= options_.maxStepWrench || shortStep) &&
+                          fromPredictor <= 0.5 * predicted.lpNorm<Eigen::Infinity>() + 1e-6 && moved <= options_.maxStepMotion;
     if (onBranch) {
       const Eigen::VectorXd t = tangentAt(nw, next);
       if (t.size() > 0 && t.allFinite() && turn(dzdl, t) <= options_.maxTangentTurn) {

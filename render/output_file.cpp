@@ -60,10 +60,6 @@ mode_t newFileMode() {
 
 std::string systemError(int err) { return std::strerror(err); }
 
-}  // namespace
-
-namespace {
-
 // The folder checks of makeOutputFolder; with `make` false, a missing folder ends the walk
 // (the write that follows then fails with the system's "No such file or directory").
 void walkOutputFolder(const std::string& dir, bool make) {

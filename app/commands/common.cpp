@@ -33,6 +33,8 @@ Scene SceneArgument::load() const {
 void addModelOptions(CLI::App& cli, ModelOverride& model) {
   cli.add_option("--model", model.model, "linear (FACT, small motions; default) or large (every leg a geometrically exact rod, beside the linear model)");
   cli.add_option("--active-legs", model.activeLegs, "large model: auto (TCAs as rods, wires as ideal actuators; default), rod or actuator");
+  cli.add_option("--past-limit-points", model.pastLimitPoints,
+                 "large model: stop (report the limit point and its load; default) or follow (by arc length, the snap-through to the far branch)");
   cli.add_option("--segments", model.segments, "large model: RK4 steps per rod (default: the scene's, else 24)");
 }
 

@@ -107,7 +107,7 @@ int merge(const std::vector<Part>& parts, const MergeOptions& o) {
       else sets.push_back(parseSceneOverride(s));
     }
     const Json& m = run.at("model_override");
-    const Study study(run.at("scene").get<std::string>(), sets, ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>()},
+    const Study study(run.at("scene").get<std::string>(), sets, ModelOverride{m.at(0).get<std::string>(), m.at(1).get<std::string>(), m.at(2).get<int>(), m.size() > 3 ? m.at(3).get<std::string>() : ""},
                       studied);
     writeToleranceFigures(report, lines, study, o.figures, o.quiet);
   }

@@ -74,7 +74,7 @@ Command sweepCommand() {
               if (shard.given) {
                 const Json run = sweep.describe();
                 const PartHeader h{"sweep", shard, digestOf(study.identity() + run.dump() + o->scene.model.model + o->scene.model.activeLegs +
-                                                            std::to_string(o->scene.model.segments)),
+                                                            std::to_string(o->scene.model.segments) + o->scene.model.pastLimitPoints),
                                    run};
                 writeOutput(o->output, partText(h, rows));
               } else {

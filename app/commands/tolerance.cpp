@@ -65,13 +65,13 @@ Command toleranceCommand() {
                 for (const std::string& t : o->tolerances) spec.push_back(t);
                 const std::string digest = digestOf(study.identity() + spec.dump() + std::to_string(o->tolerance.samples) + "/" + std::to_string(o->tolerance.seed) + "/" +
                                                     o->tolerance.distribution + "/" + (o->json ? "json/" : "text/") + o->scene.model.model + o->scene.model.activeLegs +
-                                                    std::to_string(o->scene.model.segments));
+                                                    std::to_string(o->scene.model.segments) + o->scene.model.pastLimitPoints);
                 Json sets = Json::array();
                 for (const std::string& s : o->scene.sets) sets.push_back(s);
                 for (const std::string& p : studied) sets.push_back("#studied " + p);
                 const Json header{{"scene", study.path()},
                                   {"sets", sets},
-                                  {"model_override", Json::array({o->scene.model.model, o->scene.model.activeLegs, o->scene.model.segments})},
+                                  {"model_override", Json::array({o->scene.model.model, o->scene.model.activeLegs, o->scene.model.segments, o->scene.model.pastLimitPoints})},
                                   {"format", o->json ? "json" : "text"},
                                   {"samples", o->tolerance.samples},
                                   {"description", run}};

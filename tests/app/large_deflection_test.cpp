@@ -123,6 +123,28 @@ TEST_CASE("A load past a limit point: its load, exit 1, and the equilibrium reac
   CHECK_THAT(text.out, Contains("LARGE DEFLECTION: a limit point at"));
 }
 
+TEST_CASE("--past-limit-points follow: the snap-through followed to the asked load, and said", "[large]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.write("arch.yaml", kArch);
+  const Run r = factstudio("analyze " + scene + " --model large --past-limit-points follow --json");
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  const Json j = Json::parse(r.out);
+  checkFinite(j);
+  const Json& g = motionNamed(j, "push 100 N")["large"];
+  CHECK(g["converged"].get<bool>());
+  CHECK(g["limit_point"].get<double>() * 100 == Approx(20.79).epsilon(0.005));
+  CHECK_THAT(g["message"].get<std::string>(), Contains("snapped through"));
+  // The same from the scene file, and a misspelt choice is a located error.
+  const Run fromFile = factstudio("analyze " + tmp.write("follow.yaml", std::string(kArch) + "large_deflection: {past_limit_points: follow}\nmodel: large\n"));
+  CHECK(fromFile.exitCode == 0);
+  CHECK_THAT(fromFile.out, Contains("snapped through"));
+  const Run bad = factstudio("analyze " + tmp.write("bad.yaml", std::string(kArch) + "large_deflection: {past_limit_points: jump}\n"));
+  CHECK(bad.exitCode == 2);
+  CHECK_THAT(bad.err, Contains("bad.yaml:") && Contains("large_deflection.past_limit_points: expected stop or follow"));
+  CHECK(factstudio("analyze " + scene + " --model large --past-limit-points jump").exitCode == 2);
+}
+
 TEST_CASE("Bad model choices fail with exit 2 and name the field", "[large]") {
   testing::TempDir tmp;
   const std::string fig10 = source("scenes/fig10-tca-robot.yaml");

@@ -28,7 +28,7 @@ using app::Json;
 const std::string kFig3 = "scenes/fig3-three-wires.yaml";
 const std::string kFig10 = "scenes/fig10-tca-robot.yaml";
 
-app::ModelOverride linear() { return app::ModelOverride{"linear", "", 0}; }
+app::ModelOverride linear() { return app::ModelOverride{"linear", "", 0, ""}; }
 
 }  // namespace
 
@@ -92,8 +92,8 @@ TEST_CASE("chambers: a chamber's force scale s at pressure p is the chamber at s
     scaled.push_back({"constraints[0].chambers.force_scale", "[0.8, 1, 1]"});
     auto lowered = linearCalibration;
     lowered.push_back({"actuation[3].pressures", "[4 psi, 5 psi, 5 psi]"});
-    const app::Study a(testing::source(kFig10), scaled, app::ModelOverride{model, "", 0});
-    const app::Study b(testing::source(kFig10), lowered, app::ModelOverride{model, "", 0});
+    const app::Study a(testing::source(kFig10), scaled, app::ModelOverride{model, "", 0, ""});
+    const app::Study b(testing::source(kFig10), lowered, app::ModelOverride{model, "", 0, ""});
     const app::DesignOutcome da = a.evaluate({}), db = b.evaluate({});
     REQUIRE(da.error.empty());
     REQUIRE(db.error.empty());
@@ -101,7 +101,7 @@ TEST_CASE("chambers: a chamber's force scale s at pressure p is the chamber at s
     CHECK(ta.angular().norm() > 1e-3);
     CHECK((ta.vector() - tb.vector()).norm() <= 1e-9 * ta.vector().norm());
     // And it is not the unscaled motion.
-    const app::Study c(testing::source(kFig10), linearCalibration, app::ModelOverride{model, "", 0});
+    const app::Study c(testing::source(kFig10), linearCalibration, app::ModelOverride{model, "", 0, ""});
     CHECK((c.evaluate({}).find("leg1 at 5 psi")->screw.vector() - ta.vector()).norm() > 1e-3 * ta.vector().norm());
   }
 }
