@@ -123,7 +123,7 @@ TEST_CASE("A load past a limit point: its load, exit 1, and the equilibrium reac
   CHECK_THAT(text.out, Contains("LARGE DEFLECTION: a limit point at"));
 }
 
-TEST_CASE("--past-limit-points follow: the snap-through followed to the asked load, and said", "[large]") {
+TEST_CASE("Past limit points, follow: the snap-through followed to the asked load, and said", "[large]") {
   testing::TempDir tmp;
   const std::string scene = tmp.write("arch.yaml", kArch);
   const Run r = factstudio("analyze " + scene + " --model large --past-limit-points follow --json");

@@ -404,3 +404,21 @@ TEST_CASE("On a full disk nothing is left half-written, and the error is the sys
     CHECK((e.path().filename() == "filler" || e.is_directory()));  // no part, no temporary
   }
 }
+
+TEST_CASE("figures into the folder that holds its scenes, and a scene too large to solve, are handled", "[untrusted][output]") {
+  testing::TempDir tmp;
+  // `figures --scenes p/scenes -o p` once failed every scene: each scene's copy is itself.
+  tmp.write("p/scenes/robot.yaml", smallScene());
+  const Run r = factstudio("figures --scenes " + tmp.file("p/scenes") + " -o " + tmp.file("p") + kQuick);
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  CHECK(testing::slurp(tmp.file("p/scenes/robot.yaml")) == smallScene());
+  CHECK(fs::exists(tmp.file("p/robot-front.png")));
+  // 20,001 legs: a located exit 2 at once, not hours of solving (10,000 legs once ended in exit 3).
+  std::string many = smallScene();
+  const std::string legs = "constraints:\n";
+  std::string list;
+  for (int i = 0; i < 20001; ++i) list += "  - {name: w" + std::to_string(i) + ", from: [" + std::to_string(i) + ", 0, 0], to: [" + std::to_string(i) + ", 0, 50], diameter: 1, material: wire}\n";
+  many.replace(many.find(legs) + legs.size(), 0, list);
+  rejected(factstudio("analyze " + tmp.write("many.yaml", many)), "many.yaml:6:3: constraints: a scene holds at most 20000 constraints (this one has 20004)");
+}
