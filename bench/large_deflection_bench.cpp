@@ -30,10 +30,8 @@ RobotLoading axialOnLeg1(const Mechanism& m, const RobotRods& rods, double f) {
   return l;
 }
 
-void solveFromRest(benchmark::State& state, const Mechanism& m, int segments) {
-  const RobotRods rods = robotRods(m, segments);
-  const RobotLoading load = axialOnLeg1(m, rods, kBlocked93);
-  LargeDeflectionSolver solver(rods);
+// Solves of `load` from rest, timed; the last one's report.
+RobotSolveReport timeFromRest(benchmark::State& state, LargeDeflectionSolver& solver, const RobotLoading& load) {
   RobotSolveReport r;
   for (auto _ : state) {
     solver.reset();
@@ -41,8 +39,15 @@ void solveFromRest(benchmark::State& state, const Mechanism& m, int segments) {
     benchmark::DoNotOptimize(solver.equilibrium().stage);
   }
   if (!r.converged) state.SkipWithError(r.message.c_str());
-  state.counters["solves/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["newton_iterations"] = r.iterations;
+  return r;
+}
+
+void solveFromRest(benchmark::State& state, const Mechanism& m, int segments) {
+  const RobotRods rods = robotRods(m, segments);
+  LargeDeflectionSolver solver(rods);
+  const RobotSolveReport r = timeFromRest(state, solver, axialOnLeg1(m, rods, kBlocked93));
+  state.counters["solves/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["load_steps"] = r.loadSteps;
 }
 
@@ -89,15 +94,8 @@ void BM_ManyLegs_LargeFromRest(benchmark::State& state) {
   // Per leg 0.75 N sideways and 0.01 N m of twist: the stage turns by about 3 deg.
   load.follower = Wrench(Vec3(0.75 * n, 0, 0), Vec3(0, 0, 0.01 * n));
   LargeDeflectionSolver solver(rods);
-  RobotSolveReport r;
-  for (auto _ : state) {
-    solver.reset();
-    r = solver.solve(load);
-    benchmark::DoNotOptimize(solver.equilibrium().stage);
-  }
-  if (!r.converged) state.SkipWithError(r.message.c_str());
+  const RobotSolveReport r = timeFromRest(state, solver, load);
   state.counters["legs"] = n;
-  state.counters["newton_iterations"] = r.iterations;
   state.counters["load_steps"] = r.loadSteps;
   state.counters["stage_turn_deg"] = rotationLog(solver.equilibrium().stage.rotation()).norm() * 180 / M_PI;
 }

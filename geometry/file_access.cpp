@@ -40,19 +40,19 @@ bool inside(const fs::path& p, const std::string& dir) {
   return !rel.empty() && *rel.begin() != "..";
 }
 
-std::string kindOf(mode_t m) {
-  if (S_ISDIR(m)) return "a folder";
-  if (S_ISFIFO(m)) return "a FIFO";
-  if (S_ISCHR(m) || S_ISBLK(m)) return "a device";
-  if (S_ISSOCK(m)) return "a socket";
-  return "not a regular file";
-}
-
 std::string sizeText(std::uintmax_t bytes) {
   return bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
 }
 
 }  // namespace
+
+std::string fileKind(unsigned mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
 
 void setReadConfinement(const std::string& dir) {
   std::string real = dir.empty() ? std::string() : realFolder(dir);
@@ -84,7 +84,7 @@ std::string checkedReadPath(const std::string& path, const std::string& what, st
     throw ReadRefused(path, "will not read the " + what + ": a file it names must lie inside " + resolved(within).string());
   struct stat st {};
   if (::stat(p.c_str(), &st) != 0) throw ReadRefused(path, "cannot open the " + what + " (" + std::strerror(errno) + ")");
-  if (!S_ISREG(st.st_mode)) throw ReadRefused(path, "will not read the " + what + ": it is " + kindOf(st.st_mode) + ", not a regular file");
+  if (!S_ISREG(st.st_mode)) throw ReadRefused(path, "will not read the " + what + ": it is " + fileKind(st.st_mode) + ", not a regular file");
   if (static_cast<std::uintmax_t>(st.st_size) > maxBytes)
     throw ReadRefused(path, "the " + what + " is " + sizeText(static_cast<std::uintmax_t>(st.st_size)) + ", over the limit of " + sizeText(maxBytes));
   return p.string();

@@ -27,6 +27,10 @@ class ReadRefused : public std::runtime_error {
   std::string path_, reason_;
 };
 
+/// What a file that is not a regular one is, from its st_mode: "a folder", "a FIFO",
+/// "a device", "a socket".
+std::string fileKind(unsigned mode);
+
 /// The size caps, in bytes, of the files that are read whole as text.
 inline constexpr std::uintmax_t kMaxTextFileBytes = 64u << 20;
 

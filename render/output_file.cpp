@@ -1,5 +1,7 @@
 #include "render/output_file.h"
 
+#include "geometry/file_access.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -15,14 +17,6 @@ namespace render {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string kindOf(mode_t m) {
-  if (S_ISDIR(m)) return "a folder";
-  if (S_ISFIFO(m)) return "a FIFO";
-  if (S_ISCHR(m) || S_ISBLK(m)) return "a device";
-  if (S_ISSOCK(m)) return "a socket";
-  return "not a regular file";
-}
 
 // ".NAME." + six random characters + ".part" + suffix: the temporaries of NAME.
 std::string temporaryPrefix(const fs::path& target) { return "." + target.filename().string() + "."; }
@@ -89,7 +83,7 @@ void walkOutputFolder(const std::string& dir, bool make) {
         throw ImageError(at.string() + ": will not write into a symbolic link" +
                          (ec ? std::string() : " (name the folder it points to, " + real.string() + ", if the output belongs there)"));
       }
-      throw ImageError(at.string() + ": cannot make the output folder here: it is " + kindOf(st.st_mode));
+      throw ImageError(at.string() + ": cannot make the output folder here: it is " + geometry::fileKind(st.st_mode));
     }
     if (!make) return;
     if (::mkdir(at.c_str(), 0777) != 0 && errno != EEXIST)
@@ -105,7 +99,7 @@ void checkReplaceable(const std::string& path) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return;  // nothing there
   if (S_ISREG(st.st_mode) || S_ISLNK(st.st_mode)) return;
-  throw ImageError(path + ": will not replace it: it is " + kindOf(st.st_mode) + ", not a regular file");
+  throw ImageError(path + ": will not replace it: it is " + geometry::fileKind(st.st_mode) + ", not a regular file");
 }
 
 OutputFile::OutputFile(const std::string& target, const std::string& suffix) : target_(target) {

@@ -17,6 +17,7 @@
 
 using Catch::Matchers::Contains;
 using testing::factstudio;
+using testing::rejected;
 using testing::Run;
 using testing::source;
 
@@ -30,12 +31,6 @@ std::string fig3With(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
-void rejected(const Run& r, const std::string& expected) {
-  INFO(r.err);
-  CHECK(r.exitCode == 2);
-  CHECK(r.out.empty());
-  CHECK_THAT(r.err, Contains(expected));
-}
 
 }  // namespace
 

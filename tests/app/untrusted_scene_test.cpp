@@ -18,6 +18,7 @@
 
 using Catch::Matchers::Contains;
 using testing::factstudio;
+using testing::rejected;
 using testing::Run;
 using testing::source;
 
@@ -42,12 +43,6 @@ std::string smallScene(const std::string& name = "Three wires", const std::strin
 
 const std::string kQuick = " --size 32x24 --spp 1 -q";
 
-void rejected(const Run& r, const std::string& expected) {
-  INFO(r.err);
-  CHECK(r.exitCode == 2);
-  CHECK(r.out.empty());
-  CHECK_THAT(r.err, Contains(expected));
-}
 
 }  // namespace
 

@@ -1,6 +1,8 @@
 #pragma once
 // Runs the factstudio binary (its path comes from the build) and captures what it says.
 
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -30,6 +32,14 @@ inline Run factstudio(const std::string& args, const std::string& environment = 
   const std::string cmd = (environment.empty() ? "" : "env " + environment + " ") + std::string(FACTSTUDIO_BIN) + " " + args + " >" + tmp.file("out") + " 2>" + tmp.file("err") + " <" + input;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(tmp.file("out")), slurp(tmp.file("err"))};
+}
+
+/// A user's mistake: exit 2, nothing on standard output, and `expected` in what it says.
+inline void rejected(const Run& r, const std::string& expected) {
+  INFO(r.err);
+  CHECK(r.exitCode == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Matchers::Contains(expected));
 }
 
 /// A file of the source tree.
