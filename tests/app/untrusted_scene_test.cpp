@@ -417,3 +417,39 @@ TEST_CASE("figures into the folder that holds its scenes, and a scene too large 
   many.replace(many.find(legs) + legs.size(), 0, list);
   rejected(factstudio("analyze " + tmp.write("many.yaml", many)), "many.yaml:6:3: constraints: a scene holds at most 20000 constraints (this one has 20004)");
 }
+
+TEST_CASE("Every writer replaces a planted link at its target with its file, and leaves what it pointed to", "[untrusted][output]") {
+  testing::TempDir tmp;
+  const std::string scene = tmp.write("robot.yaml", smallScene()), fig3 = source("scenes/fig3-three-wires.yaml");
+  const std::string golden = source("tests/golden/fig3-three-wires-fig5b-afs.png");
+  struct Writer {
+    std::string target, command;
+  };
+  const std::vector<Writer> writers = {
+      {"image.png", "render " + scene + kQuick + " -o TARGET"},
+      {"figure.svg", "render " + scene + kQuick + " -o TARGET"},
+      {"model.glb", "export " + scene + " -o TARGET"},
+      {"sweep.csv", "sweep " + fig3 + " --set 'constraints[*].diameter=0.8:1.2:2' -q -o TARGET"},
+      {"tolerance.json", "tolerance " + fig3 + " --tolerance 'constraints[*].diameter=±1%' --samples 4 --json -q -o TARGET"},
+      {"heat.png", "diff " + golden + " " + golden + " --heatmap TARGET"},
+      {"robot-out.yaml", "synthesize --rotation 'axis=1,0,0;point=0,0,25' --translation 0,0,1 --units mm -o TARGET"},
+      {"csv/constraints.csv", "analyze " + scene + " --csv " + tmp.file("csv")},
+      {"frames/frame-0000.png", "turntable " + scene + " --frames 2" + kQuick + " -o " + tmp.file("frames")},
+  };
+  fs::create_directories(tmp.file("csv"));
+  fs::create_directories(tmp.file("frames"));
+  for (const Writer& w : writers) {
+    INFO(w.command);
+    const std::string victim = tmp.write("victim-" + fs::path(w.target).filename().string(), "keep me\n");
+    const std::string target = tmp.file(w.target);
+    fs::create_symlink(victim, target);
+    std::string cmd = w.command;
+    if (const auto at = cmd.find("TARGET"); at != std::string::npos) cmd.replace(at, 6, target);
+    const Run r = factstudio(cmd);
+    INFO(r.err);
+    CHECK(r.exitCode == 0);
+    CHECK(testing::slurp(victim) == "keep me\n");
+    CHECK_FALSE(fs::is_symlink(target));
+    CHECK(fs::is_regular_file(target));
+  }
+}
