@@ -209,7 +209,10 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const System& sys, R
   double norm = System::norm(r);
   int polish = 0;
   double lastNorm = std::numeric_limits<double>::infinity();
-  for (int it = 0; it < options_.maxNewtonIterations; ++it) {
+  // A step on the way gets fewer iterations than the last: from a good predictor Newton
+  // converges in a few, and one that does not is cheaper halved.
+  const int most = polishing ? options_.maxNewtonIterations : std::min(options_.maxNewtonIterations, 10);
+  for (int it = 0; it < most; ++it) {
     if (!std::isfinite(norm)) break;
     if (norm <= options_.tolerance) {
       out.converged = true;
@@ -466,7 +469,7 @@ LargeDeflectionSolver::PathEnd LargeDeflectionSolver::followPath(const System& s
     return k;
   };
   double ds = 0.02;
-  const double dsMax = 0.1;
+  const double dsMax = 0.5;
   for (int k = 0; k < options_.maxArcSteps; ++k) {
     const ArcPoint next = arcStep(sys, start, target, at, ds);
     out.iterations += next.iterations;

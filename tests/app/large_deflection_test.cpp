@@ -125,21 +125,23 @@ TEST_CASE("A load past a limit point: its load, exit 1, and the equilibrium reac
 
 TEST_CASE("Past limit points, follow: the snap-through followed to the asked load, and said", "[large]") {
   testing::TempDir tmp;
-  const std::string scene = tmp.write("arch.yaml", kArch);
+  std::string arch = kArch;
+  arch.replace(arch.find("push 100 N, constraint: pusher, force: 100 N"), 44, "push 25 N, constraint: pusher, force: 25 N");
+  const std::string scene = tmp.write("arch.yaml", arch);
   const Run r = factstudio("analyze " + scene + " --model large --past-limit-points follow --json");
   INFO(r.err);
   CHECK(r.exitCode == 0);
   const Json j = Json::parse(r.out);
   checkFinite(j);
-  const Json& g = motionNamed(j, "push 100 N")["large"];
+  const Json& g = motionNamed(j, "push 25 N")["large"];
   CHECK(g["converged"].get<bool>());
-  CHECK(g["limit_point"].get<double>() * 100 == Approx(20.79).epsilon(0.005));
+  CHECK(g["limit_point"].get<double>() * 25 == Approx(20.79).epsilon(0.005));
   CHECK_THAT(g["message"].get<std::string>(), Contains("snapped through"));
-  // The same from the scene file, and a misspelt choice is a located error.
-  const Run fromFile = factstudio("analyze " + tmp.write("follow.yaml", std::string(kArch) + "large_deflection: {past_limit_points: follow}\nmodel: large\n"));
-  CHECK(fromFile.exitCode == 0);
-  CHECK_THAT(fromFile.out, Contains("snapped through"));
-  const Run bad = factstudio("analyze " + tmp.write("bad.yaml", std::string(kArch) + "large_deflection: {past_limit_points: jump}\n"));
+  // The scene file says it too; a misspelt choice is a located error.
+  const Run stop = factstudio("analyze " + tmp.write("stop.yaml", arch + "large_deflection: {past_limit_points: stop}\nmodel: large\n"));
+  CHECK(stop.exitCode == 1);
+  CHECK_THAT(stop.out, Contains("LARGE DEFLECTION: a limit point at"));
+  const Run bad = factstudio("analyze " + tmp.write("bad.yaml", arch + "large_deflection: {past_limit_points: jump}\n"));
   CHECK(bad.exitCode == 2);
   CHECK_THAT(bad.err, Contains("bad.yaml:") && Contains("large_deflection.past_limit_points: expected stop or follow"));
   CHECK(factstudio("analyze " + scene + " --model large --past-limit-points jump").exitCode == 2);

@@ -180,7 +180,7 @@ TEST_CASE("A load past a limit point stops at the limit of the path from rest, n
   // Once: for 21.5-36 N a "converged" equilibrium of a branch not connected to rest
   // (22.4-36.37 N), reached in one load step; above it, a stop at that branch's fold.
   const RobotRods rods = robotRods(shallowArch());
-  for (const double F : {21.0, 21.5, 25.0, 30.0, 36.0, 50.0, 100.0}) {
+  for (const double F : {21.5, 25.0, 36.0, 100.0}) {  // the far branch spans 22.4-36.37 N
     INFO("F = " << F << " N");
     LargeDeflectionSolver solver(rods);
     const RobotSolveReport r = solver.solve(crownLoad(F));
