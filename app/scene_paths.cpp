@@ -16,7 +16,6 @@
 
 #include "app/units.h"
 #include "app/yaml_reader.h"
-#include "app/yaml_reader.h"
 
 namespace app {
 

@@ -4,10 +4,10 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <algorithm>
 #include <sstream>
 
 #include "app/gallery.h"
@@ -67,9 +67,7 @@ std::string partHeaderLine(const PartHeader& h) {
 namespace {
 // A part holds a block of a study's rows: far more than a scene, and still read whole.
 constexpr std::uintmax_t kMaxPartBytes = 1ull << 30;
-}  // namespace
 
-namespace {
 const std::string kPartEndMark = "#factstudio-part-end ";
 
 // The closing line's check of a part's text: whole lines, unchanged, none missing or added.

@@ -15,6 +15,7 @@
 
 #include "app/scene.h"
 #include "geometry/file_access.h"
+#include "render/escape.h"
 
 namespace app::detail {
 
@@ -93,12 +94,8 @@ class Reader {
   // Text in a scene holds no control characters but newline and tab: a name or a
   // description that could rewrite a terminal line or break an SVG is refused where it is.
   void plainText(const YAML::Node& n, const std::string& field) const {
-    const std::string& t = n.Scalar();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const auto c = static_cast<unsigned char>(t[i]);
-      if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f || (c == 0xC2 && i + 1 < t.size() && static_cast<unsigned char>(t[i + 1]) >= 0x80 && static_cast<unsigned char>(t[i + 1]) <= 0x9F))
-        fail(n, field, "the text holds a control character (byte " + std::to_string(i) + "); text in a scene may hold newlines and tabs, no other control characters");
-    }
+    if (const std::size_t at = render::firstControlCharacter(n.Scalar()); at != std::string::npos)
+      fail(n, field, "the text holds a control character (byte " + std::to_string(at) + "); text in a scene may hold newlines and tabs, no other control characters");
   }
 
   double quantity(const YAML::Node& n, const std::string& field, Dimension dim, const UnitSystem& u) const {

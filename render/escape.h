@@ -98,6 +98,17 @@ inline std::string jsString(const std::string& text) {
   return out + "\"";
 }
 
+/// Where the first control character of `text` is (C0 but newline and tab, DEL, or a C1
+/// control U+0080 to U+009F), or npos: what terminalText shows escaped.
+inline std::size_t firstControlCharacter(const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (detail::isControl(c)) return i;
+    if (c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 && static_cast<unsigned char>(text[i + 1]) <= 0x9F) return i;
+  }
+  return std::string::npos;
+}
+
 /// Text for a terminal: control characters (ESC among them) and the C1 controls U+0080 to
 /// U+009F shown as `\xNN` and `\u{NN}`; newline and tab kept.
 inline std::string terminalText(const std::string& text) {
