@@ -80,8 +80,8 @@ std::string checkedReadPath(const std::string& path, const std::string& what, st
   // Outside first, and in the same words whether or not the file is there.
   if (const std::string& jail = readConfinement(); !inside(p, jail))
     throw ReadRefused(path, "will not read the " + what + ": it lies outside " + jail + ", the folder this run is confined to");
-  if (!within.empty() && !inside(p, resolved(within).string()))
-    throw ReadRefused(path, "will not read the " + what + ": a file it names must lie inside " + resolved(within).string());
+  if (const std::string folder = within.empty() ? std::string() : resolved(within).string(); !inside(p, folder))
+    throw ReadRefused(path, "will not read the " + what + ": a file it names must lie inside " + folder);
   struct stat st {};
   if (::stat(p.c_str(), &st) != 0) throw ReadRefused(path, "cannot open the " + what + " (" + std::strerror(errno) + ")");
   if (!S_ISREG(st.st_mode)) throw ReadRefused(path, "will not read the " + what + ": it is " + fileKind(st.st_mode) + ", not a regular file");
