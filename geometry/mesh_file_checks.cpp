@@ -1,6 +1,7 @@
 #include "geometry/mesh_file_checks.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -35,12 +36,89 @@ bool isName(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-'; });
 }
 
+bool isIntegerType(const std::string& type) { return plyTypeSize(type) > 0 && type.find("float") == std::string::npos && type != "double"; }
+
+bool isSignedType(const std::string& type) { return type == "char" || type == "short" || type == "int" || type.rfind("int", 0) == 0; }
+
+struct PlyProperty {
+  std::string name;
+  int size = 0;  // a scalar's bytes, or a list item's
+  int countSize = 0;  // a list's count bytes; 0 for a scalar
+  bool countSigned = false;
+};
+
 struct PlyElement {
   std::string name;
   unsigned long long count = 0;
-  std::vector<std::string> properties;
+  std::vector<PlyProperty> properties;
   unsigned long long minBinaryBytes = 0;  // per element: scalars, and each list's count
 };
+
+// The largest count a list's count type can hold.
+unsigned long long maxCount(const PlyProperty& p) {
+  const int bits = 8 * p.countSize - (p.countSigned ? 1 : 0);
+  return bits >= 64 ? ~0ull : (1ull << bits) - 1;
+}
+
+// Walks the body the header describes, value by value, and refuses a list whose count its
+// count type cannot hold or the rest of the file cannot hold. assimp's reader reserves a
+// list's memory from its count before reading it: one ASCII face line that claimed a
+// count of 10^40 made it ask for 11 GB (the fuzzer's input is kept in
+// tests/fuzz/regressions/render/).
+void checkPlyBody(const std::string& file, const std::string& body, const std::string& format, const std::vector<PlyElement>& elements) {
+  std::size_t at = 0;
+  const auto truncated = [&](const PlyElement& e, unsigned long long i) {
+    refuse(file, "the PLY body ends inside " + e.name + " " + std::to_string(i) + " of " + std::to_string(e.count) + ": it is truncated");
+  };
+  const auto badList = [&](const PlyElement& e, unsigned long long i, const PlyProperty& p, const std::string& count, std::size_t room) {
+    refuse(file, "the list '" + p.name + "' of " + e.name + " " + std::to_string(i) + " claims " + count + " values; its count type holds at most " +
+                     std::to_string(maxCount(p)) + " and the rest of the file " + std::to_string(room));
+  };
+  if (format == "ascii") {
+    const auto token = [&]() -> std::pair<std::size_t, std::size_t> {
+      while (at < body.size() && std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+      const std::size_t start = at;
+      while (at < body.size() && !std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+      return {start, at - start};
+    };
+    for (const PlyElement& e : elements)
+      for (unsigned long long i = 0; i < e.count; ++i)
+        for (const PlyProperty& p : e.properties) {
+          const auto [start, length] = token();
+          if (length == 0) truncated(e, i);
+          if (p.countSize == 0) continue;
+          const std::string count = body.substr(start, std::min<std::size_t>(length, 24));
+          const std::size_t room = (body.size() - at) / 2 + 1;  // a value and a separator each
+          const bool digits = count.find_first_not_of("0123456789") == std::string::npos && length <= 20;
+          const unsigned long long n = digits ? std::strtoull(count.c_str(), nullptr, 10) : 0;
+          if (!digits || n > maxCount(p) || n > room) badList(e, i, p, showLine(body.substr(start, length)), room);
+          for (unsigned long long k = 0; k < n; ++k)
+            if (token().second == 0) truncated(e, i);
+        }
+    return;
+  }
+  const bool little = format == "binary_little_endian";
+  for (const PlyElement& e : elements)
+    for (unsigned long long i = 0; i < e.count; ++i)
+      for (const PlyProperty& p : e.properties) {
+        if (p.countSize == 0) {
+          if (body.size() - at < static_cast<std::size_t>(p.size)) truncated(e, i);
+          at += static_cast<std::size_t>(p.size);
+          continue;
+        }
+        if (body.size() - at < static_cast<std::size_t>(p.countSize)) truncated(e, i);
+        unsigned long long n = 0;
+        for (int b = 0; b < p.countSize; ++b) {
+          const auto byte = static_cast<unsigned char>(body[at + static_cast<std::size_t>(little ? p.countSize - 1 - b : b)]);
+          n = (n << 8) | byte;
+        }
+        at += static_cast<std::size_t>(p.countSize);
+        const bool negative = p.countSigned && (n >> (8 * p.countSize - 1)) != 0;
+        const std::size_t room = (body.size() - at) / static_cast<std::size_t>(p.size);
+        if (negative || n > room) badList(e, i, p, negative ? "a negative number of" : std::to_string(n), room);
+        at += static_cast<std::size_t>(n) * static_cast<std::size_t>(p.size);
+      }
+}
 
 }  // namespace
 
@@ -93,12 +171,12 @@ void checkPlyFile(const std::string& file, std::uintmax_t size, unsigned long lo
       PlyElement& e = elements.back();
       if (rest.size() == 2 && plyTypeSize(rest[0]) > 0 && isName(rest[1])) {
         e.minBinaryBytes += static_cast<unsigned long long>(plyTypeSize(rest[0]));
-        e.properties.push_back(rest[1]);
-      } else if (rest.size() == 4 && rest[0] == "list" && plyTypeSize(rest[1]) > 0 && plyTypeSize(rest[2]) > 0 && isName(rest[3])) {
+        e.properties.push_back({rest[1], plyTypeSize(rest[0]), 0, false});
+      } else if (rest.size() == 4 && rest[0] == "list" && isIntegerType(rest[1]) && plyTypeSize(rest[2]) > 0 && isName(rest[3])) {
         e.minBinaryBytes += static_cast<unsigned long long>(plyTypeSize(rest[1]));
-        e.properties.push_back(rest[3]);
+        e.properties.push_back({rest[3], plyTypeSize(rest[2]), plyTypeSize(rest[1]), isSignedType(rest[1])});
       } else {
-        refuse(file, where + ": a property is \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\", with TYPE one of char, uchar, short, ushort, int, uint, float, double (or int8 ... float64)");
+        refuse(file, where + ": a property is \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\", with TYPE one of char, uchar, short, ushort, int, uint, float, double (or int8 ... float64) and COUNT_TYPE an integer type");
       }
     } else {
       refuse(file, where + ": not a PLY header keyword (format, element, property, comment, obj_info, end_header)");
@@ -110,7 +188,7 @@ void checkPlyFile(const std::string& file, std::uintmax_t size, unsigned long lo
   const auto vertex = std::find_if(elements.begin(), elements.end(), [](const PlyElement& e) { return e.name == "vertex"; });
   if (vertex == elements.end()) refuse(file, "the PLY header has no vertex element");
   for (const char* axis : {"x", "y", "z"})
-    if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end())
+    if (std::none_of(vertex->properties.begin(), vertex->properties.end(), [&](const PlyProperty& p) { return p.name == axis && p.countSize == 0; }))
       refuse(file, std::string("the PLY vertex element has no '") + axis + "' property");
   if (vertex->count > maxVertices)
     throw MeshImportError(file + ": the mesh has " + std::to_string(vertex->count) + " vertices, over the limit of " + std::to_string(maxVertices));
@@ -122,6 +200,10 @@ void checkPlyFile(const std::string& file, std::uintmax_t size, unsigned long lo
     needed += static_cast<long double>(e.count) * (format == "ascii" ? 2.0L * static_cast<long double>(e.properties.size()) : static_cast<long double>(e.minBinaryBytes));
   if (format == "ascii" && needed > 0) needed -= 1;  // the last value needs no separator
   if (needed > static_cast<long double>(body)) refuse(file, "the PLY header declares more elements than the file holds: it is truncated");
+  std::string text(static_cast<std::size_t>(body), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  checkPlyBody(file, text, format, elements);
 }
 
 // glTF buffers declare their byteLength, which the importer allocates before reading: a

@@ -154,6 +154,43 @@ TEST_CASE("importMesh: broken PLY files are errors that name the file, never a c
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("huger.ply", huge), 1.0), Contains("huger.ply") && Contains("30000000 vertices, over the limit of 20000000"));
 }
 
+TEST_CASE("importMesh: a PLY list may claim no more values than its count type and the file hold", "[mesh][import][robust]") {
+  testing::TempDir tmp;
+  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                            "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 8\n1 0 0\n0 1 0\n3 0 1 2\n";
+  CHECK(geometry::importMesh(tmp.write("two.ply", ascii + "3 2 1 0\n"), 1.0).triangles.size() == 2);
+  // The fuzzer's input: a forty-digit count made assimp reserve 11 GB before reading a value.
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("digits.ply", ascii + std::string(40, '3') + "\n"), 1.0),
+                    Contains("digits.ply") && Contains("'vertex_indices' of face 1 claims"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("uchar.ply", ascii + "300 0 1 2\n"), 1.0), Contains("uchar.ply") && Contains("holds at most 255"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("room.ply", ascii + "200 0 1 2\n"), 1.0), Contains("room.ply") && Contains("the rest of the file"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("cut.ply", ascii + "3 0 1\n"), 1.0), Contains("cut.ply") && Contains("face 1 of 2") && Contains("truncated"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("float.ply", std::string(ascii).replace(ascii.find("list uchar"), 10, "list float")), 1.0),
+                    Contains("float.ply") && Contains("COUNT_TYPE an integer type"));
+
+  // Binary, both byte orders: a uint count is read in the file's order and held to the bytes left.
+  for (const bool little : {true, false}) {
+    std::string binary = std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
+                         " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                         "element face 1\nproperty list uint int vertex_indices\nend_header\n";
+    const auto u32 = [&](std::uint32_t v) {
+      std::string b(4, '\0');
+      for (int i = 0; i < 4; ++i) b[static_cast<std::size_t>(little ? i : 3 - i)] = static_cast<char>((v >> (8 * i)) & 0xff);
+      return b;
+    };
+    const auto f32 = [&](float f) {
+      std::uint32_t v;
+      std::memcpy(&v, &f, 4);
+      return u32(v);
+    };
+    for (const float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) binary += f32(c);
+    const std::string name = little ? "little.ply" : "big.ply";
+    CHECK(geometry::importMesh(tmp.write(name, binary + u32(3) + u32(0) + u32(1) + u32(2)), 1.0).triangles.size() == 1);
+    CHECK_THROWS_WITH(geometry::importMesh(tmp.write("huge-" + name, binary + u32(0xF0000000u) + u32(0) + u32(1) + u32(2)), 1.0),
+                      Contains("huge-" + name) && Contains("claims 4026531840 values") && Contains("the rest of the file 3"));
+  }
+}
+
 TEST_CASE("importMesh: files over the size limit are refused, and the limit can be raised", "[mesh][import][robust]") {
   testing::TempDir tmp;
   std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
