@@ -32,7 +32,7 @@ add_library(factstudio_warnings INTERFACE)
 target_compile_options(factstudio_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                      -Wno-sign-conversion)
 
-# The libraries a build was made with, for `factstudio --version` (app/build_info.h.in).
+# The libraries a build was made with, for `factstudio --version` (app/commands/build_info.h.in).
 function(fact_record_version name version)
   set_property(GLOBAL APPEND PROPERTY FACT_LIBRARY_VERSIONS "${name}=${version}")
 endfunction()

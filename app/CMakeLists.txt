@@ -20,11 +20,14 @@ foreach(entry IN LISTS versions)
   endif()
   string(APPEND FACT_LIBRARY_VERSION_LINES "    {\"${name}\", \"${version}\"},\n")
 endforeach()
-configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_info.h @ONLY)
+configure_file(commands/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/commands/build_info.h @ONLY)
 
-add_library(factstudio_app units.cpp scene.cpp scene_paths.cpp motions.cpp report.cpp report_csv.cpp points_file.cpp figures.cpp animate.cpp export.cpp synthesize.cpp
-            render_jobs.cpp gallery.cpp watch.cpp
-            design_outcome.cpp study.cpp shards.cpp sweep.cpp tolerance.cpp tolerance_figures.cpp fit.cpp)
+add_library(factstudio_app
+  scene/units.cpp scene/scene.cpp scene/scene_paths.cpp scene/points_file.cpp scene/desired_motions.cpp
+  model/motions.cpp model/synthesized_scene.cpp
+  output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp
+  studies/design_outcome.cpp studies/study.cpp studies/shards.cpp studies/sweep.cpp studies/tolerance.cpp studies/tolerance_figures.cpp studies/fit.cpp
+  watch/watch.cpp)
 add_library(FactStudio::app ALIAS factstudio_app)
 target_link_libraries(factstudio_app PUBLIC FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)
 

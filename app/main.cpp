@@ -1,6 +1,8 @@
 // factstudio: the command line of FACT Studio. The commands are in app/commands/, one file
 // each, listed in one table; this file parses the command line, dispatches, and turns
 // errors into exit codes (app/commands/command.h says which).
+//
+// May include: fact, geometry, render, app/scene, app/model, app/output, app/studies, app/watch, app/commands
 
 #include <CLI/CLI.hpp>
 
@@ -11,7 +13,7 @@
 #include <vector>
 
 #include "app/commands/command.h"
-#include "app/terminal_stream.h"
+#include "app/output/terminal_stream.h"
 #include "geometry/file_access.h"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 
 
-#include "app/figures.h"
+#include "app/output/figures.h"
 #include "render/rasterizer.h"
 #include "render/ray_tracer.h"
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures.h"
+#include "app/output/figures.h"
 #include "render/ray_tracer.h"
 
 namespace {

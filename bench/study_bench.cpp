@@ -8,9 +8,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/motions.h"
-#include "app/study.h"
-#include "app/tolerance.h"
+#include "app/model/motions.h"
+#include "app/studies/study.h"
+#include "app/studies/tolerance.h"
 #include "fact/analysis.h"
 
 namespace {

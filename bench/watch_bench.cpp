@@ -11,9 +11,9 @@
 #include <fstream>
 #include <thread>
 
-#include "app/figures.h"
-#include "app/render_jobs.h"
-#include "app/watch.h"
+#include "app/output/figures.h"
+#include "app/output/render_jobs.h"
+#include "app/watch/watch.h"
 #include "render/png.h"
 #include "support/temp_dir.h"
 

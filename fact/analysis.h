@@ -1,6 +1,9 @@
 #pragma once
 // analyze(mechanism) -> Analysis: everything the paper computes about a parallel system of
 // (active) constraints, from a read-only description. No caches inside the mechanism.
+//
+// fact/ is the paper's mathematics, on Eigen alone, with no I/O.
+// May include: nothing else
 
 #include "fact/actuation.h"
 #include "fact/fact_type.h"

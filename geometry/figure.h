@@ -2,6 +2,9 @@
 // A figure: the mechanism and its spaces as tagged triangle meshes, drawn in the paper's
 // colour conventions (rotation lines red, translations black, screws green, constraint
 // lines blue, the AFS plane translucent red, measured twists in shades of blue-green).
+//
+// geometry/ turns the model into shapes (meshes, figures) and reads mesh files.
+// May include: fact
 
 #include <array>
 #include <optional>

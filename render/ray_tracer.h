@@ -11,6 +11,9 @@
 // sixteen at a time (Embree packets) by a module opened at the first RayTracer, so that
 // programs that never ray-trace never load Embree (docs/rendering.md).
 //
+// render/ draws shapes into images and files (ray tracer, rasterizer, plots, PNG, glTF).
+// May include: fact, geometry
+//
 // The same scene and settings give the same image, whatever the number of threads: every
 // sample's random numbers depend only on its pixel, its index and the seed, and which pixels
 // go on is decided by each tile from its own sums, after whole passes.

@@ -5,9 +5,9 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/motions.h"
-#include "app/report.h"
-#include "app/report_csv.h"
+#include "app/model/motions.h"
+#include "app/output/report.h"
+#include "app/output/report_csv.h"
 #include "fact/analysis.h"
 
 namespace app::commands {

@@ -5,8 +5,8 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/render_jobs.h"
-#include "app/units.h"
+#include "app/output/render_jobs.h"
+#include "app/scene/units.h"
 #include "fact/analysis.h"
 
 namespace app::commands {

@@ -6,6 +6,8 @@
 // Exit codes, the same for every command: 0 success; 1 a result the user asked about does
 // not hold (what that is, each command says); 2 bad input (usage, scene, points, image or
 // mesh file); 3 an internal failure of FACT Studio.
+//
+// May include: fact, geometry, render, app/scene, app/model, app/output, app/studies, app/watch
 
 #include <CLI/CLI.hpp>
 
@@ -14,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "app/render_jobs.h"
-#include "app/report.h"
-#include "app/scene.h"
+#include "app/output/render_jobs.h"
+#include "app/output/report.h"
+#include "app/scene/scene.h"
 
 namespace app::commands {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "app/commands/command.h"
-#include "app/units.h"
+#include "app/scene/units.h"
 #include "fact/mechanism.h"
 #include "render/png.h"
 #include "render/ray_tracer.h"

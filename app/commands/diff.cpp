@@ -6,7 +6,7 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/units.h"
+#include "app/scene/units.h"
 #include "render/image_diff.h"
 #include "render/png.h"
 

@@ -6,9 +6,9 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/export.h"
-#include "app/figures.h"
-#include "app/units.h"
+#include "app/output/export.h"
+#include "app/output/figures.h"
+#include "app/scene/units.h"
 #include "fact/analysis.h"
 
 namespace app::commands {

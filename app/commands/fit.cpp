@@ -5,8 +5,8 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/fit.h"
-#include "app/shards.h"
+#include "app/studies/fit.h"
+#include "app/studies/shards.h"
 
 namespace app::commands {
 

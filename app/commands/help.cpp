@@ -8,7 +8,7 @@
 #include <memory>
 #include <sstream>
 
-#include "app/build_info.h"
+#include "app/commands/build_info.h"
 #include "app/commands/command.h"
 #include "app/commands/table.h"
 

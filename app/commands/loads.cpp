@@ -9,8 +9,8 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/report.h"
-#include "app/units.h"
+#include "app/output/report.h"
+#include "app/scene/units.h"
 #include "fact/analysis.h"
 
 namespace app::commands {

@@ -9,13 +9,13 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/gallery.h"
-#include "app/scene.h"
-#include "app/yaml_reader.h"
-#include "app/shards.h"
-#include "app/study.h"
-#include "app/sweep.h"
-#include "app/tolerance.h"
+#include "app/output/gallery.h"
+#include "app/scene/scene.h"
+#include "app/scene/yaml_reader.h"
+#include "app/studies/shards.h"
+#include "app/studies/study.h"
+#include "app/studies/sweep.h"
+#include "app/studies/tolerance.h"
 #include "render/output_file.h"
 
 namespace app::commands {

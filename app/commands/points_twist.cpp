@@ -7,9 +7,9 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/points_file.h"
-#include "app/report.h"
-#include "app/units.h"
+#include "app/scene/points_file.h"
+#include "app/output/report.h"
+#include "app/scene/units.h"
 #include "fact/point_twist.h"
 
 namespace app::commands {

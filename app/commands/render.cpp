@@ -5,9 +5,9 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/figures.h"
-#include "app/render_jobs.h"
-#include "app/units.h"
+#include "app/output/figures.h"
+#include "app/output/render_jobs.h"
+#include "app/scene/units.h"
 #include "render/image_file.h"
 #include "fact/analysis.h"
 

@@ -7,10 +7,10 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/figures.h"
-#include "app/render_jobs.h"
-#include "app/shards.h"
-#include "app/sweep.h"
+#include "app/output/figures.h"
+#include "app/output/render_jobs.h"
+#include "app/studies/shards.h"
+#include "app/studies/sweep.h"
 
 namespace app::commands {
 

@@ -7,11 +7,13 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/figures.h"
-#include "app/gallery.h"
-#include "app/render_jobs.h"
-#include "app/synthesize.h"
-#include "app/units.h"
+#include "app/output/figures.h"
+#include "app/output/gallery.h"
+#include "app/output/render_jobs.h"
+#include "app/model/synthesized_scene.h"
+#include "app/output/synthesis_report.h"
+#include "app/scene/desired_motions.h"
+#include "app/scene/units.h"
 #include "fact/analysis.h"
 #include "render/png.h"
 

@@ -4,8 +4,8 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/shards.h"
-#include "app/tolerance.h"
+#include "app/studies/shards.h"
+#include "app/studies/tolerance.h"
 
 namespace app::commands {
 

@@ -5,8 +5,8 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/figures.h"
-#include "app/render_jobs.h"
+#include "app/output/figures.h"
+#include "app/output/render_jobs.h"
 #include "fact/analysis.h"
 
 namespace app::commands {

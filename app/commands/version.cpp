@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "app/build_info.h"
+#include "app/commands/build_info.h"
 #include "app/commands/command.h"
 #include "app/commands/table.h"
 

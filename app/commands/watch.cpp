@@ -9,7 +9,7 @@
 
 #include "app/commands/command.h"
 #include "app/commands/table.h"
-#include "app/watch.h"
+#include "app/watch/watch.h"
 
 namespace app::commands {
 

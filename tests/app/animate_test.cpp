@@ -7,9 +7,9 @@
 #include <regex>
 #include <sstream>
 
-#include "app/animate.h"
-#include "app/figures.h"
-#include "app/render_jobs.h"
+#include "app/output/animate.h"
+#include "app/output/figures.h"
+#include "app/output/render_jobs.h"
 #include "support/cli_runner.h"
 
 TEST_CASE("sweepPressures: the predicted stage motion grows monotonically with pressure", "[animate][tca]") {

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <regex>
 
-#include "app/animate.h"
-#include "app/export.h"
-#include "app/figures.h"
-#include "app/report.h"
+#include "app/output/animate.h"
+#include "app/output/export.h"
+#include "app/output/figures.h"
+#include "app/output/report.h"
 #include "geometry/mesh_import.h"
 #include "support/cli_runner.h"
 

@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "app/figures.h"
-#include "app/scene.h"
+#include "app/output/figures.h"
+#include "app/scene/scene.h"
 #include "fact/analysis.h"
 #include "render/rasterizer.h"
 #include "support/cli_runner.h"

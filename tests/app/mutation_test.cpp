@@ -9,8 +9,8 @@
 #include <random>
 #include <regex>
 
-#include "app/motions.h"
-#include "app/report.h"
+#include "app/model/motions.h"
+#include "app/output/report.h"
 #include "support/cli_runner.h"
 
 namespace {

@@ -7,11 +7,11 @@
 
 #include <fstream>
 
-#include "app/figures.h"
-#include "app/gallery.h"
-#include "app/motions.h"
-#include "app/report.h"
-#include "app/scene.h"
+#include "app/output/figures.h"
+#include "app/output/gallery.h"
+#include "app/model/motions.h"
+#include "app/output/report.h"
+#include "app/scene/scene.h"
 #include "fact/analysis.h"
 #include "fact/screw.h"
 #include "support/cli_runner.h"

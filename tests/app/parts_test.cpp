@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <regex>
 
-#include "app/animate.h"
-#include "app/figures.h"
-#include "app/report.h"
+#include "app/output/animate.h"
+#include "app/output/figures.h"
+#include "app/output/report.h"
 #include "fact/rigid_transform.h"
 #include "support/cli_runner.h"
 

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "app/scene.h"
+#include "app/scene/scene.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;

@@ -9,14 +9,14 @@
 #include <cmath>
 #include <random>
 
-#include "app/fit.h"
-#include "app/motions.h"
-#include "app/scene_paths.h"
-#include "app/shards.h"
-#include "app/study.h"
-#include "app/sweep.h"
-#include "app/tolerance.h"
-#include "app/units.h"
+#include "app/studies/fit.h"
+#include "app/model/motions.h"
+#include "app/scene/scene_paths.h"
+#include "app/studies/shards.h"
+#include "app/studies/study.h"
+#include "app/studies/sweep.h"
+#include "app/studies/tolerance.h"
+#include "app/scene/units.h"
 #include "fact/rigid_transform.h"
 #include "support/cli_runner.h"
 #include "support/temp_dir.h"

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <limits>
 
-#include "app/figures.h"
-#include "app/scene.h"
+#include "app/output/figures.h"
+#include "app/scene/scene.h"
 #include "fact/analysis.h"
 #include "render/png.h"
 #include "support/cli_runner.h"

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "app/number_text.h"
-#include "app/units.h"
+#include "app/output/number_text.h"
+#include "app/scene/units.h"
 
 using app::Dimension;
 using app::parseQuantity;

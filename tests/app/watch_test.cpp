@@ -13,7 +13,7 @@
 #include <spawn.h>
 #include <thread>
 
-#include "app/watch.h"
+#include "app/watch/watch.h"
 #include "support/cli_runner.h"
 
 extern char** environ;

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "app/points_file.h"
-#include "app/report.h"
+#include "app/scene/points_file.h"
+#include "app/output/report.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "app/animate.h"
-#include "app/scene.h"
+#include "app/output/animate.h"
+#include "app/scene/scene.h"
 #include "fact/tca.h"
 #include "fuzz_input.h"
 

@@ -1,0 +1,644 @@
+#include "app/model/motions.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "fact/point_twist.h"
+#include "fact/screw.h"
+
+namespace app {
+namespace {
+
+// The AFS columns of constraint i, in load order.
+std::vector<const fact::LoadTwist*> columnsOf(const fact::Analysis& a, std::size_t i) {
+  std::vector<const fact::LoadTwist*> out;
+  for (const auto& lt : a.afs.loads)
+    if (lt.constraint == i) out.push_back(&lt);
+  return out;
+}
+
+std::string whyNoMotion(const fact::Analysis& a, const fact::Constraint& c, std::size_t i) {
+  for (const auto& is : a.afs.issues)
+    if (is.constraint == i) return is.message;
+  return "the load of constraint '" + c.name + "' has no defined motion";
+}
+
+const CalibrationSpec& calibrationSpec(const Scene& scene, const std::string& name) {
+  for (const auto& c : scene.calibrations)
+    if (c.name == name) return c;
+  throw SceneError({scene.path, 0, 0}, "calibrations", "no calibration named '" + name + "'");
+}
+
+// The first TCA driven by calibration `name`.
+std::optional<std::size_t> firstUser(const Scene& scene, const std::string& name) {
+  for (std::size_t i = 0; i < scene.tcas.size(); ++i)
+    if (scene.tcas[i].calibration == name) return i;
+  return std::nullopt;
+}
+
+fact::PressureCalibration makeCalibration(const CalibrationSpec& spec, std::vector<double> forces) {
+  std::vector<double> p;
+  for (const auto& pt : spec.points) p.push_back(pt.pressure);
+  for (double& f : forces) f *= spec.scale;
+  try {
+    return fact::PressureCalibration(p, forces, spec.outside);
+  } catch (const fact::CalibrationError& e) {
+    throw SceneError(spec.where, "calibrations." + spec.name, e.what());
+  }
+}
+
+}  // namespace
+
+const Motion* SceneMotions::find(const std::string& name) const {
+  for (const Motion& m : motions)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::vector<std::string> SceneMotions::failures() const {
+  std::vector<std::string> out;
+  for (const Motion& m : motions)
+    if (m.large && !m.large->converged) out.push_back("'" + m.name + "': " + m.large->message);
+  return out;
+}
+
+std::optional<fact::Twist> axialTwistPerForce(const Scene& scene, const fact::Analysis& a, std::size_t i) {
+  const auto cols = columnsOf(a, i);
+  if (cols.empty()) return std::nullopt;
+  if (!scene.tcas[i].hasChambers) return cols.front()->twist;
+  // Three unit chamber forces on lines symmetric about the axis sum to three times a unit
+  // axial force, so the axial twist is their mean.
+  fact::Twist sum;
+  for (const auto* c : cols) sum += c->twist;
+  return sum * (1.0 / static_cast<double>(cols.size()));
+}
+
+fact::PressureCalibration resolveCalibration(const Scene& scene, const fact::Analysis& a, const std::string& name) {
+  const CalibrationSpec& spec = calibrationSpec(scene, name);
+  std::vector<double> f;
+  for (const auto& pt : spec.points) {
+    if (!pt.matchRotation) {
+      f.push_back(pt.force);
+      continue;
+    }
+    // The force that gives this rotation on the first constraint driven by the calibration.
+    const std::optional<std::size_t> user = firstUser(scene, name);
+    const std::optional<fact::Twist> perForce = user ? axialTwistPerForce(scene, a, *user) : std::nullopt;
+    if (!perForce || perForce->angular().norm() == 0.0)
+      throw SceneError(spec.where, "calibrations." + name, "match_rotation needs a TCA using this calibration whose axial force rotates the stage");
+    f.push_back(pt.rotation / perForce->angular().norm());
+  }
+  return makeCalibration(spec, f);
+}
+
+std::pair<double, double> chamberForceRange(const fact::PressureCalibration& cal, std::optional<double> maxPressure) {
+  const double pmax = maxPressure ? std::min(*maxPressure, cal.maxPressure()) : cal.maxPressure();
+  // A chamber carries a third of the TCA's force; below the table's first pressure the
+  // calibration says nothing, so no force is asked of it there.
+  return {cal.force(cal.minPressure()) / 3.0, cal.force(std::max(pmax, cal.minPressure())) / 3.0};
+}
+
+ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure) {
+  const UnitSystem& u = scene.units;
+  const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+  std::vector<std::optional<fact::PressureCalibration>> cals(scene.mechanism.constraints.size());
+  bool anyChambers = false;
+  for (std::size_t i = 0; i < scene.tcas.size(); ++i)
+    if (scene.tcas[i].hasChambers && !scene.tcas[i].calibration.empty()) {
+      cals[i] = resolveCalibration(scene, a, scene.tcas[i].calibration);
+      anyChambers = true;
+    }
+  if (!anyChambers) throw SceneError({scene.path, 0, 0}, "constraints", "no TCA has chambers: and a calibration:, so there are no pressures to solve for");
+  // At an operating point each chamber already pushes with its force there: the unknowns
+  // are the changes from it, which may be negative (a chamber let down), within what the
+  // calibration allows on either side.
+  Eigen::VectorXd base = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
+    const auto& cal = cals[i];
+    if (!cal) continue;
+    const TcaSpec& tca = scene.tcas[i];
+    const std::size_t chamber = a.afs.loads[static_cast<std::size_t>(k)].load;
+    std::tie(lo[k], hi[k]) = chamberForceRange(*cal, maxPressure);
+    lo[k] *= tca.forceScale[chamber];
+    hi[k] *= tca.forceScale[chamber];
+    if (tca.operatingPressure) base[k] = tca.chamberForce(chamber, cal->force(*tca.operatingPressure));
+    lo[k] -= base[k];
+    hi[k] -= base[k];
+  }
+  ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), Json::array()};
+  const fact::BoundedLoadSolution& s = out.solution;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const fact::LoadTwist& lt = a.afs.loads[static_cast<std::size_t>(k)];
+    const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
+    const auto& cal = cals[lt.constraint];
+    const bool bound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
+    Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(base[k] + s.magnitudes[k], Dimension::Force)},
+           {"force_unit", u.force}, {"at_bound", bound}};
+    if (cal)
+      e["pressure"] = u.fromSi(cal->pressure(3.0 * (base[k] + std::clamp(s.magnitudes[k], lo[k], hi[k])) / scene.tcas[lt.constraint].forceScale[lt.load]),
+                               Dimension::Pressure);
+    if (const auto& p0 = scene.tcas[lt.constraint].operatingPressure) {
+      e["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
+      e["force_change"] = u.fromSi(s.magnitudes[k], Dimension::Force);
+    }
+    out.loads.push_back(e);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// The large-deflection model of a scene.
+
+struct LargeDeflectionModel::Solvers {
+  // One solver per set of ideal-actuator legs (they change the unknowns).
+  std::map<std::vector<bool>, fact::LargeDeflectionSolver> byLegs;
+  // Under gravity, the robot at rest sagging under its weight, per set of legs.
+  std::map<std::vector<bool>, fact::RobotSolveReport> sagReport;
+  std::map<std::vector<bool>, fact::RigidTransform> sag;
+};
+
+LargeDeflectionModel::LargeDeflectionModel(const Scene& scene, const fact::Analysis& a, const ModelOptions& options)
+    : scene_(scene), analysis_(a), options_(options), rods_(fact::robotRods(scene.mechanism, options.segments)), solvers_(std::make_unique<Solvers>()) {}
+
+LargeDeflectionModel::~LargeDeflectionModel() = default;
+
+bool LargeDeflectionModel::legIsRod(std::size_t i) const {
+  switch (options_.activeLegs) {
+    case ActiveLegModel::Rod: return true;
+    case ActiveLegModel::Actuator: return false;
+    case ActiveLegModel::Auto: break;
+  }
+  return scene_.mechanism.constraints[i].kind == fact::ConstraintKind::Tca;
+}
+
+std::string LargeDeflectionModel::describe(const ModelOptions& options) {
+  return fmt::format("large deflection: every leg a Kirchhoff rod (extensible, unshearable, large rotations; RK4 shooting with {} steps per rod), "
+                     "solved with the rigid stage by Newton's method and load continuation",
+                     options.segments);
+}
+
+LargeDeflectionModel::Setup LargeDeflectionModel::setupFor(const std::vector<Term>& terms) {
+  Setup s;
+  s.idealActuator.assign(rods_.rods.size(), false);
+  for (const Term& t : terms) s.idealActuator[t.constraint] = !legIsRod(t.constraint);
+  s.rods = rods_;
+  s.rods.idealActuator = s.idealActuator;
+  auto it = solvers_->byLegs.find(s.idealActuator);
+  if (it == solvers_->byLegs.end()) {
+    fact::RobotSolverOptions o;
+    o.followSnapThrough = options_.followSnapThrough;
+    it = solvers_->byLegs.emplace(s.idealActuator, fact::LargeDeflectionSolver(s.rods, o)).first;
+  }
+  s.solver = &it->second;
+  return s;
+}
+
+fact::RobotLoading LargeDeflectionModel::loadingOf(const std::vector<Term>& terms, const fact::RobotRods& rods) const {
+  fact::RobotLoading loading = fact::RobotLoading::none(rods.rods.size());
+  for (const Term& t : terms) fact::addLoad(loading, scene_.mechanism, rods, t.constraint, t.load, t.magnitude);
+  return loading;
+}
+
+std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::operatingTerms() {
+  std::vector<Term> out;
+  for (std::size_t i = 0; i < scene_.tcas.size(); ++i)
+    if (scene_.tcas[i].operatingPressure) {
+      const double f = calibrationFor(i).force(*scene_.tcas[i].operatingPressure);
+      for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, scene_.tcas[i].chamberForce(k, f)});
+    }
+  return out;
+}
+
+std::optional<fact::RobotLoading> LargeDeflectionModel::baseLoading(const fact::RobotRods& rods) {
+  const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
+  const std::vector<Term> operating = operatingTerms();
+  if (!heavy && operating.empty()) return std::nullopt;
+  fact::RobotLoading base = heavy ? fact::gravityLoading(scene_.mechanism) : fact::RobotLoading::none(rods.rods.size());
+  if (!operating.empty()) base = fact::sumOf(base, loadingOf(operating, rods));
+  return base;
+}
+
+LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool warm) {
+  // The legs an operating point drives are set up as driven, whatever this motion drives.
+  std::vector<Term> all = operatingTerms();
+  const bool operating = !all.empty();
+  all.insert(all.end(), terms.begin(), terms.end());
+  const Setup setup = setupFor(all);
+  const std::vector<bool>& ideal = setup.idealActuator;
+  fact::LargeDeflectionSolver& solver = *setup.solver;
+  // Gravity: motions are measured from the robot sagging under its own weight, as an
+  // experiment measures them from the unpressurised robot; at an operating point, from the
+  // pose the robot holds there.
+  const bool heavy = !scene_.mechanism.gravity.isZero(0.0);
+  const std::optional<fact::RobotLoading> base = baseLoading(setup.rods);
+  if (base && !solvers_->sag.count(ideal)) {
+    solver.reset();
+    const fact::RobotSolveReport sr = solver.solve(*base);
+    solvers_->sagReport[ideal] = sr;
+    solvers_->sag[ideal] = solver.equilibrium().stage;
+    warm = false;
+  }
+  if (!warm) solver.reset();
+  fact::RobotLoading loading = loadingOf(terms, setup.rods);
+  if (base) loading = fact::sumOf(*base, loading);
+  fact::RobotSolveReport r = solver.solve(loading);
+  if (base && !solvers_->sagReport[ideal].converged) {
+    r.converged = false;
+    r.message = std::string(operating ? "at the operating point alone: " : "under its own weight alone: ") + solvers_->sagReport[ideal].message;
+  }
+
+  LargeMotion out;
+  out.converged = r.converged;
+  out.message = r.message;
+  out.loadReached = r.loadReached;
+  out.iterations = r.iterations;
+  out.loadSteps = r.loadSteps;
+  out.residual = r.residual;
+  out.stable = r.stable;
+  out.lowestStiffness = r.lowestStiffness;
+  if (r.limitPoint >= 0.0) out.limitPoint = r.limitPoint;
+  out.equilibrium = solver.equilibrium();
+  out.idealActuator = ideal;
+  const fact::RigidTransform rest = base ? solvers_->sag[ideal] : fact::RigidTransform();
+  if (operating) out.operatingPose = rest;
+  else if (heavy) out.sag = rest;
+  out.screw = fact::log(out.equilibrium.stage * rest.inverse());
+  // The paper's script on the scene's own measured points (the FEA posts), so that the
+  // large-deflection motion is read exactly as the measurement was; else a frame at the
+  // reference point, whose translation is then that point's displacement.
+  if (!scene_.measured.empty()) {
+    out.points = scene_.measured.front().before;
+  } else {
+    const fact::Vec3 c = scene_.mechanism.referencePoint;
+    const double l = 0.5 * scene_.mechanism.lengthScale();
+    out.points = {c, c + l * fact::Vec3::UnitX(), c + l * fact::Vec3::UnitY()};
+  }
+  fact::StagePoints before, moved;
+  for (std::size_t k = 0; k < 3; ++k) {
+    before[k] = rest.applyToPoint(out.points[k]);
+    moved[k] = out.equilibrium.stage.applyToPoint(out.points[k]);
+  }
+  out.threePoint = fact::displacementTwist(before, moved);
+  return out;
+}
+
+LargeMotion LargeDeflectionModel::matchRotation(const std::vector<Term>& unit, double dtheta, double guess, double& magnitude) {
+  // Solve once at the guess to get the solver for these legs, then match from there.
+  std::vector<Term> scaled = unit;
+  for (Term& t : scaled) t.magnitude *= guess;
+  LargeMotion first = solve(scaled);
+  if (!first.converged) return first;
+  std::vector<Term> all = operatingTerms();
+  all.insert(all.end(), unit.begin(), unit.end());
+  const Setup setup = setupFor(all);  // the solver `first` left at its equilibrium
+  const std::optional<fact::RobotLoading> base = baseLoading(setup.rods);
+  const fact::RotationMatch m = fact::matchRotation(*setup.solver, loadingOf(unit, setup.rods), dtheta, guess, base ? &*base : nullptr, first.base());
+  magnitude = m.magnitude;
+  // Re-solve from rest at the matched load, so the result does not depend on the path.
+  scaled = unit;
+  for (Term& t : scaled) t.magnitude *= m.magnitude;
+  LargeMotion out = solve(scaled);
+  out.iterations += first.iterations + m.report.iterations;
+  if (!m.converged) {
+    out.converged = false;
+    out.message = m.message;
+  }
+  return out;
+}
+
+const fact::PressureCalibration& LargeDeflectionModel::calibrationFor(std::size_t i) {
+  const std::string& name = scene_.tcas[i].calibration;
+  const bool rod = legIsRod(i);
+  const std::string key = name + (rod ? "#rod" : "#actuator");
+  if (auto it = calibrations_.find(key); it != calibrations_.end()) return it->second;
+  if (!rod) return calibrations_.emplace(key, resolveCalibration(scene_, analysis_, name)).first->second;
+  // A TCA kept as a rod is driven from inside by its chambers: the calibration must give
+  // their blocked force (the TCA held at its rest length), or match a rotation on this model.
+  const CalibrationSpec& spec = calibrationSpec(scene_, name);
+  std::vector<double> forces;
+  for (std::size_t k = 0; k < spec.points.size(); ++k) {
+    const CalibrationSpec::Point& pt = spec.points[k];
+    if (pt.blockedForce) {
+      forces.push_back(*pt.blockedForce);
+      continue;
+    }
+    if (!pt.matchRotation)
+      throw SceneError(spec.where, fmt::format("calibrations.{}.points[{}].blocked_force", name, k),
+                       "a TCA modelled as a rod (large deflection) is driven by its chambers' blocked force: give blocked_force or match_rotation for "
+                       "this point, or model the actuated legs as ideal actuators (--active-legs actuator)");
+    const std::size_t user = *firstUser(scene_, name);
+    const std::optional<fact::Twist> perForce = axialTwistPerForce(scene_, analysis_, user);
+    if (!perForce || perForce->angular().norm() == 0.0)
+      throw SceneError(spec.where, "calibrations." + name, "match_rotation needs a TCA using this calibration whose axial force rotates the stage");
+    std::vector<Term> unit;
+    for (std::size_t j = 0; j < 3; ++j) unit.push_back({user, j, 1.0 / 3.0});
+    double f = 0.0;
+    const LargeMotion m = matchRotation(unit, pt.rotation, pt.rotation / perForce->angular().norm(), f);
+    if (!m.converged)
+      throw SceneError(spec.where, fmt::format("calibrations.{}.points[{}].match_rotation", name, k),
+                       "the large-deflection model finds no chamber force that rotates the stage by this angle: " + m.message);
+    forces.push_back(f);
+  }
+  return calibrations_.emplace(key, makeCalibration(spec, forces)).first->second;
+}
+
+LargeDeflectionModel::TwistSolve LargeDeflectionModel::solveForTwist(const fact::Twist& desired, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  // This model's twist per unit load at rest: a rod leg's own stiffness resists its load.
+  fact::ActiveFreedomSpace afs = analysis_.afs;
+  for (fact::LoadTwist& lt : afs.loads)
+    if (legIsRod(lt.constraint))
+      if (const auto t = analysis_.stiffness.solve(scene_.mechanism.constraints[lt.constraint].loadWrench(lt.load))) lt.twist = *t;
+  const double s = afs.span.lengthScale;
+  const double size = fact::scaled(desired, s).norm();
+  TwistSolve out;
+  fact::Twist target = desired;
+  for (int it = 0; it < 12; ++it) {
+    const fact::BoundedLoadSolution b = fact::solveBoundedLoads(afs, target, lo, hi);
+    out.terms.clear();
+    for (std::size_t k = 0; k < afs.loads.size(); ++k) out.terms.push_back({afs.loads[k].constraint, afs.loads[k].load, b.magnitudes[static_cast<Eigen::Index>(k)]});
+    out.motion = solve(out.terms);
+    out.corrections = it;
+    const fact::Twist error = desired - out.motion.screw;
+    out.relativeResidual = size > 0 ? fact::scaled(error, s).norm() / size : 0.0;
+    if (!out.motion.converged || out.relativeResidual <= 1e-6) break;
+    // Where the bounds hold a load back, the correction cannot help; stop once it stalls.
+    if (it > 0 && b.relativeResidual > 1e-6 && !b.atBound.empty()) break;
+    target = target + error;
+  }
+  out.reachable = out.motion.converged && out.relativeResidual <= 1e-6;
+  return out;
+}
+
+std::vector<LargeDeflectionModel::Term> LargeDeflectionModel::chamberTerms(std::size_t i, const std::array<double, 3>& pressures) {
+  const fact::PressureCalibration& cal = calibrationFor(i);
+  const std::optional<double> p0 = scene_.tcas[i].operatingPressure;
+  std::vector<Term> out;
+  for (std::size_t k = 0; k < 3; ++k) out.push_back({i, k, scene_.tcas[i].chamberForce(k, cal.force(pressures[k]) - (p0 ? cal.force(*p0) : 0.0))});
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+// What the large model's loads mean for a leg, for reports.
+std::string largeLoadMeaning(const LargeDeflectionModel& model, std::size_t i) {
+  return model.legIsRod(i) ? "internal actuation of the leg as a rod (a blocked force: the leg held at its rest length)"
+                           : "the load of an ideal actuator (Eq. (10)), following the stage";
+}
+
+// The angle between two twists, in degrees, lengths scaled by `scale` (180 for no motion
+// at all: nothing of the one asked for is made).
+double angleBetween(const fact::Twist& wanted, const fact::Twist& got, double scale) {
+  const fact::Vec6 w = fact::scaled(wanted, scale), g = fact::scaled(got, scale);
+  if (!(w.norm() > 0 && g.norm() > 0)) return 180.0;
+  return std::acos(std::clamp(w.dot(g) / (w.norm() * g.norm()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// The operating pressure the scene's TCAs share, if they do (a report's one line).
+std::optional<double> operatingPressureOf(const Scene& scene) {
+  std::optional<double> p;
+  for (const TcaSpec& t : scene.tcas)
+    if (t.operatingPressure) {
+      if (p && *p != *t.operatingPressure) return std::nullopt;
+      p = t.operatingPressure;
+    }
+  return p;
+}
+
+// The measured motion taken at the same pressures as a pressure entry, if any.
+std::string measuredAtPressures(const Scene& scene, const std::array<double, 3>& p) {
+  if (!(p[0] > 0) || p[0] != p[1] || p[1] != p[2]) return "";
+  for (const MeasuredMotion& m : scene.measured)
+    if (m.pressure && std::abs(*m.pressure - p[0]) <= 1e-9 * p[0]) return m.name;
+  return "";
+}
+
+}  // namespace
+
+SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const ModelOptions& options) {
+  const UnitSystem& u = scene.units;
+  SceneMotions result;
+  result.options = options;
+  std::unique_ptr<LargeDeflectionModel> large;
+  if (options.model == MotionModel::Large) large = std::make_unique<LargeDeflectionModel>(scene, a, options);
+  using Term = LargeDeflectionModel::Term;
+  const auto calibrationError = [](const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
+    return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
+  };
+
+  for (const ActuationSpec& s : scene.actuation) {
+    Motion m{s.name, "analytical", fact::Twist(), Json::object(), std::nullopt, "", std::nullopt};
+    if (s.mode == ActuationSpec::Mode::SolvePressures) {
+      const ChamberSolve cs = solveChambers(scene, a, s.desired, std::nullopt);
+      m.twist = cs.solution.achieved;
+      m.load = Json{{"kind", "solved chamber pressures"}, {"chambers", cs.loads}, {"unit", u.label(Dimension::Pressure)},
+                    {"reachable", cs.solution.reachable}, {"relative_residual", cs.solution.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      if (const auto p0 = operatingPressureOf(scene)) m.load["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
+      if (!cs.solution.reachable) {
+        m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
+        m.load["nearest_angle_deg"] = *m.missedByDegrees;
+      }
+      if (large) {
+        // The pressures solved again on this model, chambers pushing only, up to the top of
+        // the calibration as this model reads it.
+        const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+        Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+        Eigen::VectorXd base = Eigen::VectorXd::Zero(n);  // the chamber forces at the operating point
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
+          if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
+          const std::size_t chamber = a.afs.loads[static_cast<std::size_t>(k)].load;
+          std::tie(lo[k], hi[k]) = chamberForceRange(large->calibrationFor(i));
+          lo[k] *= scene.tcas[i].forceScale[chamber];
+          hi[k] *= scene.tcas[i].forceScale[chamber];
+          if (scene.tcas[i].operatingPressure) base[k] = scene.tcas[i].chamberForce(chamber, large->calibrationFor(i).force(*scene.tcas[i].operatingPressure));
+          lo[k] -= base[k];
+          hi[k] -= base[k];
+        }
+        const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, lo, hi);
+        Json chambers = Json::array();
+        for (std::size_t k = 0; k < ts.terms.size(); ++k) {
+          const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
+          const auto kk = static_cast<Eigen::Index>(k);
+          Json e{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
+                 {"force", u.fromSi(base[kk] + ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
+          if (std::isfinite(hi[kk])) {
+            const fact::PressureCalibration& cal = large->calibrationFor(ts.terms[k].constraint);
+            e["pressure"] = u.fromSi(cal.pressure(3.0 * (base[kk] + std::clamp(ts.terms[k].magnitude, lo[kk], hi[kk])) /
+                                                  scene.tcas[ts.terms[k].constraint].forceScale[ts.terms[k].load]),
+                                     Dimension::Pressure);
+          }
+          chambers.push_back(e);
+        }
+        m.large = ts.motion;
+        m.large->load = Json{{"kind", "chamber pressures solved on the large-deflection model"}, {"chambers", chambers}, {"unit", u.label(Dimension::Pressure)},
+                             {"reachable", ts.reachable}, {"relative_residual", ts.relativeResidual}, {"corrections", ts.corrections},
+                             {"desired", twistJson(s.desired, u)}};
+      }
+    } else if (s.mode == ActuationSpec::Mode::SolveLoads) {
+      if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
+      const fact::LoadSolution ls = fact::solveLoads(a.afs, s.desired);
+      Json loads = Json::array();
+      for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
+        const fact::LoadTwist& lt = a.afs.loads[k];
+        const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
+        const Dimension dim = c.loads[lt.load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
+        loads.push_back(Json{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)},
+                             {"magnitude", u.fromSi(ls.magnitudes[static_cast<Eigen::Index>(k)], dim)}, {"unit", u.label(dim)}});
+      }
+      m.twist = ls.achieved;
+      m.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
+                    {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
+      if (!ls.inSpace) {
+        m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
+        m.load["nearest_angle_deg"] = *m.missedByDegrees;
+      }
+      if (large) {
+        const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+        const LargeDeflectionModel::TwistSolve ts =
+            large->solveForTwist(s.desired, Eigen::VectorXd::Constant(n, -INFINITY), Eigen::VectorXd::Constant(n, INFINITY));
+        Json largeLoads = Json::array();
+        for (std::size_t k = 0; k < ts.terms.size(); ++k) {
+          const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
+          const Dimension dim = c.loads[ts.terms[k].load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
+          largeLoads.push_back(Json{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
+                                    {"magnitude", u.fromSi(ts.terms[k].magnitude, dim)}, {"unit", u.label(dim)}});
+        }
+        m.large = ts.motion;
+        m.large->load = Json{{"kind", "loads solved on the large-deflection model"}, {"loads", largeLoads}, {"reachable", ts.reachable},
+                             {"relative_residual", ts.relativeResidual}, {"corrections", ts.corrections}, {"desired", twistJson(s.desired, u)}};
+      }
+    } else {
+      const fact::Constraint& c = scene.mechanism.constraints[s.constraint];
+      const auto cols = columnsOf(a, s.constraint);
+      if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, c, s.constraint));
+      if (s.mode == ActuationSpec::Mode::Pressures) {
+        const fact::PressureCalibration cal = resolveCalibration(scene, a, scene.tcas[s.constraint].calibration);
+        Json ps = Json::array();
+        const std::optional<double> p0 = scene.tcas[s.constraint].operatingPressure;
+        for (std::size_t k = 0; k < 3; ++k) {
+          try {
+            // Each chamber carries a third of the calibrated force; at an operating point,
+            // the motion is the change from the force it holds there.
+            m.twist += cols[k]->twist * scene.tcas[s.constraint].chamberForce(k, cal.force(s.pressures[k]) - (p0 ? cal.force(*p0) : 0.0));
+          } catch (const fact::CalibrationError& e) {
+            throw calibrationError(s, k, e);
+          }
+          ps.push_back(u.fromSi(s.pressures[k], Dimension::Pressure));
+        }
+        m.load = Json{{"constraint", c.name}, {"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)},
+                      {"chosen", "calibration '" + scene.tcas[s.constraint].calibration + "'"}};
+        m.measured = measuredAtPressures(scene, s.pressures);
+        if (large) {
+          std::vector<Term> terms;
+          try {
+            terms = large->chamberTerms(s.constraint, s.pressures);
+          } catch (const fact::CalibrationError& e) {
+            throw calibrationError(s, 0, e);
+          }
+          m.large = large->solve(terms);
+          Json forces = Json::array();
+          for (const Term& t : terms) forces.push_back(u.fromSi(t.magnitude, Dimension::Force));
+          m.large->load = Json{{"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)}, {"chamber_forces", forces},
+                               {"force_unit", u.force}, {"as", largeLoadMeaning(*large, s.constraint)}};
+        }
+      } else {
+        // A given magnitude, or the one that matches a rotation (the paper's choice of f).
+        std::vector<Term> unit;
+        fact::Twist unitTwist;
+        if (s.allChambers) {
+          unitTwist = *axialTwistPerForce(scene, a, s.constraint);
+          for (std::size_t j = 0; j < 3; ++j) unit.push_back({s.constraint, j, 1.0 / 3.0});
+        } else {
+          for (const auto* col : cols)
+            if (col->load == s.load) unitTwist = col->twist;
+          unit.push_back({s.constraint, s.load, 1.0});
+        }
+        double f = s.value, target = 0.0;
+        std::string how = "given";
+        if (s.mode != ActuationSpec::Mode::Magnitude) {
+          target = s.value;
+          if (s.mode == ActuationSpec::Mode::MatchMotion) {
+            for (const MeasuredMotion& mm : scene.measured)
+              if (mm.name == s.motion) target = fact::displacementTwist(mm.before, mm.after).angular().norm();
+            how = "matches the rotation of '" + s.motion + "'";
+            m.measured = s.motion;
+          } else {
+            how = fmt::format("matches a rotation of {:.6g} rad", target);
+          }
+          const double perForce = unitTwist.angular().norm();
+          if (perForce == 0.0) throw SceneError(s.where, "actuation", "'" + s.name + "': the load produces no rotation, so it cannot match one");
+          f = target / perForce;  // Eq. (10) is linear in f
+        }
+        const bool moment = !s.allChambers && c.loads[s.load].kind == fact::LoadSpec::Kind::Moment;
+        const Dimension dim = moment ? Dimension::Moment : Dimension::Force;
+        m.twist = unitTwist * f;
+        const Json which = s.allChambers ? Json("all chambers") : Json(s.load + 1);
+        const std::string kind = s.allChambers ? std::string("axial force (all chambers alike)") : loadName(c, s.load);
+        m.load = Json{{"constraint", c.name}, {"load", which}, {"kind", kind}, {"magnitude", u.fromSi(f, dim)}, {"unit", u.label(dim)}, {"chosen", how}};
+        if (large) {
+          double fl = f;
+          if (s.mode == ActuationSpec::Mode::Magnitude) {
+            std::vector<Term> terms = unit;
+            for (Term& t : terms) t.magnitude *= f;
+            m.large = large->solve(terms);
+          } else {
+            m.large = large->matchRotation(unit, target, f, fl);
+          }
+          m.large->load = Json{{"constraint", c.name}, {"load", which}, {"kind", kind}, {"magnitude", u.fromSi(fl, dim)}, {"unit", u.label(dim)},
+                               {"chosen", how}, {"as", largeLoadMeaning(*large, s.constraint)}};
+        }
+      }
+    }
+    result.motions.push_back(std::move(m));
+  }
+  for (const MeasuredMotion& mm : scene.measured) {
+    result.motions.push_back({mm.name, "measured (small-motion twist)", fact::displacementTwist(mm.before, mm.after), Json(), std::nullopt, "", std::nullopt});
+    result.motions.push_back(
+        {mm.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(mm.before, mm.after), Json(), std::nullopt, "", std::nullopt});
+  }
+  return result;
+}
+
+Json screwJson(const fact::Twist& t, const UnitSystem& u, const fact::Vec3& reference, const std::optional<fact::Plane>& plane, double lengthScale,
+               double tolerance) {
+  const double L = u.metresPerLength;
+  const fact::ScrewParameters s = fact::decompose(t, lengthScale, tolerance);
+  Json j{{"twist", twistJson(t, u)}};
+  switch (s.kind) {
+    case fact::ScrewParameters::Kind::Zero:
+      j["kind"] = "zero";
+      j["dtheta"] = 0.0;
+      j["v"] = j["c"] = j["c_nearest"] = j["p"] = Json();
+      break;
+    case fact::ScrewParameters::Kind::Translation:
+      j["kind"] = "translation";
+      j["dtheta"] = 0.0;
+      j["distance"] = s.magnitude / L;
+      j["v"] = vec(s.direction);
+      j["c"] = j["c_nearest"] = Json();
+      j["p"] = "infinite";
+      break;
+    case fact::ScrewParameters::Kind::Screw: {
+      j["kind"] = std::abs(s.pitch) <= 1e-9 * lengthScale ? "rotation" : "screw";
+      j["dtheta"] = s.magnitude;
+      j["v"] = vec(s.direction);
+      j["p"] = s.pitch / L;
+      j["c_nearest"] = vec(s.point / L);
+      const std::optional<fact::Vec3> onPlane = plane ? s.pointOnPlane(*plane) : std::nullopt;
+      j["c"] = onPlane ? vec(*onPlane / L) : vec(s.point / L);
+      j["c_convention"] = onPlane ? "where the axis crosses the report plane" : "the axis point nearest the origin";
+      break;
+    }
+  }
+  j["at_reference"] = Json{{"point", vec(reference / L)}, {"rotation", vec(t.angular())}, {"translation", vec(t.displacementAt(reference) / L)}};
+  return j;
+}
+
+}  // namespace app

@@ -1,0 +1,48 @@
+#pragma once
+// What one design of a study comes to: the scene read with a study's values, analysed, and
+// its motions reduced to the numbers a table holds (Table 2's c, v, p and dtheta, and the
+// translation of X'Y'Z'), in the scene's units. `sweep`, `tolerance` and `fit` all go
+// through here, so they agree with `analyze` to the last digit.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scene/scene.h"
+#include "fact/twist.h"
+
+namespace app {
+
+struct MotionOutcome {
+  std::string name;
+  std::string failure;  ///< why the model gave no motion (a large-deflection solve that stopped short); empty: solved
+  fact::Twist twist;    ///< SI: the linear twist, or the large model's three-point twist
+  /// SI: the rigid motion exp(screw) takes the stage from where the motion starts to where
+  /// it ends (the linear twist itself, or the large model's exact finite screw).
+  fact::Twist screw;
+  double dtheta = 0.0;  ///< rad
+  std::optional<fact::Vec3> c, v;  ///< the axis point (on the report plane, if any) and direction; empty: no rotation
+  std::optional<double> p;         ///< pitch (length/rad); empty: no rotation
+  fact::Vec3 translation = fact::Vec3::Zero();  ///< of the reference point X'Y'Z'
+};
+
+struct DesignOutcome {
+  std::string error;  ///< the design cannot be analysed (a leg of zero length...); empty: it was
+  int dof = 0;
+  std::string pfsType, afsType;
+  std::vector<MotionOutcome> motions;  ///< the scene's analytical motions, in file order
+  const MotionOutcome* find(const std::string& name) const {
+    for (const MotionOutcome& m : motions)
+      if (m.name == name) return &m;
+    return nullptr;
+  }
+};
+
+/// The scene analysed under `options`. A design the scene reader or the analysis rejects
+/// gets its message in `error`; failures of FACT Studio itself still throw.
+DesignOutcome evaluateDesign(const Scene& scene, const ModelOptions& options);
+
+/// The names of the motions evaluateDesign reports for `scene` (its actuation entries).
+std::vector<std::string> analyticalMotionNames(const Scene& scene);
+
+}  // namespace app
