@@ -82,6 +82,11 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set_tests_properties("slurm: a sharded sweep on a one-node cluster merges into the unsharded output" PROPERTIES TIMEOUT 300 COST 400 RUN_SERIAL FALSE)
 endif()
 
+# #include lines point one way, between the modules and between app/'s folders; the check
+# itself must catch a back-edge planted in a copy of the tree.
+add_test(NAME "layers: includes point one way" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME "layers: a planted back-edge is reported" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py --planted ${PROJECT_SOURCE_DIR})
+
 # Every paper scene's JSON report against the schemas in docs/schema/ (Debian's python3-jsonschema).
 add_test(NAME "reports: JSON of every paper scene validates against docs/schema"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_reports.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)

@@ -12,6 +12,15 @@
 namespace app {
 namespace {
 
+AppliedLoad applied(std::size_t constraint, std::optional<std::size_t> load, double magnitude, bool moment = false) {
+  AppliedLoad l;
+  l.constraint = constraint;
+  l.load = load;
+  l.magnitude = magnitude;
+  l.moment = moment;
+  return l;
+}
+
 // The AFS columns of constraint i, in load order.
 std::vector<const fact::LoadTwist*> columnsOf(const fact::Analysis& a, std::size_t i) {
   std::vector<const fact::LoadTwist*> out;
@@ -102,7 +111,6 @@ std::pair<double, double> chamberForceRange(const fact::PressureCalibration& cal
 }
 
 ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure) {
-  const UnitSystem& u = scene.units;
   const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
   Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
   std::vector<std::optional<fact::PressureCalibration>> cals(scene.mechanism.constraints.size());
@@ -130,23 +138,19 @@ ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fa
     lo[k] -= base[k];
     hi[k] -= base[k];
   }
-  ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), Json::array()};
+  ChamberSolve out{fact::solveBoundedLoads(a.afs, desired, lo, hi), {}};
   const fact::BoundedLoadSolution& s = out.solution;
   for (Eigen::Index k = 0; k < n; ++k) {
     const fact::LoadTwist& lt = a.afs.loads[static_cast<std::size_t>(k)];
-    const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
-    const auto& cal = cals[lt.constraint];
-    const bool bound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
-    Json e{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)}, {"force", u.fromSi(base[k] + s.magnitudes[k], Dimension::Force)},
-           {"force_unit", u.force}, {"at_bound", bound}};
-    if (cal)
-      e["pressure"] = u.fromSi(cal->pressure(3.0 * (base[k] + std::clamp(s.magnitudes[k], lo[k], hi[k])) / scene.tcas[lt.constraint].forceScale[lt.load]),
-                               Dimension::Pressure);
+    AppliedLoad l = applied(lt.constraint, lt.load, base[k] + s.magnitudes[k]);
+    l.atBound = std::find(s.atBound.begin(), s.atBound.end(), static_cast<std::size_t>(k)) != s.atBound.end();
+    if (const auto& cal = cals[lt.constraint])
+      l.pressure = cal->pressure(3.0 * (base[k] + std::clamp(s.magnitudes[k], lo[k], hi[k])) / scene.tcas[lt.constraint].forceScale[lt.load]);
     if (const auto& p0 = scene.tcas[lt.constraint].operatingPressure) {
-      e["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
-      e["force_change"] = u.fromSi(s.magnitudes[k], Dimension::Force);
+      l.operatingPressure = *p0;
+      l.change = s.magnitudes[k];
     }
-    out.loads.push_back(e);
+    out.loads.push_back(l);
   }
   return out;
 }
@@ -421,224 +425,220 @@ std::string measuredAtPressures(const Scene& scene, const std::array<double, 3>&
 
 }  // namespace
 
+namespace {
+
+using Term = LargeDeflectionModel::Term;
+
+SceneError calibrationError(const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
+  return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
+}
+
+bool isMoment(const Scene& scene, std::size_t constraint, std::size_t load) {
+  return scene.mechanism.constraints[constraint].loads[load].kind == fact::LoadSpec::Kind::Moment;
+}
+
+// `solve_pressures`: the bounded Eq. (16) over every chamber (solveChambers), and on the
+// large model the same bounds as that model reads its calibrations.
+Motion solvedPressuresMotion(const Scene& scene, const fact::Analysis& a, const ActuationSpec& s, LargeDeflectionModel* large) {
+  Motion m{s.name, "analytical", fact::Twist(), MotionLoads{}, std::nullopt, "", std::nullopt};
+  const ChamberSolve cs = solveChambers(scene, a, s.desired, std::nullopt);
+  m.twist = cs.solution.achieved;
+  MotionLoads& ml = *m.loads;
+  ml.choice = MotionLoads::Choice::SolvedPressures;
+  ml.loads = cs.loads;
+  ml.desired = s.desired;
+  ml.reached = cs.solution.reachable;
+  ml.relativeResidual = cs.solution.relativeResidual;
+  ml.operatingPressure = operatingPressureOf(scene);
+  if (!cs.solution.reachable) m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
+  if (!large) return m;
+  // The pressures solved again on this model, chambers pushing only, up to the top of the
+  // calibration as this model reads it.
+  const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
+  Eigen::VectorXd base = Eigen::VectorXd::Zero(n);  // the chamber forces at the operating point
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
+    if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
+    const std::size_t chamber = a.afs.loads[static_cast<std::size_t>(k)].load;
+    std::tie(lo[k], hi[k]) = chamberForceRange(large->calibrationFor(i));
+    lo[k] *= scene.tcas[i].forceScale[chamber];
+    hi[k] *= scene.tcas[i].forceScale[chamber];
+    if (scene.tcas[i].operatingPressure) base[k] = scene.tcas[i].chamberForce(chamber, large->calibrationFor(i).force(*scene.tcas[i].operatingPressure));
+    lo[k] -= base[k];
+    hi[k] -= base[k];
+  }
+  const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, lo, hi);
+  MotionLoads ll;
+  ll.choice = MotionLoads::Choice::SolvedPressures;
+  for (std::size_t k = 0; k < ts.terms.size(); ++k) {
+    const Term& t = ts.terms[k];
+    const auto kk = static_cast<Eigen::Index>(k);
+    AppliedLoad l = applied(t.constraint, t.load, base[kk] + t.magnitude);
+    if (std::isfinite(hi[kk]))
+      l.pressure = large->calibrationFor(t.constraint).pressure(3.0 * (base[kk] + std::clamp(t.magnitude, lo[kk], hi[kk])) / scene.tcas[t.constraint].forceScale[t.load]);
+    ll.loads.push_back(l);
+  }
+  ll.desired = s.desired;
+  ll.reached = ts.reachable;
+  ll.relativeResidual = ts.relativeResidual;
+  ll.corrections = ts.corrections;
+  m.large = ts.motion;
+  m.large->loads = ll;
+  return m;
+}
+
+// `solve_twist`: Eq. (16)'s loads over every active load, unbounded.
+Motion solvedLoadsMotion(const Scene& scene, const fact::Analysis& a, const ActuationSpec& s, LargeDeflectionModel* large) {
+  if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
+  Motion m{s.name, "analytical", fact::Twist(), MotionLoads{}, std::nullopt, "", std::nullopt};
+  const fact::LoadSolution ls = fact::solveLoads(a.afs, s.desired);
+  MotionLoads& ml = *m.loads;
+  ml.choice = MotionLoads::Choice::SolvedLoads;
+  for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
+    const fact::LoadTwist& lt = a.afs.loads[k];
+    ml.loads.push_back(applied(lt.constraint, lt.load, ls.magnitudes[static_cast<Eigen::Index>(k)], isMoment(scene, lt.constraint, lt.load)));
+  }
+  ml.desired = s.desired;
+  ml.reached = ls.inSpace;
+  ml.relativeResidual = ls.relativeResidual;
+  m.twist = ls.achieved;
+  if (!ls.inSpace) m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
+  if (!large) return m;
+  const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
+  const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, Eigen::VectorXd::Constant(n, -INFINITY), Eigen::VectorXd::Constant(n, INFINITY));
+  MotionLoads ll;
+  ll.choice = MotionLoads::Choice::SolvedLoads;
+  for (const Term& t : ts.terms) ll.loads.push_back(applied(t.constraint, t.load, t.magnitude, isMoment(scene, t.constraint, t.load)));
+  ll.desired = s.desired;
+  ll.reached = ts.reachable;
+  ll.relativeResidual = ts.relativeResidual;
+  ll.corrections = ts.corrections;
+  m.large = ts.motion;
+  m.large->loads = ll;
+  return m;
+}
+
+// `pressures`: one TCA's chambers through its calibration, each carrying a third of the
+// calibrated force (Eq. (10) per chamber); at an operating point, the change from it.
+Motion pressuresMotion(const Scene& scene, const fact::Analysis& a, const ActuationSpec& s, const std::vector<const fact::LoadTwist*>& cols,
+                       LargeDeflectionModel* large) {
+  Motion m{s.name, "analytical", fact::Twist(), MotionLoads{}, std::nullopt, "", std::nullopt};
+  const TcaSpec& tca = scene.tcas[s.constraint];
+  const fact::PressureCalibration cal = resolveCalibration(scene, a, tca.calibration);
+  MotionLoads& ml = *m.loads;
+  ml.choice = MotionLoads::Choice::Pressures;
+  ml.calibration = tca.calibration;
+  ml.pressures = s.pressures;
+  for (std::size_t k = 0; k < 3; ++k) {
+    double force = 0.0;
+    try {
+      force = tca.chamberForce(k, cal.force(s.pressures[k]) - (tca.operatingPressure ? cal.force(*tca.operatingPressure) : 0.0));
+    } catch (const fact::CalibrationError& e) {
+      throw calibrationError(s, k, e);
+    }
+    m.twist += cols[k]->twist * force;
+    ml.loads.push_back(applied(s.constraint, k, force));
+  }
+  m.measured = measuredAtPressures(scene, s.pressures);
+  if (!large) return m;
+  std::vector<Term> terms;
+  try {
+    terms = large->chamberTerms(s.constraint, s.pressures);
+  } catch (const fact::CalibrationError& e) {
+    throw calibrationError(s, 0, e);
+  }
+  m.large = large->solve(terms);
+  MotionLoads ll = ml;
+  ll.loads.clear();
+  for (const Term& t : terms) ll.loads.push_back(applied(t.constraint, t.load, t.magnitude));
+  ll.legModel = largeLoadMeaning(*large, s.constraint);
+  m.large->loads = ll;
+  return m;
+}
+
+// A given magnitude, or the one that matches a rotation (the paper's choice of f: Eq. (10)
+// is linear in f, so one solve for a unit load gives it).
+Motion loadMotion(const Scene& scene, const ActuationSpec& s, const std::vector<const fact::LoadTwist*>& cols, const fact::Analysis& a,
+                  LargeDeflectionModel* large) {
+  Motion m{s.name, "analytical", fact::Twist(), MotionLoads{}, std::nullopt, "", std::nullopt};
+  std::vector<Term> unit;
+  fact::Twist unitTwist;
+  if (s.allChambers) {
+    unitTwist = *axialTwistPerForce(scene, a, s.constraint);
+    for (std::size_t j = 0; j < 3; ++j) unit.push_back({s.constraint, j, 1.0 / 3.0});
+  } else {
+    for (const auto* col : cols)
+      if (col->load == s.load) unitTwist = col->twist;
+    unit.push_back({s.constraint, s.load, 1.0});
+  }
+  MotionLoads& ml = *m.loads;
+  double f = s.value;
+  if (s.mode == ActuationSpec::Mode::MatchMotion) {
+    ml.choice = MotionLoads::Choice::MatchMotion;
+    ml.motion = s.motion;
+    ml.rotation = s.value;
+    for (const MeasuredMotion& mm : scene.measured)
+      if (mm.name == s.motion) ml.rotation = fact::displacementTwist(mm.before, mm.after).angular().norm();
+    m.measured = s.motion;
+  } else if (s.mode == ActuationSpec::Mode::MatchRotation) {
+    ml.choice = MotionLoads::Choice::MatchRotation;
+    ml.rotation = s.value;
+  }
+  if (ml.choice != MotionLoads::Choice::Given) {
+    const double perForce = unitTwist.angular().norm();
+    if (perForce == 0.0) throw SceneError(s.where, "actuation", "'" + s.name + "': the load produces no rotation, so it cannot match one");
+    f = ml.rotation / perForce;
+  }
+  const bool moment = !s.allChambers && isMoment(scene, s.constraint, s.load);
+  m.twist = unitTwist * f;
+  const std::optional<std::size_t> which = s.allChambers ? std::nullopt : std::optional<std::size_t>(s.load);
+  ml.loads.push_back(applied(s.constraint, which, f, moment));
+  if (!large) return m;
+  double fl = f;
+  if (ml.choice == MotionLoads::Choice::Given) {
+    std::vector<Term> terms = unit;
+    for (Term& t : terms) t.magnitude *= f;
+    m.large = large->solve(terms);
+  } else {
+    m.large = large->matchRotation(unit, ml.rotation, f, fl);
+  }
+  MotionLoads ll = ml;
+  ll.loads = {applied(s.constraint, which, fl, moment)};
+  ll.legModel = largeLoadMeaning(*large, s.constraint);
+  m.large->loads = ll;
+  return m;
+}
+
+// A measured motion, as its small-motion twist and as its exact finite screw.
+std::array<Motion, 2> measuredMotions(const MeasuredMotion& mm) {
+  return {Motion{mm.name, "measured (small-motion twist)", fact::displacementTwist(mm.before, mm.after), std::nullopt, std::nullopt, "", std::nullopt},
+          Motion{mm.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(mm.before, mm.after), std::nullopt, std::nullopt, "",
+                 std::nullopt}};
+}
+
+}  // namespace
+
 SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const ModelOptions& options) {
-  const UnitSystem& u = scene.units;
   SceneMotions result;
   result.options = options;
   std::unique_ptr<LargeDeflectionModel> large;
   if (options.model == MotionModel::Large) large = std::make_unique<LargeDeflectionModel>(scene, a, options);
-  using Term = LargeDeflectionModel::Term;
-  const auto calibrationError = [](const ActuationSpec& s, std::size_t k, const fact::CalibrationError& e) {
-    return SceneError(s.where, "actuation", "'" + s.name + "': chamber " + std::to_string(k + 1) + ": " + e.what());
-  };
-
   for (const ActuationSpec& s : scene.actuation) {
-    Motion m{s.name, "analytical", fact::Twist(), Json::object(), std::nullopt, "", std::nullopt};
     if (s.mode == ActuationSpec::Mode::SolvePressures) {
-      const ChamberSolve cs = solveChambers(scene, a, s.desired, std::nullopt);
-      m.twist = cs.solution.achieved;
-      m.load = Json{{"kind", "solved chamber pressures"}, {"chambers", cs.loads}, {"unit", u.label(Dimension::Pressure)},
-                    {"reachable", cs.solution.reachable}, {"relative_residual", cs.solution.relativeResidual}, {"desired", twistJson(s.desired, u)}};
-      if (const auto p0 = operatingPressureOf(scene)) m.load["operating_pressure"] = u.fromSi(*p0, Dimension::Pressure);
-      if (!cs.solution.reachable) {
-        m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
-        m.load["nearest_angle_deg"] = *m.missedByDegrees;
-      }
-      if (large) {
-        // The pressures solved again on this model, chambers pushing only, up to the top of
-        // the calibration as this model reads it.
-        const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
-        Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, -INFINITY), hi = Eigen::VectorXd::Constant(n, INFINITY);
-        Eigen::VectorXd base = Eigen::VectorXd::Zero(n);  // the chamber forces at the operating point
-        for (Eigen::Index k = 0; k < n; ++k) {
-          const std::size_t i = a.afs.loads[static_cast<std::size_t>(k)].constraint;
-          if (!scene.tcas[i].hasChambers || scene.tcas[i].calibration.empty()) continue;
-          const std::size_t chamber = a.afs.loads[static_cast<std::size_t>(k)].load;
-          std::tie(lo[k], hi[k]) = chamberForceRange(large->calibrationFor(i));
-          lo[k] *= scene.tcas[i].forceScale[chamber];
-          hi[k] *= scene.tcas[i].forceScale[chamber];
-          if (scene.tcas[i].operatingPressure) base[k] = scene.tcas[i].chamberForce(chamber, large->calibrationFor(i).force(*scene.tcas[i].operatingPressure));
-          lo[k] -= base[k];
-          hi[k] -= base[k];
-        }
-        const LargeDeflectionModel::TwistSolve ts = large->solveForTwist(s.desired, lo, hi);
-        Json chambers = Json::array();
-        for (std::size_t k = 0; k < ts.terms.size(); ++k) {
-          const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
-          const auto kk = static_cast<Eigen::Index>(k);
-          Json e{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
-                 {"force", u.fromSi(base[kk] + ts.terms[k].magnitude, Dimension::Force)}, {"force_unit", u.force}};
-          if (std::isfinite(hi[kk])) {
-            const fact::PressureCalibration& cal = large->calibrationFor(ts.terms[k].constraint);
-            e["pressure"] = u.fromSi(cal.pressure(3.0 * (base[kk] + std::clamp(ts.terms[k].magnitude, lo[kk], hi[kk])) /
-                                                  scene.tcas[ts.terms[k].constraint].forceScale[ts.terms[k].load]),
-                                     Dimension::Pressure);
-          }
-          chambers.push_back(e);
-        }
-        m.large = ts.motion;
-        m.large->load = Json{{"kind", "chamber pressures solved on the large-deflection model"}, {"chambers", chambers}, {"unit", u.label(Dimension::Pressure)},
-                             {"reachable", ts.reachable}, {"relative_residual", ts.relativeResidual}, {"corrections", ts.corrections},
-                             {"desired", twistJson(s.desired, u)}};
-      }
+      result.motions.push_back(solvedPressuresMotion(scene, a, s, large.get()));
     } else if (s.mode == ActuationSpec::Mode::SolveLoads) {
-      if (a.afs.loads.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': the scene has no active load with a defined motion to solve for");
-      const fact::LoadSolution ls = fact::solveLoads(a.afs, s.desired);
-      Json loads = Json::array();
-      for (std::size_t k = 0; k < a.afs.loads.size(); ++k) {
-        const fact::LoadTwist& lt = a.afs.loads[k];
-        const fact::Constraint& c = scene.mechanism.constraints[lt.constraint];
-        const Dimension dim = c.loads[lt.load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
-        loads.push_back(Json{{"constraint", c.name}, {"load", lt.load + 1}, {"kind", loadName(c, lt.load)},
-                             {"magnitude", u.fromSi(ls.magnitudes[static_cast<Eigen::Index>(k)], dim)}, {"unit", u.label(dim)}});
-      }
-      m.twist = ls.achieved;
-      m.load = Json{{"kind", "solved loads (Eq. 16)"}, {"loads", loads}, {"in_afs", ls.inSpace},
-                    {"relative_residual", ls.relativeResidual}, {"desired", twistJson(s.desired, u)}};
-      if (!ls.inSpace) {
-        m.missedByDegrees = angleBetween(s.desired, m.twist, a.lengthScale);
-        m.load["nearest_angle_deg"] = *m.missedByDegrees;
-      }
-      if (large) {
-        const auto n = static_cast<Eigen::Index>(a.afs.loads.size());
-        const LargeDeflectionModel::TwistSolve ts =
-            large->solveForTwist(s.desired, Eigen::VectorXd::Constant(n, -INFINITY), Eigen::VectorXd::Constant(n, INFINITY));
-        Json largeLoads = Json::array();
-        for (std::size_t k = 0; k < ts.terms.size(); ++k) {
-          const fact::Constraint& c = scene.mechanism.constraints[ts.terms[k].constraint];
-          const Dimension dim = c.loads[ts.terms[k].load].kind == fact::LoadSpec::Kind::Moment ? Dimension::Moment : Dimension::Force;
-          largeLoads.push_back(Json{{"constraint", c.name}, {"load", ts.terms[k].load + 1}, {"kind", loadName(c, ts.terms[k].load)},
-                                    {"magnitude", u.fromSi(ts.terms[k].magnitude, dim)}, {"unit", u.label(dim)}});
-        }
-        m.large = ts.motion;
-        m.large->load = Json{{"kind", "loads solved on the large-deflection model"}, {"loads", largeLoads}, {"reachable", ts.reachable},
-                             {"relative_residual", ts.relativeResidual}, {"corrections", ts.corrections}, {"desired", twistJson(s.desired, u)}};
-      }
+      result.motions.push_back(solvedLoadsMotion(scene, a, s, large.get()));
     } else {
-      const fact::Constraint& c = scene.mechanism.constraints[s.constraint];
       const auto cols = columnsOf(a, s.constraint);
-      if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, c, s.constraint));
-      if (s.mode == ActuationSpec::Mode::Pressures) {
-        const fact::PressureCalibration cal = resolveCalibration(scene, a, scene.tcas[s.constraint].calibration);
-        Json ps = Json::array();
-        const std::optional<double> p0 = scene.tcas[s.constraint].operatingPressure;
-        for (std::size_t k = 0; k < 3; ++k) {
-          try {
-            // Each chamber carries a third of the calibrated force; at an operating point,
-            // the motion is the change from the force it holds there.
-            m.twist += cols[k]->twist * scene.tcas[s.constraint].chamberForce(k, cal.force(s.pressures[k]) - (p0 ? cal.force(*p0) : 0.0));
-          } catch (const fact::CalibrationError& e) {
-            throw calibrationError(s, k, e);
-          }
-          ps.push_back(u.fromSi(s.pressures[k], Dimension::Pressure));
-        }
-        m.load = Json{{"constraint", c.name}, {"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)},
-                      {"chosen", "calibration '" + scene.tcas[s.constraint].calibration + "'"}};
-        m.measured = measuredAtPressures(scene, s.pressures);
-        if (large) {
-          std::vector<Term> terms;
-          try {
-            terms = large->chamberTerms(s.constraint, s.pressures);
-          } catch (const fact::CalibrationError& e) {
-            throw calibrationError(s, 0, e);
-          }
-          m.large = large->solve(terms);
-          Json forces = Json::array();
-          for (const Term& t : terms) forces.push_back(u.fromSi(t.magnitude, Dimension::Force));
-          m.large->load = Json{{"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)}, {"chamber_forces", forces},
-                               {"force_unit", u.force}, {"as", largeLoadMeaning(*large, s.constraint)}};
-        }
-      } else {
-        // A given magnitude, or the one that matches a rotation (the paper's choice of f).
-        std::vector<Term> unit;
-        fact::Twist unitTwist;
-        if (s.allChambers) {
-          unitTwist = *axialTwistPerForce(scene, a, s.constraint);
-          for (std::size_t j = 0; j < 3; ++j) unit.push_back({s.constraint, j, 1.0 / 3.0});
-        } else {
-          for (const auto* col : cols)
-            if (col->load == s.load) unitTwist = col->twist;
-          unit.push_back({s.constraint, s.load, 1.0});
-        }
-        double f = s.value, target = 0.0;
-        std::string how = "given";
-        if (s.mode != ActuationSpec::Mode::Magnitude) {
-          target = s.value;
-          if (s.mode == ActuationSpec::Mode::MatchMotion) {
-            for (const MeasuredMotion& mm : scene.measured)
-              if (mm.name == s.motion) target = fact::displacementTwist(mm.before, mm.after).angular().norm();
-            how = "matches the rotation of '" + s.motion + "'";
-            m.measured = s.motion;
-          } else {
-            how = fmt::format("matches a rotation of {:.6g} rad", target);
-          }
-          const double perForce = unitTwist.angular().norm();
-          if (perForce == 0.0) throw SceneError(s.where, "actuation", "'" + s.name + "': the load produces no rotation, so it cannot match one");
-          f = target / perForce;  // Eq. (10) is linear in f
-        }
-        const bool moment = !s.allChambers && c.loads[s.load].kind == fact::LoadSpec::Kind::Moment;
-        const Dimension dim = moment ? Dimension::Moment : Dimension::Force;
-        m.twist = unitTwist * f;
-        const Json which = s.allChambers ? Json("all chambers") : Json(s.load + 1);
-        const std::string kind = s.allChambers ? std::string("axial force (all chambers alike)") : loadName(c, s.load);
-        m.load = Json{{"constraint", c.name}, {"load", which}, {"kind", kind}, {"magnitude", u.fromSi(f, dim)}, {"unit", u.label(dim)}, {"chosen", how}};
-        if (large) {
-          double fl = f;
-          if (s.mode == ActuationSpec::Mode::Magnitude) {
-            std::vector<Term> terms = unit;
-            for (Term& t : terms) t.magnitude *= f;
-            m.large = large->solve(terms);
-          } else {
-            m.large = large->matchRotation(unit, target, f, fl);
-          }
-          m.large->load = Json{{"constraint", c.name}, {"load", which}, {"kind", kind}, {"magnitude", u.fromSi(fl, dim)}, {"unit", u.label(dim)},
-                               {"chosen", how}, {"as", largeLoadMeaning(*large, s.constraint)}};
-        }
-      }
+      if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, scene.mechanism.constraints[s.constraint], s.constraint));
+      result.motions.push_back(s.mode == ActuationSpec::Mode::Pressures ? pressuresMotion(scene, a, s, cols, large.get())
+                                                                        : loadMotion(scene, s, cols, a, large.get()));
     }
-    result.motions.push_back(std::move(m));
   }
-  for (const MeasuredMotion& mm : scene.measured) {
-    result.motions.push_back({mm.name, "measured (small-motion twist)", fact::displacementTwist(mm.before, mm.after), Json(), std::nullopt, "", std::nullopt});
-    result.motions.push_back(
-        {mm.name + " [exact finite screw]", "measured (exact finite screw)", fact::finiteScrewTwist(mm.before, mm.after), Json(), std::nullopt, "", std::nullopt});
-  }
+  for (const MeasuredMotion& mm : scene.measured)
+    for (Motion& m : measuredMotions(mm)) result.motions.push_back(std::move(m));
   return result;
-}
-
-Json screwJson(const fact::Twist& t, const UnitSystem& u, const fact::Vec3& reference, const std::optional<fact::Plane>& plane, double lengthScale,
-               double tolerance) {
-  const double L = u.metresPerLength;
-  const fact::ScrewParameters s = fact::decompose(t, lengthScale, tolerance);
-  Json j{{"twist", twistJson(t, u)}};
-  switch (s.kind) {
-    case fact::ScrewParameters::Kind::Zero:
-      j["kind"] = "zero";
-      j["dtheta"] = 0.0;
-      j["v"] = j["c"] = j["c_nearest"] = j["p"] = Json();
-      break;
-    case fact::ScrewParameters::Kind::Translation:
-      j["kind"] = "translation";
-      j["dtheta"] = 0.0;
-      j["distance"] = s.magnitude / L;
-      j["v"] = vec(s.direction);
-      j["c"] = j["c_nearest"] = Json();
-      j["p"] = "infinite";
-      break;
-    case fact::ScrewParameters::Kind::Screw: {
-      j["kind"] = std::abs(s.pitch) <= 1e-9 * lengthScale ? "rotation" : "screw";
-      j["dtheta"] = s.magnitude;
-      j["v"] = vec(s.direction);
-      j["p"] = s.pitch / L;
-      j["c_nearest"] = vec(s.point / L);
-      const std::optional<fact::Vec3> onPlane = plane ? s.pointOnPlane(*plane) : std::nullopt;
-      j["c"] = onPlane ? vec(*onPlane / L) : vec(s.point / L);
-      j["c_convention"] = onPlane ? "where the axis crosses the report plane" : "the axis point nearest the origin";
-      break;
-    }
-  }
-  j["at_reference"] = Json{{"point", vec(reference / L)}, {"rotation", vec(t.angular())}, {"translation", vec(t.displacementAt(reference) / L)}};
-  return j;
 }
 
 }  // namespace app

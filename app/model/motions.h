@@ -19,11 +19,56 @@
 #include <vector>
 
 #include "app/scene/scene.h"
-#include "app/output/unit_json.h"
 #include "fact/analysis.h"
 #include "fact/large_deflection.h"
 
 namespace app {
+
+/// One load on one leg as a motion applies it, in SI. `load` is the linear model's load j of
+/// the constraint (fact::LoadSpec: a chamber of a TCA, a wire's axial force...).
+struct AppliedLoad {
+  std::size_t constraint = 0;
+  std::optional<std::size_t> load;  ///< j, 0-based; empty: a TCA's three chambers alike (an axial force)
+  double magnitude = 0.0;           ///< N, or N m when `moment`
+  bool moment = false;              ///< a pure moment (else a force)
+  /// Solved chamber loads: the pressure that gives this force (Pa), where the leg has a
+  /// calibration; whether the bounded solve held it at a bound (linear model); and, at an
+  /// operating point, that pressure (Pa) and the change from the force held there (N).
+  std::optional<double> pressure;
+  bool atBound = false;
+  std::optional<double> operatingPressure;
+  double change = 0.0;
+};
+
+/// How a motion's loads were chosen and what a solve for them gave.
+struct MotionLoads {
+  enum class Choice {
+    Given,            ///< a magnitude from the scene
+    MatchRotation,    ///< the magnitude that rotates the stage by `rotation`
+    MatchMotion,      ///< the magnitude that rotates the stage as the measured motion `motion` does
+    Pressures,        ///< chamber pressures through the calibration `calibration`
+    SolvedLoads,      ///< Eq. (16) loads for the twist `desired`
+    SolvedPressures,  ///< chamber pressures for the twist `desired`, each chamber pushing only
+  };
+  Choice choice = Choice::Given;
+  /// The loads applied: one for a given or matched load (one per chamber when a TCA's
+  /// chambers act alike in the large model), one per chamber for pressures, one per AFS
+  /// column for a solve.
+  std::vector<AppliedLoad> loads;
+  double rotation = 0.0;               ///< MatchRotation, MatchMotion: rad
+  std::string motion;                  ///< MatchMotion
+  std::string calibration;             ///< Pressures
+  std::array<double, 3> pressures{};   ///< Pressures: Pa
+  fact::Twist desired;                 ///< Solved*: SI
+  bool reached = false;                ///< Solved*: in the AFS (linear), or reached by the large model
+  double relativeResidual = 0.0;       ///< Solved*
+  int corrections = 0;                 ///< Solved*, large model: residual corrections made
+  std::optional<double> operatingPressure;  ///< SolvedPressures, linear: the pressure every TCA shares at its operating point (Pa)
+  /// Large model: how it takes the actuated leg (a rod's internal actuation, or an ideal
+  /// actuator's load). Empty for the linear model's loads and for solves.
+  std::string legModel;
+  bool solved() const { return choice == Choice::SolvedLoads || choice == Choice::SolvedPressures; }
+};
 
 /// A motion solved by the large-deflection model.
 struct LargeMotion {
@@ -50,7 +95,7 @@ struct LargeMotion {
   bool stable = false;
   double lowestStiffness = 0.0;
   std::optional<double> limitPoint;  ///< fraction of the load where a limit point ended the solve
-  Json load;  ///< the large model's loads (a matched load differs from the linear model's)
+  std::optional<MotionLoads> loads;  ///< the large model's loads (a matched load differs from the linear model's)
 };
 
 /// One motion of the scene: the linear model's (or a measurement's) twist, and beside it
@@ -59,7 +104,7 @@ struct Motion {
   std::string name;
   std::string source;  ///< "analytical", "measured (small-motion twist)", "measured (exact finite screw)"
   fact::Twist twist;   ///< SI
-  Json load;           ///< analytical motions: which loads, their magnitudes
+  std::optional<MotionLoads> loads;  ///< analytical motions: which loads, how chosen (empty: a measured motion)
   std::optional<LargeMotion> large;
   std::string measured;  ///< the measured motion this one is compared with (empty: none)
   /// A solved motion the legs cannot make: `twist` is the nearest they can, this many
@@ -97,10 +142,10 @@ std::pair<double, double> chamberForceRange(const fact::PressureCalibration& cal
 
 /// Chamber pressures for a desired twist, bounded: each chamber pushes between 0 and its
 /// force at `maxPressure` (default: the top of its calibration). `loads` lists, per AFS
-/// column, the constraint, load, force and (for chambers) pressure, in scene units.
+/// column, the load with its force and (for chambers) pressure.
 struct ChamberSolve {
   fact::BoundedLoadSolution solution;
-  Json loads;
+  std::vector<AppliedLoad> loads;
 };
 ChamberSolve solveChambers(const Scene& scene, const fact::Analysis& a, const fact::Twist& desired, std::optional<double> maxPressure);
 
@@ -168,10 +213,5 @@ class LargeDeflectionModel {
   std::unique_ptr<Solvers> solvers_;
   std::map<std::string, fact::PressureCalibration> calibrations_;
 };
-
-/// Eq. (17) decomposition of a twist in `units`, with the small-motion rotation and
-/// translation at `reference` (Table 2's X'Y'Z' rows). `tolerance` as in fact::decompose.
-Json screwJson(const fact::Twist& t, const UnitSystem& units, const fact::Vec3& reference, const std::optional<fact::Plane>& plane, double lengthScale,
-               double tolerance = 1e-12);
 
 }  // namespace app

@@ -145,7 +145,7 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
         continue;
       }
       // Large deflection: the solved pose itself (its finite screw), with the legs as solved.
-      const bool missed = m->large->load.is_object() && m->large->load.contains("reachable") && !m->large->load["reachable"].get<bool>();
+      const bool missed = m->large->loads && m->large->loads->solved() && !m->large->loads->reached;
       geometry::ShownMotion shown{!m->large->converged ? fmt::format("{} (large deflection, solved to {:.0f} % of its load)", m->name, 100 * m->large->loadReached)
                                   : missed             ? "nearest reachable to '" + m->name + "' (large deflection)"
                                                        : m->name + " (large deflection)",

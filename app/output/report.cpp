@@ -99,6 +99,86 @@ Json comparisonJson(const fact::Twist& model, const fact::Twist& measured, const
               {"translation_relative", relativeErrors(tm, tr)}};
 }
 
+// One chamber of a pressure solve: its force and, where it has a calibration, its pressure;
+// the linear model's bounded solve also says whether it was held at a bound, and at an
+// operating point the change from the force held there.
+Json chamberLoadJson(const AppliedLoad& l, const Scene& scene, bool linear) {
+  const UnitSystem& u = scene.units;
+  const fact::Constraint& c = scene.mechanism.constraints[l.constraint];
+  Json e{{"constraint", c.name}, {"load", *l.load + 1}, {"kind", loadName(c, *l.load)}, {"force", u.fromSi(l.magnitude, Dimension::Force)}, {"force_unit", u.force}};
+  if (linear) e["at_bound"] = l.atBound;
+  if (l.pressure) e["pressure"] = u.fromSi(*l.pressure, Dimension::Pressure);
+  if (linear && l.operatingPressure) {
+    e["operating_pressure"] = u.fromSi(*l.operatingPressure, Dimension::Pressure);
+    e["force_change"] = u.fromSi(l.change, Dimension::Force);
+  }
+  return e;
+}
+
+// A motion's loads as the reports write them, for the linear model or the large one.
+Json motionLoadsJson(const MotionLoads& ml, const Scene& scene, bool linear, const std::optional<double>& missedByDegrees) {
+  const UnitSystem& u = scene.units;
+  const auto unitOf = [](const AppliedLoad& l) { return l.moment ? Dimension::Moment : Dimension::Force; };
+  const auto loadJson = [&](const AppliedLoad& l) {
+    const fact::Constraint& c = scene.mechanism.constraints[l.constraint];
+    return Json{{"constraint", c.name}, {"load", l.load ? Json(*l.load + 1) : Json("all chambers")},
+                {"kind", l.load ? loadName(c, *l.load) : std::string("axial force (all chambers alike)")},
+                {"magnitude", u.fromSi(l.magnitude, unitOf(l))}, {"unit", u.label(unitOf(l))}};
+  };
+  using Choice = MotionLoads::Choice;
+  Json j;
+  switch (ml.choice) {
+    case Choice::Given:
+    case Choice::MatchRotation:
+    case Choice::MatchMotion:
+      j = loadJson(ml.loads.front());
+      j["chosen"] = ml.choice == Choice::Given           ? std::string("given")
+                    : ml.choice == Choice::MatchMotion ? "matches the rotation of '" + ml.motion + "'"
+                                                       : fmt::format("matches a rotation of {:.6g} rad", ml.rotation);
+      break;
+    case Choice::Pressures: {
+      Json ps = Json::array();
+      for (double p : ml.pressures) ps.push_back(u.fromSi(p, Dimension::Pressure));
+      j = Json{{"kind", "chamber pressures"}, {"pressures", ps}, {"unit", u.label(Dimension::Pressure)}};
+      if (linear) {
+        j["constraint"] = scene.mechanism.constraints[ml.loads.front().constraint].name;
+        j["chosen"] = "calibration '" + ml.calibration + "'";
+      } else {
+        Json forces = Json::array();
+        for (const AppliedLoad& l : ml.loads) forces.push_back(u.fromSi(l.magnitude, Dimension::Force));
+        j["chamber_forces"] = forces;
+        j["force_unit"] = u.force;
+      }
+      break;
+    }
+    case Choice::SolvedLoads: {
+      Json loads = Json::array();
+      for (const AppliedLoad& l : ml.loads) loads.push_back(loadJson(l));
+      j = Json{{"kind", linear ? "solved loads (Eq. 16)" : "loads solved on the large-deflection model"}, {"loads", loads}};
+      j[linear ? "in_afs" : "reachable"] = ml.reached;
+      break;
+    }
+    case Choice::SolvedPressures: {
+      Json chambers = Json::array();
+      for (const AppliedLoad& l : ml.loads) chambers.push_back(chamberLoadJson(l, scene, linear));
+      j = Json{{"kind", linear ? "solved chamber pressures" : "chamber pressures solved on the large-deflection model"},
+               {"chambers", chambers},
+               {"unit", u.label(Dimension::Pressure)},
+               {"reachable", ml.reached}};
+      if (linear && ml.operatingPressure) j["operating_pressure"] = u.fromSi(*ml.operatingPressure, Dimension::Pressure);
+      break;
+    }
+  }
+  if (ml.solved()) {
+    j["relative_residual"] = ml.relativeResidual;
+    j["desired"] = twistJson(ml.desired, u);
+    if (linear && missedByDegrees) j["nearest_angle_deg"] = *missedByDegrees;
+    if (!linear) j["corrections"] = ml.corrections;
+  }
+  if (!ml.legModel.empty()) j["as"] = ml.legModel;
+  return j;
+}
+
 Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& scene, double lengthScale, int segments) {
   const UnitSystem& u = scene.units;
   const double L = u.metresPerLength;
@@ -121,7 +201,7 @@ Json largeJson(const LargeMotion& lm, const fact::Twist& linear, const Scene& sc
   const fact::Vec3 moved = lm.equilibrium.stage.applyToPoint(ref);
   Json j{{"converged", lm.converged},
          {"load_reached", lm.loadReached},
-         {"load", lm.load},
+         {"load", lm.loads ? motionLoadsJson(*lm.loads, scene, false, std::nullopt) : Json()},
          {"legs", legs},
          {"pose", Json{{"rotation_vector", vec(fact::rotationLog(lm.equilibrium.stage.rotation()))}, {"translation", vec(lm.equilibrium.stage.translation() / L)}}},
          {"finite_screw", screwJson(lm.screw, u, ref, scene.axisPlane, lengthScale, 1e-9)},
@@ -155,11 +235,11 @@ Json motionJson(const Motion& m, const SceneMotions& all, const Scene& scene, do
   const UnitSystem& u = scene.units;
   const fact::Vec3 ref = scene.mechanism.referencePoint;
   // Solved motions carry round-off of the solver's tolerance in their rotation.
-  const bool solved = m.load.is_object() && (m.load.contains("chambers") || m.load.contains("in_afs"));
+  const bool solved = m.loads && m.loads->solved();
   Json j = screwJson(m.twist, u, ref, scene.axisPlane, lengthScale, solved ? 1e-6 : 1e-12);
   j["name"] = m.name;
   j["source"] = m.source;
-  if (!m.load.is_null()) j["load"] = m.load;
+  if (m.loads) j["load"] = motionLoadsJson(*m.loads, scene, true, m.missedByDegrees);
   if (m.large) j["large"] = largeJson(*m.large, m.twist, scene, lengthScale, all.options.segments);
   if (const Motion* meas = m.measured.empty() ? nullptr : all.find(m.measured)) {
     Json c{{"motion", meas->name},
@@ -531,12 +611,14 @@ Json pressuresJson(const Scene& scene, const fact::Analysis& a, const fact::Twis
   const UnitSystem& u = scene.units;
   const ChamberSolve cs = solveChambers(scene, a, desired, maxPressure);
   const fact::BoundedLoadSolution& s = cs.solution;
+  Json loads = Json::array();
+  for (const AppliedLoad& l : cs.loads) loads.push_back(chamberLoadJson(l, scene, true));
   std::string verdict = s.reachable ? "reachable: these chamber pressures produce the twist"
                                     : fmt::format("OUT OF REACH with chambers that can only push up to their maximum pressure (relative residual {:.3g}); "
                                                   "the pressures shown give the nearest reachable twist",
                                                   s.relativeResidual);
   return Json{{"schema_version", kReportSchemaVersion}, {"scene", scene.path}, {"name", scene.name}, {"units", unitsJson(u)}, {"pressure_unit", u.label(Dimension::Pressure)},
-              {"desired", twistJson(desired, u)}, {"loads", cs.loads}, {"achieved", twistJson(s.achieved, u)},
+              {"desired", twistJson(desired, u)}, {"loads", loads}, {"achieved", twistJson(s.achieved, u)},
               {"residual", twistJson(s.residual, u)}, {"relative_residual", s.relativeResidual}, {"reachable", s.reachable}, {"verdict", verdict}};
 }
 

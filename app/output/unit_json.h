@@ -2,10 +2,12 @@
 // Values in a scene's own units as JSON, shared by the motion computation and the reports.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "app/scene/units.h"
 #include "fact/mechanism.h"
+#include "fact/screw.h"
 
 namespace app {
 
@@ -37,5 +39,10 @@ inline std::string loadName(const fact::Constraint& c, std::size_t j) {
   }
   return "load";
 }
+
+/// Eq. (17) decomposition of a twist in `units`, with the small-motion rotation and
+/// translation at `reference` (Table 2's X'Y'Z' rows). `tolerance` as in fact::decompose.
+Json screwJson(const fact::Twist& t, const UnitSystem& units, const fact::Vec3& reference, const std::optional<fact::Plane>& plane, double lengthScale,
+               double tolerance = 1e-12);
 
 }  // namespace app

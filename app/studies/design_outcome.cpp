@@ -1,6 +1,7 @@
 #include "app/studies/design_outcome.h"
 
 #include "app/model/motions.h"
+#include "app/output/unit_json.h"
 #include "fact/analysis.h"
 #include "fact/mechanism.h"
 

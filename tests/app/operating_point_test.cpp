@@ -59,8 +59,9 @@ TEST_CASE("Fig. 9 hexapod at its operating point: all six motions, both ways, wi
       const app::ChamberSolve cs = app::solveChambers(scene, a, spec.desired * sign, std::nullopt);
       CHECK(cs.solution.reachable);
       CHECK(cs.solution.relativeResidual <= 1e-6);
-      for (const auto& ch : cs.loads) lowest = std::min(lowest, ch["pressure"].get<double>()), highest = std::max(highest, ch["pressure"].get<double>());
-      CHECK(cs.loads[0]["operating_pressure"].get<double>() == Approx(7.0));
+      const auto psi = [&](const std::optional<double>& p) { return scene.units.fromSi(p.value(), app::Dimension::Pressure); };
+      for (const auto& ch : cs.loads) lowest = std::min(lowest, psi(ch.pressure)), highest = std::max(highest, psi(ch.pressure));
+      CHECK(psi(cs.loads[0].operatingPressure) == Approx(7.0));
     }
     INFO(spec.name);
     CHECK(lowest >= 0.0);  // inside the calibration, 0 to 9.3 psi
