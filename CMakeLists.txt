@@ -4,9 +4,11 @@ project(FactStudio VERSION 0.2.0 LANGUAGES CXX
 
 # Built on its own, everything is on. Used as a subproject (add_subdirectory), only the
 # libraries are built: no tests, benchmarks or install rules, and every target name starts
-# with factstudio_ (the ones to link are the aliases FactStudio::fact and FactStudio::fact_static).
+# with factstudio_ (the ones to link are the aliases FactStudio::fact, FactStudio::fact_static
+# and FactStudio::model).
 string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" FACT_TOP_LEVEL)
 option(FACT_BUILD_APP "Build the factstudio program and its modules (needs Embree, CGAL, assimp, OSMesa, ...)" ON)
+option(FACT_BUILD_MODEL "Build the studio's model library FactStudio::model (Eigen and header-only fmt; on with the app)" ON)
 option(FACT_BUILD_TESTS "Build the Catch2 test suites" ${FACT_TOP_LEVEL})
 option(FACT_BUILD_BENCH "Build the Google Benchmark programs" ${FACT_TOP_LEVEL})
 option(FACT_INSTALL "Install rules and packaging" ${FACT_TOP_LEVEL})
@@ -49,6 +51,9 @@ endif()
 
 # Module libraries, dependencies pointing one way: fact <- geometry <- render <- app.
 add_subdirectory(fact)
+if(FACT_BUILD_MODEL OR FACT_BUILD_APP)
+  add_subdirectory(app/model)
+endif()
 if(FACT_BUILD_APP)
   add_subdirectory(geometry)
   add_subdirectory(render)

@@ -23,13 +23,13 @@ endforeach()
 configure_file(commands/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/commands/build_info.h @ONLY)
 
 add_library(factstudio_app
-  scene/units.cpp scene/scene.cpp scene/scene_paths.cpp scene/points_file.cpp scene/desired_motions.cpp
-  model/motions.cpp model/synthesized_scene.cpp
+  scene/scene.cpp scene/scene_paths.cpp scene/points_file.cpp scene/desired_motions.cpp
+  model/synthesized_scene.cpp
   output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp output/unit_json.cpp
   studies/design_outcome.cpp studies/study.cpp studies/shards.cpp studies/sweep.cpp studies/tolerance.cpp studies/tolerance_figures.cpp studies/fit.cpp
   watch/watch.cpp)
 add_library(FactStudio::app ALIAS factstudio_app)
-target_link_libraries(factstudio_app PUBLIC FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)
+target_link_libraries(factstudio_app PUBLIC FactStudio::model FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)
 
 # The commands, one file each (commands/table.cpp lists them), and main, which dispatches.
 add_library(factstudio_commands STATIC

@@ -46,7 +46,8 @@ check_consumer() {  # the program's output, and what it may link
   if readelf -d "$exe" | grep -Ei "NEEDED.*(embree|cgal|assimp|gmp|yaml|png|OSMesa|freetype)"; then fail "$exe links more than the FACT core"; fi
 }
 # The libraries a FACT-only consumer must not need are made impossible to find.
-no_render=(-DCMAKE_DISABLE_FIND_PACKAGE_embree=ON -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON)
+no_render=(-DCMAKE_DISABLE_FIND_PACKAGE_embree=ON -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON
+           -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON)
 cmake --no-warn-unused-cli -S "$src/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" "${no_render[@]}" >/dev/null
 cmake --build "$work/consumer" >/dev/null
 check_consumer "$("$work/consumer/fig10_pfs")" "$work/consumer/fig10_pfs"
@@ -65,9 +66,26 @@ cmake --build "$work/subproject" -j"$(nproc)" >/dev/null
 check_consumer "$("$work/subproject/fig10_pfs")" "$work/subproject/fig10_pfs"
 [ "$(ctest --test-dir "$work/subproject" -N | sed -n 's/^Total Tests: //p')" = 0 ] || fail "the subproject registers tests"
 others=$(cmake --build "$work/subproject" --target help | sed -n 's/^\.\.\. \([^ ]*\).*/\1/p' |
-         grep -Ev '^(all|clean|depend|edit_cache|rebuild_cache|install.*|list_install_components|fig10_pfs|factstudio_.*|.*\.(o|i|s))$' || true)
+         grep -Ev '^(all|clean|depend|edit_cache|rebuild_cache|install.*|list_install_components|fig10_pfs|fig10_pose|factstudio_.*|.*\.(o|i|s))$' || true)
 [ -z "$others" ] || fail "the subproject adds targets outside the factstudio_ namespace: $others"
 echo "add_subdirectory consumer: ok"
+
+# The Fig. 10 robot built in code on the model library alone: its 9.3 psi pose by the large
+# model is the one `analyze --model large` reads from the scene file, to 1e-12 (rad, in).
+pose=$("$work/subproject/fig10_pose")
+if readelf -d "$work/subproject/fig10_pose" | grep -Ei "NEEDED.*(embree|cgal|assimp|gmp|yaml|png|OSMesa|freetype|fmt)"; then fail "fig10_pose links more than Eigen and the model"; fi
+"$prefix/bin/factstudio" analyze "$prefix/share/factstudio/examples/scenes/fig10-tca-robot.yaml" --model large --json >"$work/fig10-large.json"
+python3 - "$work/fig10-large.json" "$pose" <<'PY' || fail "fig10_pose differs from analyze --model large: $pose"
+import json, sys
+motion = next(m for m in json.load(open(sys.argv[1]))["motions"] if m["name"] == "leg1 at 9.3 psi")
+pose = motion["large"]["pose"]
+expected = pose["rotation_vector"] + pose["translation"]
+got = [float(x) for x in sys.argv[2].split()]
+worst = max(abs(a - b) for a, b in zip(got, expected))
+print(f"fig10_pose: worst difference from analyze {worst:.3g}", file=sys.stderr)
+sys.exit(len(got) != 6 or worst > 1e-12)
+PY
+echo "model-library consumer: ok"
 
 # The installed program, on PATH, through every documented example.
 "$prefix/bin/factstudio" --version | grep -q "^factstudio [0-9]" || fail "--version"

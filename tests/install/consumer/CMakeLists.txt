@@ -1,5 +1,7 @@
 # A program that uses only FACT Studio's FACT core, as a lab's own tool would: through the
 # installed CMake package (default), or with FACT Studio as a subproject (FACT_SUBPROJECT).
+# As a subproject, a second program links only the studio's model library (FactStudio::model:
+# Eigen and header-only fmt), as the Python module and the WebAssembly build do.
 cmake_minimum_required(VERSION 3.20)
 project(fact_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -12,3 +14,7 @@ else()
 endif()
 add_executable(fig10_pfs main.cpp)
 target_link_libraries(fig10_pfs PRIVATE FactStudio::fact)
+if(FACT_SUBPROJECT)
+  add_executable(fig10_pose fig10_pose.cpp)
+  target_link_libraries(fig10_pose PRIVATE FactStudio::model)
+endif()
