@@ -5,7 +5,7 @@
 # assimp, CGAL or OSMesa), so that a lab's program, the Python module and the WebAssembly
 # build can link it without the rest (docs/api.md); tests/install/model_consumer/ shows it.
 find_package(fmt REQUIRED)
-add_library(factstudio_model STATIC motions.cpp ../scene/units.cpp ../scene/scene_types.cpp)
+add_library(factstudio_model STATIC motions.cpp synthesized_scene.cpp ../scene/units.cpp ../scene/scene_types.cpp)
 add_library(FactStudio::model ALIAS factstudio_model)
 set_target_properties(factstudio_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(factstudio_model PUBLIC ${PROJECT_SOURCE_DIR})
