@@ -5,12 +5,17 @@
 # calibrations, mesh files, and mesh files drawn by the ray tracer. Seed corpora come from scenes/, scenes/measured/ and
 # tests/fuzz/{seeds,regressions}. A finding is left in build-fuzz/findings/NAME/; add it to
 # tests/fuzz/regressions/NAME/ once fixed, and every build replays it (ctest). Exit 1 on
-# any finding. FACT_FUZZ_SEED fixes libFuzzer's random seed (CI uses 1, so a run is
-# repeatable up to how far it gets in the time).
-#   tools/fuzz.sh [SECONDS]
+# any finding. FACT_FUZZ_SEED fixes libFuzzer's random seed.
+#   tools/fuzz.sh [SECONDS]   each harness for SECONDS
+#   tools/fuzz.sh --runs      each harness for a fixed number of inputs (about 20 s each on
+#                             one core), which with a fixed seed makes a run repeatable
+#                             whatever the machine's speed: what CI runs
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
+# Inputs per harness for --runs: about 20 s each, at the rates a 10-minute run measured
+# (scene 400/s, points 16,000/s, units 5,000/s, mesh 230/s, render 170/s).
+declare -A runs=([scene]=8000 [points]=300000 [units]=100000 [mesh]=4500 [render]=3500)
 source tools/deps.sh
 fact_install_missing FACT_FUZZ_PACKAGES
 source tools/sanitizer-build.sh
@@ -31,8 +36,14 @@ for h in scene points units mesh render; do
   extra=()
   [ $h = scene ] && extra+=(-dict=tests/fuzz/scene.dict)
   [ -n "${FACT_FUZZ_SEED:-}" ] && extra+=(-seed="$FACT_FUZZ_SEED")
-  echo "fuzz $h: ${seconds} s" >&2
-  if ! ./build-fuzz/tests/fuzz/fuzz_$h "$corpus" "${seeds[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if [ "$seconds" = --runs ]; then
+    bound=(-runs="${runs[$h]}")
+    echo "fuzz $h: ${runs[$h]} inputs" >&2
+  else
+    bound=(-max_total_time="$seconds")
+    echo "fuzz $h: ${seconds} s" >&2
+  fi
+  if ! ./build-fuzz/tests/fuzz/fuzz_$h "$corpus" "${seeds[@]}" "${extra[@]}" "${bound[@]}" -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix="$findings/" -print_final_stats=1 2> "build-fuzz/fuzz-$h.log"; then
     found=1
     echo "fuzz $h: FINDING (see build-fuzz/fuzz-$h.log and $findings/)" >&2

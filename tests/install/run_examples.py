@@ -5,7 +5,8 @@ The examples are the `factstudio ...` lines in the sh code blocks of README.md a
 and each command's examples in `factstudio help COMMAND`. They run in a fresh folder that
 holds what an installation ships as examples (scenes/ with its measured points, assets/),
 with `factstudio` on PATH. Each must exit 0, or the code its line documents with a trailing
-`# exit N`.
+`# exit N`. A command documented in several places (the README and a command's help, say)
+runs once.
 
 usage: run_examples.py SOURCE_DIR BIN_DIR WORK_DIR [EXAMPLES_DIR]
   BIN_DIR       the folder holding the factstudio to run (build/app, or PREFIX/bin)
@@ -16,6 +17,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 
@@ -79,17 +81,21 @@ def main():
     env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}")
     env.pop("FACTSTUDIO_MODULE_DIR", None)
     env.pop("FACTSTUDIO_SHARE_DIR", None)
-    failures, ran = [], 0
+    failures, ran, seen = [], 0, set()
     for where, line, expected in documented(source) + from_help(binary):
+        if (line, expected) in seen:
+            continue
+        seen.add((line, expected))
         command = line
         if line.startswith("factstudio watch "):
             # The studio loop runs until it is stopped; stopped by SIGTERM it exits 0.
             command = "timeout --preserve-status -s TERM 10 " + line
+        started = time.monotonic()
         r = subprocess.run(["bash", "-c", command + " --quiet" if "watch" in line else command], cwd=work, env=env,
                            capture_output=True, text=True)
         ran += 1
         status = "ok" if r.returncode == expected else f"FAILED: exit {r.returncode}, expected {expected}"
-        print(f"{where}: {line}: {status}")
+        print(f"{where}: {line}: {status} ({time.monotonic() - started:.1f} s)")
         if r.returncode != expected:
             failures.append(where)
             sys.stdout.write(r.stderr[-2000:])
