@@ -437,6 +437,17 @@ bool isMoment(const Scene& scene, std::size_t constraint, std::size_t load) {
   return scene.mechanism.constraints[constraint].loads[load].kind == fact::LoadSpec::Kind::Moment;
 }
 
+// The large model's solve for the twist `desired` as the motion's large-deflection result,
+// with `loads` (the loads it found) and how near it came.
+void keepTwistSolve(Motion& m, const LargeDeflectionModel::TwistSolve& ts, MotionLoads loads, const fact::Twist& desired) {
+  loads.desired = desired;
+  loads.reached = ts.reachable;
+  loads.relativeResidual = ts.relativeResidual;
+  loads.corrections = ts.corrections;
+  m.large = ts.motion;
+  m.large->loads = std::move(loads);
+}
+
 // `solve_pressures`: the bounded Eq. (16) over every chamber (solveChambers), and on the
 // large model the same bounds as that model reads its calibrations.
 Motion solvedPressuresMotion(const Scene& scene, const fact::Analysis& a, const ActuationSpec& s, LargeDeflectionModel* large) {
@@ -479,12 +490,7 @@ Motion solvedPressuresMotion(const Scene& scene, const fact::Analysis& a, const 
       l.pressure = large->calibrationFor(t.constraint).pressure(3.0 * (base[kk] + std::clamp(t.magnitude, lo[kk], hi[kk])) / scene.tcas[t.constraint].forceScale[t.load]);
     ll.loads.push_back(l);
   }
-  ll.desired = s.desired;
-  ll.reached = ts.reachable;
-  ll.relativeResidual = ts.relativeResidual;
-  ll.corrections = ts.corrections;
-  m.large = ts.motion;
-  m.large->loads = ll;
+  keepTwistSolve(m, ts, std::move(ll), s.desired);
   return m;
 }
 
@@ -510,12 +516,7 @@ Motion solvedLoadsMotion(const Scene& scene, const fact::Analysis& a, const Actu
   MotionLoads ll;
   ll.choice = MotionLoads::Choice::SolvedLoads;
   for (const Term& t : ts.terms) ll.loads.push_back(applied(t.constraint, t.load, t.magnitude, isMoment(scene, t.constraint, t.load)));
-  ll.desired = s.desired;
-  ll.reached = ts.reachable;
-  ll.relativeResidual = ts.relativeResidual;
-  ll.corrections = ts.corrections;
-  m.large = ts.motion;
-  m.large->loads = ll;
+  keepTwistSolve(m, ts, std::move(ll), s.desired);
   return m;
 }
 
