@@ -50,7 +50,8 @@ fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/robustness_test.cpp
   app/mutation_test.cpp
   app/study_test.cpp
-  app/untrusted_scene_test.cpp)
+  app/untrusted_scene_test.cpp
+  app/model_json_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -47,7 +47,7 @@ check_consumer() {  # the program's output, and what it may link
 }
 # The libraries a FACT-only consumer must not need are made impossible to find.
 no_render=(-DCMAKE_DISABLE_FIND_PACKAGE_embree=ON -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON
-           -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON)
+           -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON)
 cmake --no-warn-unused-cli -S "$src/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" "${no_render[@]}" >/dev/null
 cmake --build "$work/consumer" >/dev/null
 check_consumer "$("$work/consumer/fig10_pfs")" "$work/consumer/fig10_pfs"
@@ -70,12 +70,16 @@ others=$(cmake --build "$work/subproject" --target help | sed -n 's/^\.\.\. \([^
 [ -z "$others" ] || fail "the subproject adds targets outside the factstudio_ namespace: $others"
 echo "add_subdirectory consumer: ok"
 
-# The Fig. 10 robot built in code on the model library alone: its 9.3 psi pose by the large
-# model is the one `analyze --model large` reads from the scene file, to 1e-12 (rad, in).
-pose=$("$work/subproject/fig10_pose")
+# The Fig. 10 robot on the model library alone, built in code and read from the model
+# description `export` writes: its 9.3 psi pose by the large model is the one `analyze
+# --model large` reads from the scene file, to 1e-12 (rad, in).
+scenes=$prefix/share/factstudio/examples/scenes
 if readelf -d "$work/subproject/fig10_pose" | grep -Ei "NEEDED.*(embree|cgal|assimp|gmp|yaml|png|OSMesa|freetype|fmt)"; then fail "fig10_pose links more than Eigen and the model"; fi
-"$prefix/bin/factstudio" analyze "$prefix/share/factstudio/examples/scenes/fig10-tca-robot.yaml" --model large --json >"$work/fig10-large.json"
-python3 - "$work/fig10-large.json" "$pose" <<'PY' || fail "fig10_pose differs from analyze --model large: $pose"
+"$prefix/bin/factstudio" analyze "$scenes/fig10-tca-robot.yaml" --model large --json >"$work/fig10-large.json"
+"$prefix/bin/factstudio" export "$scenes/fig10-tca-robot.yaml" -o "$work/fig10.json" --quiet
+for input in "" "$work/fig10.json"; do
+  pose=$("$work/subproject/fig10_pose" $input)
+  python3 - "$work/fig10-large.json" "$pose" <<'PY' || fail "fig10_pose $input differs from analyze --model large: $pose"
 import json, sys
 motion = next(m for m in json.load(open(sys.argv[1]))["motions"] if m["name"] == "leg1 at 9.3 psi")
 pose = motion["large"]["pose"]
@@ -85,7 +89,8 @@ worst = max(abs(a - b) for a, b in zip(got, expected))
 print(f"fig10_pose: worst difference from analyze {worst:.3g}", file=sys.stderr)
 sys.exit(len(got) != 6 or worst > 1e-12)
 PY
-echo "model-library consumer: ok"
+done
+echo "model-library consumer (built in code, and from its model description): ok"
 
 # The installed program, on PATH, through every documented example.
 "$prefix/bin/factstudio" --version | grep -q "^factstudio [0-9]" || fail "--version"

@@ -1,14 +1,20 @@
-// The Fig. 10 robot built in code, without a scene file, and its pose at 9.3 psi in all
-// three chambers of leg 1 by the large-deflection model: what `factstudio analyze
+// The Fig. 10 robot built in code, without a scene file (or read from the model description
+// `factstudio export` writes, given as the argument), and its pose at 9.3 psi in all three
+// chambers of leg 1 by the large-deflection model: what `factstudio analyze
 // scenes/fig10-tca-robot.yaml --model large` reports for "leg1 at 9.3 psi". Prints the
 // stage's rotation vector (rad) and translation (in), one number per line.
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
+#include "app/model/model_json.h"
 #include "app/model/motions.h"
 #include "fact/analysis.h"
 #include "fact/tca.h"
 
-int main() {
+namespace {
+
+app::Scene builtInCode() {
   app::Scene scene;
   scene.name = "Three-legged TCA robot (Fig. 10), built in code";
   scene.units = app::UnitSystem::make("in", "lbf", "psi");
@@ -50,7 +56,22 @@ int main() {
   at93.allChambers = true;
   at93.pressures.fill(u.toSi(9.3, app::Dimension::Pressure));
   scene.actuation.push_back(at93);
+  return scene;
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::Scene scene;
+  if (argc > 1) {
+    std::ifstream in(argv[1]);
+    std::stringstream text;
+    text << in.rdbuf();
+    scene = app::sceneFromModelJson(text.str(), argv[1]);
+  } else {
+    scene = builtInCode();
+  }
+  const app::UnitSystem& u = scene.units;
   app::ModelOptions large;
   large.model = app::MotionModel::Large;
   const fact::Analysis analysis = fact::analyze(scene.mechanism);
