@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "geometry/mesh_import.h"
@@ -61,7 +62,7 @@ unsigned long long maxCount(const PlyProperty& p) {
 }
 
 // Walks the body the header describes, value by value, and refuses a list whose count its
-// count type cannot hold or the rest of the file cannot hold. assimp's reader reserves a
+// count type cannot hold or the rest of its line (ASCII) or file (binary) cannot hold. assimp's reader reserves a
 // list's memory from its count before reading it: one ASCII face line that claimed a
 // count of 10^40 made it ask for 11 GB (the fuzzer's input is kept in
 // tests/fuzz/regressions/render/).
@@ -72,29 +73,46 @@ void checkPlyBody(const std::string& file, const std::string& body, const std::s
   };
   const auto badList = [&](const PlyElement& e, unsigned long long i, const PlyProperty& p, const std::string& count, std::size_t room) {
     refuse(file, "the list '" + p.name + "' of " + e.name + " " + std::to_string(i) + " claims " + count + " values; its count type holds at most " +
-                     std::to_string(maxCount(p)) + " and the rest of the file " + std::to_string(room));
+                     std::to_string(maxCount(p)) + " and the rest of " + std::string(format == "ascii" ? "its line " : "the file ") + std::to_string(room));
   };
   if (format == "ascii") {
-    const auto token = [&]() -> std::pair<std::size_t, std::size_t> {
-      while (at < body.size() && std::isspace(static_cast<unsigned char>(body[at]))) ++at;
-      const std::size_t start = at;
-      while (at < body.size() && !std::isspace(static_cast<unsigned char>(body[at]))) ++at;
-      return {start, at - start};
+    // assimp reads an ASCII body a line per element: each element's values, a list's count
+    // and its values included, must be on its own line.
+    std::size_t line = 0;
+    const auto nextLine = [&]() -> std::string_view {
+      while (at < body.size()) {
+        const std::size_t end = std::min(body.find('\n', at), body.size());
+        const std::string_view l(body.data() + at, end - at);
+        at = end + 1;
+        ++line;
+        if (l.find_first_not_of(" \t\r\f\v") != std::string_view::npos) return l;
+      }
+      return {};
     };
     for (const PlyElement& e : elements)
-      for (unsigned long long i = 0; i < e.count; ++i)
-        for (const PlyProperty& p : e.properties) {
-          const auto [start, length] = token();
-          if (length == 0) truncated(e, i);
-          if (p.countSize == 0) continue;
-          const std::string count = body.substr(start, std::min<std::size_t>(length, 24));
-          const std::size_t room = (body.size() - at) / 2 + 1;  // a value and a separator each
-          const bool digits = count.find_first_not_of("0123456789") == std::string::npos && length <= 20;
-          const unsigned long long n = digits ? std::strtoull(count.c_str(), nullptr, 10) : 0;
-          if (!digits || n > maxCount(p) || n > room) badList(e, i, p, showLine(body.substr(start, length)), room);
-          for (unsigned long long k = 0; k < n; ++k)
-            if (token().second == 0) truncated(e, i);
+      for (unsigned long long i = 0; i < e.count; ++i) {
+        const std::string_view l = nextLine();
+        if (l.empty()) truncated(e, i);
+        std::vector<std::string_view> tokens;
+        for (std::size_t k = 0; k < l.size();) {
+          while (k < l.size() && std::isspace(static_cast<unsigned char>(l[k]))) ++k;
+          const std::size_t start = k;
+          while (k < l.size() && !std::isspace(static_cast<unsigned char>(l[k]))) ++k;
+          if (k > start) tokens.push_back(l.substr(start, k - start));
         }
+        std::size_t t = 0;
+        for (const PlyProperty& p : e.properties) {
+          if (t >= tokens.size())
+            refuse(file, "line " + std::to_string(line) + " of the PLY body holds too few values for " + e.name + " " + std::to_string(i) + " (its '" + p.name + "' is missing)");
+          const std::string_view value = tokens[t++];
+          if (p.countSize == 0) continue;
+          const std::size_t room = tokens.size() - t;
+          const bool digits = value.size() <= 20 && value.find_first_not_of("0123456789") == std::string_view::npos;
+          const unsigned long long n = digits ? std::strtoull(std::string(value).c_str(), nullptr, 10) : 0;
+          if (!digits || n > maxCount(p) || n > room) badList(e, i, p, showLine(std::string(value)), room);
+          t += static_cast<std::size_t>(n);
+        }
+      }
     return;
   }
   const bool little = format == "binary_little_endian";

@@ -163,8 +163,15 @@ TEST_CASE("importMesh: a PLY list may claim no more values than its count type a
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("digits.ply", ascii + std::string(40, '3') + "\n"), 1.0),
                     Contains("digits.ply") && Contains("'vertex_indices' of face 1 claims"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("uchar.ply", ascii + "300 0 1 2\n"), 1.0), Contains("uchar.ply") && Contains("holds at most 255"));
-  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("room.ply", ascii + "200 0 1 2\n"), 1.0), Contains("room.ply") && Contains("the rest of the file"));
-  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("cut.ply", ascii + "3 0 1\n"), 1.0), Contains("cut.ply") && Contains("face 1 of 2") && Contains("truncated"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("room.ply", ascii + "200 0 1 2\n"), 1.0), Contains("room.ply") && Contains("the rest of its line 3"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("short.ply", ascii + "3 0 1\n"), 1.0), Contains("short.ply") && Contains("the rest of its line 2"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("cut.ply", ascii + "\n \n"), 1.0), Contains("cut.ply") && Contains("face 1 of 2") && Contains("truncated"));
+  // assimp reads an element a line: a vertex line one value short once shifted every later
+  // value, and a face line of forty digits became a count again (11 GB asked for).
+  std::string shifted = ascii + "3 2 1 0\n";
+  shifted.replace(shifted.find("0 0 8\n"), 6, "000 8\n");
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("shifted.ply", shifted), 1.0),
+                    Contains("shifted.ply") && Contains("line 1 of the PLY body holds too few values for vertex 0 (its 'z' is missing)"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("float.ply", std::string(ascii).replace(ascii.find("list uchar"), 10, "list float")), 1.0),
                     Contains("float.ply") && Contains("COUNT_TYPE an integer type"));
 
