@@ -5,12 +5,26 @@ include(Catch)
 add_library(factstudio_test_main OBJECT support/test_main.cpp)
 target_link_libraries(factstudio_test_main PUBLIC Catch2::Catch2)
 
+# The sanitizer build (tools/sanitize.sh) repeats the suite under ASan and UBSan, except the
+# test cases tagged [browser] (what they check is Chromium's reading of our pages, and
+# Chromium is not instrumented) and [repetition] (one code path run many times for a
+# numeric property, each run as sanitized in other tests; under UBSan's checks on every
+# Eigen coefficient the two cost 170 s). [mutation], the longest under the sanitizers
+# (330 s), is registered on its own so that CTest starts it first.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(FACT_SANITIZED ON)
+  set(FACT_TEST_SPEC "~[mutation]~[browser]~[repetition]")
+else()
+  set(FACT_SANITIZED OFF)
+  set(FACT_TEST_SPEC "~[mutation]")
+endif()
+
 function(fact_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} $<TARGET_OBJECTS:factstudio_test_main> ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} factstudio_warnings)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_SPEC "${FACT_TEST_SPEC}")
 endfunction()
 
 fact_test_suite(fact_tests LIBS FactStudio::fact_static SOURCES
@@ -56,6 +70,8 @@ target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests factstudio)
+add_test(NAME "app_tests: Mutated scenes give a report or a located error, never an internal error" COMMAND app_tests "[mutation]")
+set_tests_properties("app_tests: Mutated scenes give a report or a located error, never an internal error" PROPERTIES COST 900)
 add_subdirectory(fuzz)
 
 # The installation: files, FACT-only consumers (CMake package, pkg-config, subproject), and
@@ -88,6 +104,10 @@ endif()
 add_test(NAME "layers: includes point one way" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME "layers: a planted back-edge is reported" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py --planted ${PROJECT_SOURCE_DIR})
 
-# Every paper scene's JSON report against the schemas in docs/schema/ (Debian's python3-jsonschema).
-add_test(NAME "reports: JSON of every paper scene validates against docs/schema"
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_reports.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)
+# Every paper scene's JSON report against the schemas in docs/schema/ (Debian's
+# python3-jsonschema). Regular build only: the checking is the validator's, and the analyses it
+# validates run sanitized in the CLI tests.
+if(NOT FACT_SANITIZED)
+  add_test(NAME "reports: JSON of every paper scene validates against docs/schema"
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_reports.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)
+endif()

@@ -45,7 +45,7 @@ TEST_CASE("A cancelled sweep or turntable stops part way and leaves no output", 
   CHECK(left == 0);  // no video, no plot, no folder of frames
 }
 
-TEST_CASE("sweepPressures: every frame count ends exactly at the top of the sweep, inside a calibration that ends there", "[animate][tca]") {
+TEST_CASE("sweepPressures: every frame count ends exactly at the top of the sweep, inside a calibration that ends there", "[animate][tca][repetition]") {
   const app::Scene scene = app::loadScene(testing::source("scenes/fig10-tca-robot.yaml"));
   const fact::Analysis a = fact::analyze(scene.mechanism);
   const auto [p0, p1] = app::parseSweep("0:9.3psi", scene.units);

@@ -177,7 +177,7 @@ TEST_CASE("Redundant actuation: an extra wire from the same constraint space kee
   for (const Twist& t : desired) CHECK(solveLoads(a.afs, t).inSpace);
 }
 
-TEST_CASE("Synthesis is deterministic", "[synthesis]") {
+TEST_CASE("Synthesis is deterministic", "[synthesis][repetition]") {
   const std::vector<Twist> desired{Twist::rotation(Vec3(0.01, 0, 0.03), Vec3(1, 1, 0), 1.0), Twist::translation(Vec3::UnitZ()), Twist::translation(Vec3::UnitX())};
   const Synthesis a = synthesize(desired), b = synthesize(desired);
   REQUIRE(a.candidates.size() == b.candidates.size());
