@@ -85,16 +85,21 @@ class Reader {
     if (!v.is_array() || (size && v.size() != size)) fail(join(field, key), size ? "expected a list of " + std::to_string(size) : "expected a list");
     return v;
   }
+  /// N finite numbers: the value `v` at `field`, or the member `key` of `j`.
   template <int N>
-  Eigen::Matrix<double, N, 1> numbers(const Json& j, const char* key, const std::string& field) const {
-    const Json& v = list(j, key, field, N);
+  Eigen::Matrix<double, N, 1> numbers(const Json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != N) fail(field, "expected a list of " + std::to_string(N));
     Eigen::Matrix<double, N, 1> out;
     for (int k = 0; k < N; ++k) {
-      if (!v[static_cast<std::size_t>(k)].is_number() || !std::isfinite(v[static_cast<std::size_t>(k)].get<double>()))
-        fail(index(join(field, key), static_cast<std::size_t>(k)), "expected a finite number");
-      out[k] = v[static_cast<std::size_t>(k)].get<double>();
+      const Json& x = v[static_cast<std::size_t>(k)];
+      if (!x.is_number() || !std::isfinite(x.get<double>())) fail(index(field, static_cast<std::size_t>(k)), "expected a finite number");
+      out[k] = x.get<double>();
     }
     return out;
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> numbers(const Json& j, const char* key, const std::string& field) const {
+    return numbers<N>(at(j, key, field), join(field, key));
   }
   template <typename Enum>
   Enum name(const Json& j, const char* key, const std::string& field, const Names<Enum>& names) const {
@@ -293,7 +298,7 @@ Scene sceneFromModelJson(const std::string& text, const std::string& label) {
     for (const char* key : {"before", "after"}) {
       const Json& points = rd.list(measured[i], key, field, 3);
       fact::StagePoints& p = std::string(key) == "before" ? mm.before : mm.after;
-      for (std::size_t k = 0; k < 3; ++k) p[k] = rd.numbers<3>(Json{{"p", points[k]}}, "p", Reader::index(Reader::join(field, key), k));
+      for (std::size_t k = 0; k < 3; ++k) p[k] = rd.numbers<3>(points[k], Reader::index(Reader::join(field, key), k));
     }
     mm.pressure = rd.optionalNumber(measured[i], "pressure", field);
     mm.where = {label, 0, 0};
