@@ -3,15 +3,20 @@
 // and the libraries it brings. The file has passed mesh_import.cpp's checks already.
 #include "geometry/assimp_reader.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/importerdesc.h>
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <vector>
+#include <sstream>
 
 namespace geometry {
 
@@ -54,7 +59,30 @@ class ConfinedIo : public Assimp::DefaultIOSystem {
   MeshReadRules rules_;
 };
 
+// assimp picks a reader by what a file holds, and when the reader of its extension declines
+// it tries every other one of its sixty: a ".gltf" file beginning with "ply" reached the PLY
+// reader that way and spun there (the fuzzer's inputs are kept in
+// tests/fuzz/regressions/mesh/). Only the readers of the file's own extension stay, so a
+// file is read as what its name says or not at all, and the checks made before assimp
+// (mesh_file_checks.h) are the checks of the reader that runs.
+void keepReadersOf(Assimp::Importer& importer, const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::vector<Assimp::BaseImporter*> others;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* desc = importer.GetImporterInfo(i);
+    std::istringstream names(desc && desc->mFileExtensions ? desc->mFileExtensions : "");
+    bool own = false;
+    for (std::string name; names >> name;) own = own || name == ext;
+    if (!own) others.push_back(importer.GetImporter(i));
+  }
+  for (Assimp::BaseImporter* reader : others)
+    if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) delete reader;  // no longer the importer's to delete
+}
+
 const aiScene* load(Assimp::Importer& importer, const std::string& file, const MeshReadRules& rules) {
+  keepReadersOf(importer, file);
   auto* io = new ConfinedIo(rules);
   importer.SetIOHandler(io);  // the importer owns it
   // ValidateDataStructure rejects scenes whose indices or counts do not hold together. No

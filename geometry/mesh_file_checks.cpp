@@ -145,14 +145,7 @@ void checkPlyFile(const std::string& file, std::uintmax_t size, unsigned long lo
   std::string line;
   std::getline(in, line);
   const bool byName = std::filesystem::path(file).extension() == ".ply";
-  // assimp picks an importer by what a file holds, whatever its name, and its PLY reader
-  // takes a file that starts with "ply" in any case: a ".gltf" file starting "Ply" made it
-  // spin (the fuzzer's input is kept in tests/fuzz/regressions/mesh/). Such a file is held
-  // to the PLY format too.
-  const std::size_t first = line.find_first_not_of(" \t\r\f\v");
-  std::string magic = first == std::string::npos ? "" : line.substr(first, 3);
-  for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (magic != "ply" && !byName) return;  // not PLY: assimp decides
+  if (line.rfind("ply", 0) != 0 && !byName) return;  // not PLY: assimp decides
   // The header is read line by line, and everything in it must be PLY: assimp's reader has
   // spun on unknown types and garbled keywords, and silently read zeros for a vertex
   // coordinate whose property name was misspelt.

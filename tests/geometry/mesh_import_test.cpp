@@ -249,10 +249,12 @@ TEST_CASE("importMesh: a PLY header must be PLY throughout", "[mesh][import][rob
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("keyword.ply", edited("property float z", "py float z")), 1.0), Contains("keyword.ply") && Contains("not a PLY header keyword"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("format.ply", "ply\nformat utf8 1.0\n" + vertices + faces), 1.0), Contains("format.ply") && Contains("the format is"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("magic.ply", "\x02ply\nformat ascii 1.0\n" + vertices + faces), 1.0), Contains("magic.ply") && Contains("starts with the line"));
-  // assimp may take a file that starts "Ply" as PLY whatever its name; one named .gltf
-  // once made it spin. It is held to the PLY header's rules.
+  // assimp once took files named .gltf that began "Ply", or a blank line and "ply", to its
+  // PLY reader, which spun on them; a file is now read only as what its name says.
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("upper.gltf", "Ply\nformat binary_big_endian 1.0\nel\x01\n"), 1.0),
-                    Contains("upper.gltf") && Contains("starts with the line \"ply\""));
+                    Contains("upper.gltf") && Contains("cannot read the mesh"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("blank.gltf", "\n" + good), 1.0), Contains("blank.gltf") && Contains("cannot read the mesh"));
+  CHECK(geometry::importMesh(tmp.write("good-again.ply", good), 1.0).triangles.size() == 1);
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("count.ply", edited("vertex 3", "vertex 3x")), 1.0), Contains("count.ply") && Contains("element NAME COUNT"));
   // An ASCII body too short for its counts.
   const std::string many = edited("vertex 3", "vertex 3000");
