@@ -77,6 +77,9 @@ void keepReadersOf(Assimp::Importer& importer, const std::string& file) {
     for (std::string name; names >> name;) own = own || name == ext;
     if (!own) others.push_back(importer.GetImporter(i));
   }
+  if (others.size() == importer.GetImporterCount())
+    throw MeshImportError(file + ": cannot read the mesh (assimp reads a mesh by its extension: .stl, .obj, .ply, .gltf, .glb and others; " +
+                          (ext.empty() ? std::string("this name has none)") : "it has no reader for ." + ext + ")"));
   for (Assimp::BaseImporter* reader : others)
     if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) delete reader;  // no longer the importer's to delete
 }

@@ -255,6 +255,8 @@ TEST_CASE("importMesh: a PLY header must be PLY throughout", "[mesh][import][rob
                     Contains("upper.gltf") && Contains("cannot read the mesh"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("blank.gltf", "\n" + good), 1.0), Contains("blank.gltf") && Contains("cannot read the mesh"));
   CHECK(geometry::importMesh(tmp.write("good-again.ply", good), 1.0).triangles.size() == 1);
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("leg", good), 1.0), Contains("leg: cannot read the mesh") && Contains("this name has none"));
+  CHECK_THROWS_WITH(geometry::importMesh(tmp.write("leg.mesh2", good), 1.0), Contains("leg.mesh2") && Contains("it has no reader for .mesh2"));
   CHECK_THROWS_WITH(geometry::importMesh(tmp.write("count.ply", edited("vertex 3", "vertex 3x")), 1.0), Contains("count.ply") && Contains("element NAME COUNT"));
   // An ASCII body too short for its counts.
   const std::string many = edited("vertex 3", "vertex 3000");
