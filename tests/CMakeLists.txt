@@ -78,11 +78,14 @@ add_subdirectory(fuzz)
 # the installed program through every documented example (tests/install/). Not in the
 # sanitizer build, whose instrumented libfact a plain consumer cannot link.
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  add_test(NAME "install: a prefix, its consumers, and every documented example"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/install-test)
-  # The longest test: started first (COST), so that the others run beside it.
-  set_tests_properties("install: a prefix, its consumers, and every documented example" PROPERTIES TIMEOUT 900 COST 1000)
+  set(install_test bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  add_test(NAME "install: a prefix with its files, man page and completions" COMMAND ${install_test} prefix)
+  add_test(NAME "install: programs built on the FACT core and on the model library" COMMAND ${install_test} consumers)
+  add_test(NAME "install: every documented example, run by the installed program" COMMAND ${install_test} examples)
+  set_tests_properties("install: a prefix with its files, man page and completions" PROPERTIES FIXTURES_SETUP install_prefix COST 1000)
+  # The two longest tests of the suite: started first (COST), beside each other.
+  set_tests_properties("install: programs built on the FACT core and on the model library" "install: every documented example, run by the installed program"
+                       PROPERTIES FIXTURES_REQUIRED install_prefix TIMEOUT 900 COST 990)
 endif()
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME "install: the Debian package, its contents and lintian"

@@ -13,9 +13,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-# Inputs per harness for --runs: about 20 s each, at the rates a 10-minute run measured
-# (scene 400/s, points 16,000/s, units 5,000/s, mesh 230/s, render 170/s).
-declare -A runs=([scene]=8000 [points]=300000 [units]=100000 [mesh]=4500 [render]=3500)
+# Inputs per harness for --runs: 10 to 25 s each from the kept inputs alone, at the rates a
+# clean CI clone measured (scene 1,600/s, points 30,000/s, units 7,000/s, mesh 450/s,
+# render 150/s: a fresh corpus is of short inputs).
+declare -A runs=([scene]=30000 [points]=600000 [units]=100000 [mesh]=9000 [render]=3500)
 source tools/deps.sh
 fact_install_missing FACT_FUZZ_PACKAGES
 source tools/sanitizer-build.sh

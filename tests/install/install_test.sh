@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Installs FACT Studio into a temporary prefix as a user would, then checks the
 # installation: its files; a program built against the FACT core alone, through the CMake
-# package, through pkg-config, and with FACT Studio as a subproject; and the installed
-# factstudio run through every documented example from a copy of its shipped examples.
+# package, through pkg-config, and with FACT Studio as a subproject, and one on the model
+# library alone; and the installed factstudio run through every documented example from a
+# copy of its shipped examples.
 #
-# usage: install_test.sh SOURCE_DIR BUILD_DIR WORK_DIR
+# The three parts run as three CTest tests: `prefix` installs and checks the files (the
+# other two need it, a CTest fixture), then `consumers` and `examples` run side by side,
+# each in its own folder, reading the prefix only.
+#
+# usage: install_test.sh SOURCE_DIR BUILD_DIR WORK_DIR prefix|consumers|examples
 set -euo pipefail
-src=$(realpath "$1") build=$(realpath "$2") work=$3
-rm -rf "$work" && mkdir -p "$work" && work=$(realpath "$work")
-prefix=$work/prefix
-fail() { echo "install test: $*" >&2; exit 1; }
+src=$(realpath "$1") build=$(realpath "$2") part=$4
+mkdir -p "$3" && top=$(realpath "$3")
+prefix=$top/prefix work=$top/work-$part
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "install test ($part): $*" >&2; exit 1; }
 
+if [ "$part" = prefix ]; then
+rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" >/dev/null
 for f in bin/factstudio lib/factstudio/libfactstudio_embree.so lib/factstudio/libfactstudio_assimp.so \
          share/factstudio/viewer.js share/man/man1/factstudio.1.gz share/bash-completion/completions/factstudio \
@@ -35,7 +43,9 @@ bash -c "source '$prefix/share/bash-completion/completions/factstudio'; COMP_WOR
 man -l "$prefix/share/man/man1/factstudio.1.gz" >/dev/null 2>"$work/man.err" || fail "man cannot format the man page"
 [ ! -s "$work/man.err" ] || fail "man warns about the man page: $(cat "$work/man.err")"
 echo "man page and completions: ok"
+fi
 
+if [ "$part" = consumers ]; then
 # Fig. 10 built in code against libfact: 3 DOF, Type 2, and K_zz = 3 EA / L by hand.
 expected_kzz=$(python3 -c "import math; d=0.5298*0.0254; print(3*316e3*math.pi*d*d/4/(4.75*0.0254))")
 check_consumer() {  # the program's output, and what it may link
@@ -92,6 +102,10 @@ PY
 done
 echo "model-library consumer (built in code, and from its model description): ok"
 
+fi
+
+if [ "$part" = examples ]; then
 # The installed program, on PATH, through every documented example.
 "$prefix/bin/factstudio" --version | grep -q "^factstudio [0-9]" || fail "--version"
 python3 "$src/tests/install/run_examples.py" "$src" "$prefix/bin" "$work/examples" "$prefix/share/factstudio/examples"
+fi
