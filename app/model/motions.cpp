@@ -560,7 +560,7 @@ Motion pressuresMotion(const Scene& scene, const fact::Analysis& a, const Actuat
 
 // A given magnitude, or the one that matches a rotation (the paper's choice of f: Eq. (10)
 // is linear in f, so one solve for a unit load gives it).
-Motion loadMotion(const Scene& scene, const ActuationSpec& s, const std::vector<const fact::LoadTwist*>& cols, const fact::Analysis& a,
+Motion loadMotion(const Scene& scene, const fact::Analysis& a, const ActuationSpec& s, const std::vector<const fact::LoadTwist*>& cols,
                   LargeDeflectionModel* large) {
   Motion m{s.name, "analytical", fact::Twist(), MotionLoads{}, std::nullopt, "", std::nullopt};
   std::vector<Term> unit;
@@ -634,7 +634,7 @@ SceneMotions computeMotions(const Scene& scene, const fact::Analysis& a, const M
       const auto cols = columnsOf(a, s.constraint);
       if (cols.empty()) throw SceneError(s.where, "actuation", "'" + s.name + "': " + whyNoMotion(a, scene.mechanism.constraints[s.constraint], s.constraint));
       result.motions.push_back(s.mode == ActuationSpec::Mode::Pressures ? pressuresMotion(scene, a, s, cols, large.get())
-                                                                        : loadMotion(scene, s, cols, a, large.get()));
+                                                                        : loadMotion(scene, a, s, cols, large.get()));
     }
   }
   for (const MeasuredMotion& mm : scene.measured)
