@@ -18,7 +18,8 @@ add_library(factstudio_fact_objects OBJECT
   rod.cpp
   arrowhead.cpp
   large_deflection.cpp
-  least_squares.cpp)
+  least_squares.cpp
+  workspace.cpp)
 set_target_properties(factstudio_fact_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(factstudio_fact_objects PUBLIC Eigen3::Eigen PRIVATE factstudio_warnings)
 target_include_directories(factstudio_fact_objects PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "fact/arrowhead.h"
@@ -231,13 +232,18 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const System& sys, R
     const Eigen::VectorXd dz = lu.solve(-r);
     if (!dz.allFinite()) break;
     ++out.iterations;
-    // Backtrack until the scaled residual drops (the first trial is the full Newton step).
+    // Backtrack until the scaled residual drops. The first trial is the full Newton step,
+    // evaluated with its Jacobian: it is nearly always taken, and then needs no second
+    // evaluation (the residual is the same bit for bit with or without the Jacobian).
     double alpha = 1.0, trialNorm = 0.0;
     RobotEquilibrium trial;
     Eigen::VectorXd tr;
+    ArrowheadMatrix trialJ;
+    bool haveJacobian = false;
     for (int back = 0; back < 12; ++back, alpha *= 0.5) {
       trial = sys.step(s, dz, alpha);
-      sys.evaluate(trial, load, tr, nullptr);
+      haveJacobian = back == 0;
+      sys.evaluate(trial, load, tr, haveJacobian ? &trialJ : nullptr);
       trialNorm = System::norm(tr);
       if (std::isfinite(trialNorm) && trialNorm < norm) break;
     }
@@ -247,7 +253,12 @@ LargeDeflectionSolver::Newton LargeDeflectionSolver::newton(const System& sys, R
       break;
     }
     s = trial;
-    sys.evaluate(s, load, r, &J);
+    if (haveJacobian) {
+      r = std::move(tr);
+      J = std::move(trialJ);
+    } else {
+      sys.evaluate(s, load, r, &J);
+    }
     norm = System::norm(r);
   }
   if (!out.converged && std::isfinite(norm) && norm <= options_.tolerance) out.converged = true;
@@ -503,6 +514,209 @@ LargeDeflectionSolver::PathEnd LargeDeflectionSolver::followPath(const System& s
     at = next;
     if (next.iterations <= 3) ds = std::min(dsMax, 1.5 * ds);
   }
+  return out;
+}
+
+RobotLoading ActuationBasis::at(const Eigen::VectorXd& alpha) const {
+  RobotLoading l = base;
+  for (std::size_t k = 0; k < directions.size(); ++k) l = sumOf(l, scaledLoading(directions[k], alpha[static_cast<Eigen::Index>(k)]));
+  return l;
+}
+
+ActuatedRobot::ActuatedRobot(LargeDeflectionSolver solver, ActuationBasis basis)
+    : solver_(std::move(solver)), basis_(std::move(basis)), alpha_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(basis_.directions.size()))) {
+  solver_.loading_ = basis_.base;
+}
+
+const RobotEquilibrium& ActuatedRobot::equilibrium() {
+  if (!legsCurrent_) solver_.finishLegs();
+  legsCurrent_ = true;
+  return solver_.state_;
+}
+
+// dR/dalpha_k, then -J^-1 of it. A direction's rod actuation enters through the rod's tip
+// sensitivity (exact, rod.h); its stage loads (a follower wrench, a dead force), which the
+// residual holds linearly, and a leg weight, by central differences of the residual.
+Eigen::MatrixXd ActuatedRobot::unknownsPerAlpha(const LargeDeflectionSolver::System& sys, const ArrowheadLu& lu) const {
+  const RobotRods& robot = solver_.robot_;
+  const RobotEquilibrium& s = solver_.state_;
+  const RobotLoading& load = solver_.loading_;
+  const Mat3& Rs = s.stage.rotation();
+  const auto m = static_cast<Eigen::Index>(basis_.directions.size());
+  Eigen::MatrixXd dr = Eigen::MatrixXd::Zero(sys.size(), m);
+  std::vector<std::optional<RodTipSensitivity>> tips(sys.carrying.size());
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const RobotLoading& dir = basis_.directions[static_cast<std::size_t>(k)];
+    bool stageLoads = !dir.follower.vector().isZero(0.0) || !dir.deadForce.isZero(0.0);
+    for (const Vec3& w : dir.weightPerLength) stageLoads = stageLoads || !w.isZero(0.0);
+    for (std::size_t c = 0; c < sys.carrying.size(); ++c) {
+      const std::size_t i = sys.carrying[c];
+      if (i >= dir.actuation.size() || dir.actuation[i].isZero()) continue;
+      const Rod rod = loadedRod(robot.rods[i], load, i);
+      if (!tips[c]) tips[c] = integrateRodWithSensitivity(rod, load.actuation[i], s.baseForce[i], s.baseMoment[i]);
+      const RodTipSensitivity& t = *tips[c];
+      Eigen::Vector4d da;
+      da << dir.actuation[i].axialForce, dir.actuation[i].moment;
+      const Eigen::Matrix<double, 12, 1> d = t.dActuation * da;
+      const Vec3 dp = d.segment<3>(0), dphi = d.segment<3>(3), dn = d.segment<3>(6), dm = d.segment<3>(9);
+      const Mat3 A = t.tip.frame * (Rs * rod.frame).transpose();
+      const auto o = static_cast<Eigen::Index>(6 + 6 * c);
+      dr.block<3, 1>(o, k) += dp;
+      dr.block<3, 1>(o + 3, k) += 0.5 * traceMinus(A) * dphi;
+      dr.block<3, 1>(0, k) -= dn;
+      dr.block<3, 1>(3, k) -= dm + dp.cross(t.tip.force) + t.tip.position.cross(dn);
+    }
+    dr.col(k) = dr.col(k).cwiseProduct(sys.residualScale);
+    if (stageLoads) {
+      RobotLoading only = dir;
+      for (RodActuation& a : only.actuation) a = RodActuation{};
+      const double h = 1e-6;
+      Eigen::VectorXd rp, rm;
+      sys.evaluate(s, sumOf(load, scaledLoading(only, h)), rp, nullptr);
+      sys.evaluate(s, sumOf(load, scaledLoading(only, -h)), rm, nullptr);
+      dr.col(k) += (rp - rm) / (2 * h);
+    }
+  }
+  Eigen::MatrixXd dz(sys.size(), m);
+  for (Eigen::Index k = 0; k < m; ++k) dz.col(k) = -lu.solve(dr.col(k));
+  return dz;
+}
+
+// The corrector of a warm step: one Newton step with the Jacobian at the predictor, then
+// chord steps with that same factorisation (a residual each, a fifth of the cost of a
+// Jacobian) while they converge, and the Jacobian at the equilibrium for its stability, its
+// tangent and the next step. Newton with its line search takes over where chord steps stall.
+// No polishing past the tolerance: the step from a neighbour is short, and its equilibrium
+// as exact as the tolerance asks (a cold solve's agrees to 1e-9).
+LargeDeflectionSolver::Newton ActuatedRobot::correct(const LargeDeflectionSolver::System& sys, RobotEquilibrium s, const RobotLoading& load) const {
+  const RobotSolverOptions& opt = solver_.options_;
+  Eigen::VectorXd r;
+  ArrowheadMatrix J;
+  sys.evaluate(s, load, r, &J);
+  double norm = LargeDeflectionSolver::System::norm(r);
+  if (!std::isfinite(norm)) return solver_.newton(sys, s, load, false);
+  const ArrowheadLu lu(J);
+  if (lu.singular()) return solver_.newton(sys, s, load, false);
+  int steps = 0;
+  while (norm > opt.tolerance && steps < 12) {
+    const Eigen::VectorXd dz = lu.solve(-r);
+    const RobotEquilibrium trial = sys.step(s, dz);
+    Eigen::VectorXd tr;
+    sys.evaluate(trial, load, tr, nullptr);
+    const double trialNorm = LargeDeflectionSolver::System::norm(tr);
+    ++steps;
+    // A chord step must at least halve the residual, or Newton does better.
+    if (!(trialNorm < 0.5 * norm)) break;
+    s = trial;
+    r = std::move(tr);
+    norm = trialNorm;
+  }
+  LargeDeflectionSolver::Newton out = solver_.newton(sys, s, load, false);
+  out.iterations += steps;
+  return out;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> ActuatedRobot::poseOf(const LargeDeflectionSolver::System& sys) const {
+  if (dzda_.size() == 0) return {};
+  return sys.unknownScale.head<6>().asDiagonal() * dzda_.topRows<6>();
+}
+
+bool ActuatedRobot::refresh(const LargeDeflectionSolver::System& sys) {
+  const LargeDeflectionSolver::Newton nw = solver_.newton(sys, solver_.state_, solver_.loading_, false);
+  dzda_.resize(0, 0);
+  if (!nw.converged || !nw.jacobian || nw.jacobian->singular()) return false;
+  solver_.state_ = nw.state;
+  signs_ = nw.blockSigns;
+  dzda_ = unknownsPerAlpha(sys, *nw.jacobian);
+  return dzda_.allFinite();
+}
+
+// One predictor-corrector step from the current equilibrium to `alpha`, kept only under
+// solve()'s checks for a load step; false leaves the robot where it was.
+bool ActuatedRobot::step(const LargeDeflectionSolver::System& sys, const Eigen::VectorXd& alpha, LargeDeflectionSolver::Newton& kept) {
+  const RobotSolverOptions& opt = solver_.options_;
+  const RobotLoading target = basis_.at(alpha);
+  const Eigen::VectorXd change0 = alpha - alpha_;
+  const Eigen::VectorXd predicted = dzda_ * change0;
+  LargeDeflectionSolver::Newton nw = correct(sys, sys.step(solver_.state_, predicted), target);
+  const Eigen::VectorXd change = sys.difference(nw.state, solver_.state_);
+  const double moved = change.head<6>().lpNorm<Eigen::Infinity>();
+  const double carried = change.tail(change.size() - 6).lpNorm<Eigen::Infinity>();
+  const double fromPredictor = (change - predicted).lpNorm<Eigen::Infinity>();
+  if (!(nw.converged && nw.jacobian && !nw.jacobian->singular() && nw.blockSigns == signs_ && carried <= opt.maxStepWrench &&
+        moved <= opt.maxStepMotion && fromPredictor <= 0.5 * predicted.lpNorm<Eigen::Infinity>() + 1e-6))
+    return false;
+  const RobotEquilibrium before = solver_.state_;
+  const RobotLoading beforeLoading = solver_.loading_;
+  solver_.state_ = nw.state;
+  solver_.loading_ = target;
+  Eigen::MatrixXd next = unknownsPerAlpha(sys, *nw.jacobian);
+  // The path's tangent over this step, at its two ends (solve()'s measure of a turn).
+  const Eigen::VectorXd t = next * change0;
+  const double dot = predicted.dot(t) + 1.0, na = std::sqrt(predicted.squaredNorm() + 1.0), nb = std::sqrt(t.squaredNorm() + 1.0);
+  if (!(next.allFinite() && std::acos(std::clamp(dot / (na * nb), -1.0, 1.0)) <= opt.maxTangentTurn)) {
+    solver_.state_ = before;
+    solver_.loading_ = beforeLoading;
+    return false;
+  }
+  dzda_ = std::move(next);
+  signs_ = nw.blockSigns;
+  alpha_ = alpha;
+  kept = std::move(nw);
+  return true;
+}
+
+ActuatedEquilibrium ActuatedRobot::solve(const Eigen::VectorXd& alpha) {
+  const LargeDeflectionSolver::System sys(solver_);
+  ActuatedEquilibrium out;
+  legsCurrent_ = false;
+  if (dzda_.size() == 0) refresh(sys);
+  if (dzda_.size() > 0) {
+    // The whole change at once, or in as many equal steps along the straight line in alpha
+    // as the predictor says solve()'s limits on a step's motion and change of rod wrench
+    // need; where its checks refuse a step, in halves of it, down to a 64th of the whole.
+    const Eigen::VectorXd from = alpha_;
+    const RobotSolverOptions& opt = solver_.options_;
+    const Eigen::VectorXd predicted = dzda_ * (alpha - from);
+    const double need = std::max({1.0, predicted.head<6>().lpNorm<Eigen::Infinity>() / opt.maxStepMotion,
+                                  predicted.tail(predicted.size() - 6).lpNorm<Eigen::Infinity>() / opt.maxStepWrench});
+    double reached = 0.0, h = need <= 64 ? 1.0 / std::ceil(need) : 1.0 / 64;
+    int steps = 0, iterations = 0;
+    LargeDeflectionSolver::Newton last;
+    while (reached < 1.0 && h >= 1.0 / 64) {
+      const double next = reached + h >= 1.0 - 1e-12 ? 1.0 : reached + h;
+      if (step(sys, next >= 1.0 ? alpha : Eigen::VectorXd(from + next * (alpha - from)), last)) {
+        reached = next;
+        ++steps;
+        iterations += last.iterations;
+      } else {
+        h *= 0.5;
+      }
+    }
+    if (reached >= 1.0) {
+      out.warm = steps == 1;
+      out.report.converged = true;
+      out.report.loadReached = 1.0;
+      out.report.iterations = iterations;
+      out.report.loadSteps = steps;
+      out.report.residual = last.residual;
+      out.report.lowestStiffness = last.lowestStiffness;
+      out.report.stable = last.lowestStiffness > 0.0;
+      out.alphaReached = alpha_;
+      out.poseSensitivity = poseOf(sys);
+      return out;
+    }
+  }
+  // Continuation from where the robot stands; on failure it stays where it got to.
+  const RobotLoading target = basis_.at(alpha);
+  const Eigen::VectorXd from = alpha_;
+  out.report = solver_.solve(target);
+  legsCurrent_ = true;
+  alpha_ = from + out.report.loadReached * (alpha - from);
+  if (!out.report.converged) solver_.loading_ = basis_.at(alpha_);
+  refresh(sys);
+  out.alphaReached = alpha_;
+  out.poseSensitivity = poseOf(sys);
   return out;
 }
 

@@ -125,6 +125,7 @@ class LargeDeflectionSolver {
   void reset();
 
  private:
+  friend class ActuatedRobot;
   struct System;  // unknowns, residuals and their scales (large_deflection.cpp)
   struct Newton {
     bool converged = false;
@@ -165,6 +166,68 @@ class LargeDeflectionSolver {
   RobotSolverOptions options_;
   RobotEquilibrium state_;
   RobotLoading loading_;
+};
+
+/// Actuation as coordinates: the loading `base` + sum_k alpha_k `directions[k]`, each
+/// direction one actuator's unit load (a chamber's force, a wire's axial force). A workspace
+/// is the set of stage poses over a box of alpha.
+struct ActuationBasis {
+  RobotLoading base;
+  std::vector<RobotLoading> directions;
+  RobotLoading at(const Eigen::VectorXd& alpha) const;
+};
+
+/// An equilibrium at one actuation, and how the stage moves as the actuation changes there.
+struct ActuatedEquilibrium {
+  RobotSolveReport report;
+  /// Reached by one step from the last equilibrium (the predictor d(unknowns)/d(alpha),
+  /// Newton-corrected); else in several such steps, or by continuation in the load (solve()).
+  bool warm = false;
+  /// Where the kept equilibrium stands: alpha when converged, else the way there that
+  /// continuation reached (a limit point ended it).
+  Eigen::VectorXd alphaReached;
+  /// d(pose)/d(alpha) at the kept equilibrium: column k is the stage's motion per unit
+  /// alpha_k, [rotation; translation] in world axes (R <- exp(dphi) R, t <- t + dt), from the
+  /// implicit function theorem on the equilibrium equations: -J^-1 dR/dalpha_k. Empty
+  /// where the Jacobian is singular.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> poseSensitivity;
+};
+
+/// A robot moved through its actuation space, each equilibrium warm-started from the last:
+/// the tangent predictor (the exact derivative of every unknown with respect to alpha, a
+/// by-product of the Newton solve's factorised Jacobian) takes it to the next actuation,
+/// and Newton corrects. The step is kept only under solve()'s checks that it stayed on the
+/// branch it started on (Newton converged, no block of the Jacobian changed sign, the
+/// corrector ended near the predictor, the tangent turned little); a step that fails them
+/// is taken by solve()'s continuation instead, which finds and reports limit points. Leg
+/// shapes are integrated only when asked for (equilibrium()).
+class ActuatedRobot {
+ public:
+  /// `solver` stands at an equilibrium of `basis.base` (alpha = 0).
+  ActuatedRobot(LargeDeflectionSolver solver, ActuationBasis basis);
+  ActuatedEquilibrium solve(const Eigen::VectorXd& alpha);
+  /// The current equilibrium, with its legs' shapes.
+  const RobotEquilibrium& equilibrium();
+  /// The current stage pose.
+  const RigidTransform& stage() const { return solver_.state_.stage; }
+  const ActuationBasis& basis() const { return basis_; }
+
+ private:
+  /// d(scaled unknowns)/d(alpha) at the solver's state, from its factorised Jacobian.
+  Eigen::MatrixXd unknownsPerAlpha(const LargeDeflectionSolver::System& sys, const ArrowheadLu& lu) const;
+  bool step(const LargeDeflectionSolver::System& sys, const Eigen::VectorXd& alpha, LargeDeflectionSolver::Newton& kept);
+  /// Newton-chord corrector from a predicted state (large_deflection.cpp).
+  LargeDeflectionSolver::Newton correct(const LargeDeflectionSolver::System& sys, RobotEquilibrium s, const RobotLoading& load) const;
+  /// The converged Newton solve at the current state, for its Jacobian.
+  bool refresh(const LargeDeflectionSolver::System& sys);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> poseOf(const LargeDeflectionSolver::System& sys) const;
+
+  LargeDeflectionSolver solver_;
+  ActuationBasis basis_;
+  Eigen::VectorXd alpha_;  ///< where the solver stands
+  Eigen::MatrixXd dzda_;   ///< at alpha_; empty: not known (singular, or not yet computed)
+  std::vector<int> signs_;
+  bool legsCurrent_ = false;
 };
 
 }  // namespace fact

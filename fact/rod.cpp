@@ -1,5 +1,7 @@
 #include "fact/rod.h"
 
+#include <algorithm>
+
 
 namespace fact {
 
@@ -67,12 +69,16 @@ State<T> rk4Step(const Rod& rod, const RodActuation& a, const State<T>& y, doubl
   return y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-// rate() and its derivative along six directions at once: the variational equations of the
-// rod, δy' = (∂rate/∂y) δy, written out for each column of δy (what forward automatic
-// differentiation of rate() gives, as 3-vectors and 3x3 blocks instead of scalars that each
-// carry six derivatives).
-using Tangent = Eigen::Matrix<double, 18, 6>;
-void rateWithTangent(const Rod& rod, const RodActuation& a, const State<double>& y, const Tangent& dy, State<double>& d, Tangent& dd) {
+// rate() and its derivative along C directions at once: the variational equations of the
+// rod, δy' = (∂rate/∂y) δy + (∂rate/∂a) δa, written out for each column of δy (what forward
+// automatic differentiation of rate() gives, as 3-vectors and 3x3 blocks instead of scalars
+// that each carry C derivatives). Columns from `firstActuation` on are the derivatives with
+// respect to the actuation itself: its axial force, then its moment's three components.
+template <int C>
+using Tangent = Eigen::Matrix<double, 18, C>;
+template <int C>
+void rateWithTangent(const Rod& rod, const RodActuation& a, const State<double>& y, const Tangent<C>& dy, State<double>& d, Tangent<C>& dd,
+                     int firstActuation = C) {
   d = rate(rod, a, y);
   const Eigen::Map<const Mat3> R(y.data() + 3);
   const Vec3 n = y.segment<3>(12), m = y.segment<3>(15);
@@ -82,21 +88,65 @@ void rateWithTangent(const Rod& rod, const RodActuation& a, const State<double>&
   Mat3 uHat;
   uHat << 0.0, -u.z(), u.y(), u.z(), 0.0, -u.x(), -u.y(), u.x(), 0.0;
   const Vec3 dp = d.segment<3>(0);
-  for (int c = 0; c < 6; ++c) {
+  for (int c = 0; c < C; ++c) {
     const double* col = dy.col(c).data();
     const Eigen::Map<const Mat3> dR(col + 3);
     const Vec3 dn(col[12], col[13], col[14]), dm(col[15], col[16], col[17]);
-    const double dStretch = (dR.col(2).dot(n) + R.col(2).dot(dn)) / rod.section.EA;  // δ(Rᵀn).z
-    const Vec3 dmLocal = dR.transpose() * m + R.transpose() * dm;
+    double dStretch = (dR.col(2).dot(n) + R.col(2).dot(dn)) / rod.section.EA;  // δ(Rᵀn).z
+    Vec3 dmLocal = dR.transpose() * m + R.transpose() * dm;
+    const int k = c - firstActuation;  // 0: the axial force; 1-3: the moment
+    if (k == 0) dStretch += 1.0 / rod.section.EA;
+    if (k >= 1) dmLocal[k - 1] += 1.0;
     const Vec3 du(dmLocal.x() / rod.section.EI1, dmLocal.y() / rod.section.EI2, dmLocal.z() / rod.section.GJ);
     Mat3 duHat;
     duHat << 0.0, -du.z(), du.y(), du.z(), 0.0, -du.x(), -du.y(), du.x(), 0.0;
     const Vec3 ddp = dR.col(2) * stretch + R.col(2) * dStretch;
-    dd.block<3, 1>(0, c) = ddp;
+    dd.template block<3, 1>(0, c) = ddp;
     Eigen::Map<Mat3>(dd.col(c).data() + 3) = dR * uHat + R * duHat;
-    dd.block<3, 1>(12, c).setZero();  // the distributed load does not depend on the state
-    dd.block<3, 1>(15, c) = -(ddp.cross(n) + dp.cross(dn));
+    dd.template block<3, 1>(12, c).setZero();  // the distributed load does not depend on the state
+    dd.template block<3, 1>(15, c) = -(ddp.cross(n) + dp.cross(dn));
   }
+}
+
+// The tip's derivatives from the integrated tangent: position, rotation in world axes,
+// force and moment rows.
+template <int C>
+Eigen::Matrix<double, 12, C> tipDerivatives(const Tangent<C>& Y, const Mat3& R) {
+  Eigen::Matrix<double, 12, C> out;
+  for (int c = 0; c < C; ++c) {
+    Mat3 dR;
+    for (int i = 0; i < 9; ++i) dR.data()[i] = Y(3 + i, c);
+    // dR R^T is skew to first order; its axial vector is the world-axes rotation.
+    const Mat3 W = dR * R.transpose();
+    for (int i = 0; i < 3; ++i) out(i, c) = Y(i, c);
+    out.template block<3, 1>(3, c) = 0.5 * Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1));
+    for (int i = 0; i < 3; ++i) out(6 + i, c) = Y(12 + i, c);
+    for (int i = 0; i < 3; ++i) out(9 + i, c) = Y(15 + i, c);
+  }
+  return out;
+}
+
+// The state and its derivatives along C directions (those before `firstActuation`: n0 then
+// m0; the rest: the actuation), by RK4 on the rod's equations and their variational equations
+// together: the value is integrateRod's, bit for bit.
+template <int C>
+State<double> integrateWithTangent(const Rod& rod, const RodActuation& a, const Vec3& n0, const Vec3& m0, Tangent<C>& Y, int firstActuation) {
+  const int steps = std::max(1, rod.segments);
+  const double h = rod.length / steps;
+  State<double> y = initialState<double>(rod, n0, m0);
+  Y.setZero();
+  for (int k = 0; k < std::min(6, firstActuation); ++k) Y(12 + k, k) = 1.0;
+  State<double> k1, k2, k3, k4;
+  Tangent<C> K1, K2, K3, K4;
+  for (int k = 0; k < steps; ++k) {
+    rateWithTangent<C>(rod, a, y, Y, k1, K1, firstActuation);
+    rateWithTangent<C>(rod, a, State<double>(y + (0.5 * h) * k1), Tangent<C>(Y + (0.5 * h) * K1), k2, K2, firstActuation);
+    rateWithTangent<C>(rod, a, State<double>(y + (0.5 * h) * k2), Tangent<C>(Y + (0.5 * h) * K2), k3, K3, firstActuation);
+    rateWithTangent<C>(rod, a, State<double>(y + h * k3), Tangent<C>(Y + h * K3), k4, K4, firstActuation);
+    y = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    Y = Y + (h / 6.0) * (K1 + 2.0 * K2 + 2.0 * K3 + K4);
+  }
+  return y;
 }
 
 RodNode nodeOf(const State<double>& y, double s) {
@@ -128,37 +178,20 @@ RodNode integrateRod(const Rod& rod, const RodActuation& a, const Vec3& n0, cons
 }
 
 RodTipJacobian integrateRodWithJacobian(const Rod& rod, const RodActuation& a, const Vec3& n0, const Vec3& m0) {
-  // The state and its derivatives with respect to (n0, m0), by RK4 on the rod's equations
-  // and their variational equations together: the value is integrateRod's, bit for bit.
-  const int steps = std::max(1, rod.segments);
-  const double h = rod.length / steps;
-  State<double> y = initialState<double>(rod, n0, m0);
-  Tangent Y = Tangent::Zero();
-  for (int k = 0; k < 6; ++k) Y(12 + k, k) = 1.0;
-  State<double> k1, k2, k3, k4;
-  Tangent K1, K2, K3, K4;
-  for (int k = 0; k < steps; ++k) {
-    rateWithTangent(rod, a, y, Y, k1, K1);
-    rateWithTangent(rod, a, State<double>(y + (0.5 * h) * k1), Tangent(Y + (0.5 * h) * K1), k2, K2);
-    rateWithTangent(rod, a, State<double>(y + (0.5 * h) * k2), Tangent(Y + (0.5 * h) * K2), k3, K3);
-    rateWithTangent(rod, a, State<double>(y + h * k3), Tangent(Y + h * K3), k4, K4);
-    y = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    Y = Y + (h / 6.0) * (K1 + 2.0 * K2 + 2.0 * K3 + K4);
-  }
-
+  Tangent<6> Y;
+  const State<double> y = integrateWithTangent<6>(rod, a, n0, m0, Y, 6);
   RodTipJacobian out;
   out.tip = nodeOf(y, rod.length);
-  const Mat3 R = out.tip.frame;
-  for (int c = 0; c < 6; ++c) {
-    Mat3 dR;
-    for (int i = 0; i < 9; ++i) dR.data()[i] = Y(3 + i, c);
-    // dR R^T is skew to first order; its axial vector is the world-axes rotation.
-    const Mat3 W = dR * R.transpose();
-    for (int i = 0; i < 3; ++i) out.d(i, c) = Y(i, c);
-    out.d.block<3, 1>(3, c) = 0.5 * Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1));
-    for (int i = 0; i < 3; ++i) out.d(6 + i, c) = Y(12 + i, c);
-    for (int i = 0; i < 3; ++i) out.d(9 + i, c) = Y(15 + i, c);
-  }
+  out.d = tipDerivatives<6>(Y, out.tip.frame);
+  return out;
+}
+
+RodTipSensitivity integrateRodWithSensitivity(const Rod& rod, const RodActuation& a, const Vec3& n0, const Vec3& m0) {
+  Tangent<4> Y;
+  const State<double> y = integrateWithTangent<4>(rod, a, n0, m0, Y, 0);
+  RodTipSensitivity out;
+  out.tip = nodeOf(y, rod.length);
+  out.dActuation = tipDerivatives<4>(Y, out.tip.frame);
   return out;
 }
 

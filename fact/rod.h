@@ -78,6 +78,15 @@ struct RodTipJacobian {
 };
 RodTipJacobian integrateRodWithJacobian(const Rod& rod, const RodActuation& a, const Vec3& n0, const Vec3& m0);
 
+/// The tip and its derivatives with respect to the actuation, the base wrench held: columns
+/// are the actuation's axial force, then its moment's three material components (how the
+/// tip moves as a chamber's pressure changes). Rows as RodTipJacobian's.
+struct RodTipSensitivity {
+  RodNode tip;
+  Eigen::Matrix<double, 12, 4> dActuation;
+};
+RodTipSensitivity integrateRodWithSensitivity(const Rod& rod, const RodActuation& a, const Vec3& n0, const Vec3& m0);
+
 /// The rotation mismatch between two frames as a vector in world axes: zero exactly when
 /// they agree, and to first order the rotation vector taking `target` to `actual`.
 inline Vec3 frameError(const Mat3& actual, const Mat3& target) {

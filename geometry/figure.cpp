@@ -22,6 +22,15 @@ Appearance style::measured(int k, int n) {
   return Appearance{0.0f + 0.30f * t, 0.30f + 0.40f * t, 0.28f + 0.37f * t, 1.0f};
 }
 
+Appearance shadeColour(int k, int n) {
+  // Blue, cyan, green, yellow, red: a rainbow that stays clear of the stage's grey.
+  const float t = n > 1 ? static_cast<float>(k) / static_cast<float>(n - 1) : 0.0f;
+  const float r = std::clamp(2.0f * t - 0.5f, 0.0f, 1.0f) * 0.9f + 0.05f;
+  const float g = (t < 0.75f ? std::clamp(2.0f * t, 0.0f, 1.0f) : std::clamp(4.0f * (1.0f - t), 0.0f, 1.0f)) * 0.8f + 0.05f;
+  const float b = std::clamp(1.0f - 2.0f * t, 0.0f, 1.0f) * 0.85f + 0.05f;
+  return Appearance{r, g, b, 1.0f};
+}
+
 std::vector<Vec3> Figure::drawnPoints() const {
   std::vector<Vec3> points;
   for (const Part& p : parts)
@@ -269,8 +278,35 @@ void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scal
   int measured = 0, count = 0;
   for (const ShownMotion& m : motions) count += m.measured;
   for (std::size_t k = 0; k < motions.size(); ++k) {
+    if (!motions[k].axis) {
+      Appearance ghost = style::kStage;
+      ghost.opacity = 0.45f;
+      fig.legend.push_back({motions[k].name, ghost, Swatch::kSolid, ""});
+      continue;
+    }
     const Appearance look = motionLook(motions[k], motions[k].measured ? measured++ : 0, count, scale);
     fig.legend.push_back({motions[k].name, look, Swatch::kMark, subscripted("T", k + 1)});
+  }
+}
+
+// The workspace: its hull as a translucent sheet, the samples as dots, one part per shade
+// (so that a shade is one material in a glTF file, and the key names it once).
+void addWorkspace(Figure& fig, const WorkspaceDrawing& w, double line) {
+  if (!w.hull.empty()) {
+    const Appearance sheet{0.30f, 0.55f, 0.90f, 0.22f};
+    fig.add(w.hullName, w.hull, sheet);
+    fig.legend.push_back({w.hullName, sheet, Swatch::kPlane, ""});
+  }
+  const double r = 1.2 * line;
+  for (int k = -1; k < static_cast<int>(w.shades.size()); ++k) {
+    TriangleMesh dots;
+    for (std::size_t i = 0; i < w.samples.size(); ++i)
+      if ((i < w.shade.size() ? w.shade[i] : -1) == k) dots.append(box(w.samples[i] - Vec3::Constant(r), w.samples[i] + Vec3::Constant(r)));
+    if (dots.empty()) continue;
+    const Appearance look = k < 0 ? Appearance{0.55f, 0.55f, 0.55f} : w.shades[static_cast<std::size_t>(k)].second;
+    const std::string name = k < 0 ? w.unshadedName : w.shades[static_cast<std::size_t>(k)].first;
+    fig.add("workspace samples: " + name, std::move(dots), look);
+    if (!name.empty()) fig.legend.push_back({name, look, Swatch::kSolid, ""});
   }
 }
 
@@ -445,15 +481,17 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   for (const ShownMotion& mo : o.motions) measuredCount += mo.measured ? 1 : 0;
   for (std::size_t k = 0; k < o.motions.size(); ++k) {
     const ShownMotion& mo = o.motions[k];
-    const Appearance look = mo.measured ? style::measured(measuredIndex++, measuredCount) : style::kRotation;
-    addTwist(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);
-    const Appearance labelLook = motionLook(mo, measuredIndex - (mo.measured ? 1 : 0), measuredCount, scale);
-    const fact::ScrewParameters sp = fact::decompose(mo.twist, scale, 1e-6);  // as addTwist draws it
-    Vec3 lo, hi;
-    if (sp.isScrew() && clipLine(sp.point, sp.direction, extent, lo, hi))
-      fig.labels.push_back({subscripted("T", k + 1), hi, labelLook});  // the layout keeps labels of one point apart
-    else if (sp.isScrew())
-      axisOutside.push_back(subscripted("T", k + 1));
+    if (mo.axis) {
+      const Appearance look = mo.measured ? style::measured(measuredIndex++, measuredCount) : style::kRotation;
+      addTwist(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);
+      const Appearance labelLook = motionLook(mo, measuredIndex - (mo.measured ? 1 : 0), measuredCount, scale);
+      const fact::ScrewParameters sp = fact::decompose(mo.twist, scale, 1e-6);  // as addTwist draws it
+      Vec3 lo, hi;
+      if (sp.isScrew() && clipLine(sp.point, sp.direction, extent, lo, hi))
+        fig.labels.push_back({subscripted("T", k + 1), hi, labelLook});  // the layout keeps labels of one point apart
+      else if (sp.isScrew())
+        axisOutside.push_back(subscripted("T", k + 1));
+    }
     if (!stage.empty() && mo.ghost) {
       // The stage moved by the motion (exponential map), exaggerated for small motions.
       const fact::RigidTransform X = fact::exp(mo.twist * o.exaggeration);
@@ -480,6 +518,7 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
     }
   }
   for (std::size_t k = 0; k < o.markers.size(); ++k) fig.add("marker " + std::to_string(k + 1), sphere(o.markers[k], 2.5 * s.line, 16), style::kTranslation);
+  if (o.workspace) addWorkspace(fig, *o.workspace, s.line);
   for (const Label& l : o.labels) fig.labels.push_back(l);
   addLegend(fig, o.motions, scale);
   if (!o.axisFamily.empty()) {

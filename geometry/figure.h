@@ -87,7 +87,24 @@ struct ShownMotion {
   /// A solved large-deflection motion: each leg's centre line and frames (by constraint
   /// index), drawn translucent beside the ghost stage. Empty: a small motion, no legs.
   std::vector<std::vector<fact::RodNode>> legShapes;
+  /// Its axis and mark T_k drawn and keyed; false: only the ghost stage and legs, keyed by
+  /// its name (a pose, not a motion: the extremes of a workspace).
+  bool axis = true;
 };
+
+/// A workspace (`factstudio workspace`): the reached positions' hull, translucent, and the
+/// samples as dots shaded by a per-sample value with a key entry per shade (a colour bar).
+struct WorkspaceDrawing {
+  TriangleMesh hull;  ///< world coordinates (SI); empty: the samples span no solid
+  std::string hullName = "workspace (convex hull)";
+  std::vector<fact::Vec3> samples;
+  std::vector<int> shade;  ///< per sample: index into `shades`, or -1 (drawn grey: no value)
+  std::vector<std::pair<std::string, Appearance>> shades;  ///< key text and colour, low to high
+  std::string unshadedName;  ///< the key entry for samples without a value ("" : none)
+};
+
+/// Colour k of n of the workspace's shades: blue (best) through green and yellow to red.
+Appearance shadeColour(int k, int n);
 
 struct DrawOptions {
   /// Imported meshes that replace the generated stage, ground and legs (empty: generate),
@@ -121,6 +138,7 @@ struct DrawOptions {
   std::string axisFamilyName;  ///< its key entry
   std::vector<fact::Vec3> markers;  ///< points to mark (e.g. measured posts), drawn as small spheres
   std::vector<Label> labels;        ///< extra text placed by the scene
+  std::optional<WorkspaceDrawing> workspace;
 };
 
 /// The whole figure for one view. Infinite families are clipped to `extent`.

@@ -86,6 +86,12 @@ int merge(const std::vector<Part>& parts, const MergeOptions& o) {
     mergeFigures(parts, o.output);
     return 0;
   }
+  if (command == "workspace") {
+    if (!o.figures.empty()) throw UnitError("merge --figures: a workspace's parts have no figures");
+    if (o.output.empty() || o.output == "-") throw UnitError("merge: the parts of `workspace` make a folder: give it with -o DIR");
+    mergeWorkspace(parts, o.output);
+    return 0;
+  }
   if (command != "tolerance") throw UnitError(parts.front().file + ":1: a part of '" + command + "', which merge does not know");
   const Json& run = parts.front().header.run;
   for (const Part& p : parts)
@@ -118,7 +124,7 @@ int merge(const std::vector<Part>& parts, const MergeOptions& o) {
 
 Command mergeCommand() {
   return {"merge",
-          "join the parts of a sharded sweep, tolerance study or figures batch (--shard K/N) into the output of the whole run",
+          "join the parts of a sharded sweep, tolerance study, workspace or figures batch (--shard K/N) into the output of the whole run",
           {{"factstudio merge part-2.csv part-1.csv -o six-diameters.csv", "the two parts of sweep's examples, in any order, into the table the whole sweep writes"}},
           "a merged tolerance study has samples that could not be analysed, as the unsharded run would say",
           [](CLI::App& cli) {

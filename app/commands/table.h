@@ -3,7 +3,15 @@
 
 #include "app/commands/command.h"
 
+namespace app {
+struct Part;
+}
+
 namespace app::commands {
+
+/// The workspace folder (samples and summary) from the parts of a sharded `workspace` run.
+void mergeWorkspace(const std::vector<app::Part>& parts, const std::string& out);
+
 
 Command analyzeCommand();
 Command loadsCommand();
@@ -20,6 +28,7 @@ Command sweepCommand();
 Command toleranceCommand();
 Command fitCommand();
 Command mergeCommand();
+Command workspaceCommand();
 Command helpCommand();
 Command versionCommand();
 

@@ -291,6 +291,23 @@ LargeMotion LargeDeflectionModel::solve(const std::vector<Term>& terms, bool war
   return out;
 }
 
+LargeDeflectionModel::Start LargeDeflectionModel::startFor(const std::vector<Term>& units) {
+  std::vector<Term> all = operatingTerms();
+  all.insert(all.end(), units.begin(), units.end());
+  const Setup setup = setupFor(all);
+  Start s{*setup.solver, {}, true, ""};
+  s.solver.reset();
+  const std::optional<fact::RobotLoading> base = baseLoading(setup.rods);
+  s.basis.base = base ? *base : fact::RobotLoading::none(setup.rods.rods.size());
+  if (base) {
+    const fact::RobotSolveReport r = s.solver.solve(*base);
+    s.converged = r.converged;
+    if (!r.converged) s.message = std::string(operatingTerms().empty() ? "under its own weight alone: " : "at the operating point alone: ") + r.message;
+  }
+  for (const Term& t : units) s.basis.directions.push_back(loadingOf({t}, setup.rods));
+  return s;
+}
+
 LargeMotion LargeDeflectionModel::matchRotation(const std::vector<Term>& unit, double dtheta, double guess, double& magnitude) {
   // Solve once at the guess to get the solver for these legs, then match from there.
   std::vector<Term> scaled = unit;

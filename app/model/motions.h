@@ -192,6 +192,18 @@ class LargeDeflectionModel {
   /// What the model is, for reports.
   static std::string describe(const ModelOptions& options);
 
+  /// The robot with the legs of `units` driven, at the equilibrium every solve starts from
+  /// (its weight and its operating point, where it has them; else rest), and the actuation
+  /// basis whose direction k is `units[k]` (a workspace's coordinates). `converged` false:
+  /// that equilibrium was not found, and `message` says why.
+  struct Start {
+    fact::LargeDeflectionSolver solver;
+    fact::ActuationBasis basis;
+    bool converged = true;
+    std::string message;
+  };
+  Start startFor(const std::vector<Term>& units);
+
  private:
   struct Solvers;
   /// The legs these terms drive, as this model takes them, and the solver for that set.

@@ -104,6 +104,10 @@ std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene) {
 }  // namespace
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame) {
+  return geometry::drawFigure(scene.mechanism, a, drawOptionsFor(scene, a, view, frame), extentFor(scene, view));
+}
+
+geometry::DrawOptions drawOptionsFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame) {
   geometry::DrawOptions o;
   // The stage frame: X'Y'Z' at the reference point, carried with the stage as it moves.
   o.stageMesh = geometry::transformed(inFrame(scene.stageMesh), fact::Mat3::Identity(), scene.mechanism.referencePoint);
@@ -167,7 +171,7 @@ geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const Vi
     for (auto& m : o.motions) m.ghost = false;
     o.motions.insert(o.motions.begin(), geometry::ShownMotion{"predicted", frame->stageMotion, false, false, {}});
   }
-  return geometry::drawFigure(scene.mechanism, a, o, extentFor(scene, view));
+  return o;
 }
 
 render::Camera cameraFor(const Scene& scene, const ViewSpec& view) {

@@ -34,6 +34,8 @@ struct FrameState {
 };
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);
+/// What figureFor draws, before it is drawn: for a command that adds to it (a workspace).
+geometry::DrawOptions drawOptionsFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame = nullptr);
 /// The view's camera, or one that frames the extent box from the front-left and above.
 render::Camera cameraFor(const Scene& scene, const ViewSpec& view);
 /// The camera a view is drawn with: cameraFor's, moved along and across its line of sight
