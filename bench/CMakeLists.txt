@@ -23,3 +23,7 @@ target_compile_definitions(render_quality PRIVATE FACT_SOURCE_DIR="${PROJECT_SOU
 add_executable(study_bench study_bench.cpp)
 target_link_libraries(study_bench PRIVATE factstudio_app benchmark::benchmark factstudio_warnings)
 target_compile_definitions(study_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(workspace_bench workspace_bench.cpp)
+target_link_libraries(workspace_bench PRIVATE factstudio_app benchmark::benchmark factstudio_warnings)
+target_compile_definitions(workspace_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,8 @@
 
 #include <Eigen/SVD>
 #include <iterator>
+#include <algorithm>
+#include <array>
 #include <map>
 
 #include "geometry/workspace_shape.h"
@@ -36,6 +38,41 @@ std::vector<Point> toCgal(const std::vector<fact::Vec3>& points) {
 
 double tetraVolume(const Point& a, const Point& b, const Point& c, const Point& d) {
   return std::abs(CGAL::to_double(CGAL::volume(a, b, c, d)));
+}
+
+using Triangle = std::array<Point, 3>;
+
+// A surface and its volume that do not depend on the order CGAL hands out its faces (which
+// follows where its cells sit in memory, so it changes from run to run): each triangle turned
+// to start at its least point (lexicographic), the triangles sorted, the volume summed in
+// that order about the least point of all, the vertices numbered as they first appear.
+void canonicalSurface(std::vector<Triangle> triangles, WorkspaceShape& out, bool volumeFromSurface) {
+  const auto less = [](const Point& a, const Point& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; };
+  for (Triangle& t : triangles) {
+    const int k = less(t[1], t[0]) ? (less(t[2], t[1]) ? 2 : 1) : (less(t[2], t[0]) ? 2 : 0);
+    std::rotate(t.begin(), t.begin() + k, t.end());
+  }
+  std::sort(triangles.begin(), triangles.end(), [&](const Triangle& a, const Triangle& b) {
+    for (int i = 0; i < 3; ++i) {
+      if (less(a[i], b[i])) return true;
+      if (less(b[i], a[i])) return false;
+    }
+    return false;
+  });
+  std::map<Point, std::uint32_t, decltype(less)> index(less);
+  double volume = 0.0;
+  for (const Triangle& t : triangles) {
+    std::array<std::uint32_t, 3> tri{};
+    for (int i = 0; i < 3; ++i) {
+      const auto [it, added] = index.emplace(t[i], static_cast<std::uint32_t>(out.surface.positions.size()));
+      if (added) out.surface.positions.emplace_back(static_cast<float>(t[i].x()), static_cast<float>(t[i].y()), static_cast<float>(t[i].z()));
+      tri[i] = it->second;
+    }
+    out.surface.triangles.push_back(tri);
+    if (volumeFromSurface) volume += CGAL::to_double(CGAL::volume(triangles.front()[0], t[0], t[1], t[2]));
+  }
+  if (volumeFromSurface) out.volume = std::abs(volume);
+  out.vertices = out.surface.positions.size();
 }
 
 }  // namespace
@@ -65,24 +102,16 @@ WorkspaceShape convexHull(const std::vector<fact::Vec3>& points) {
   const std::vector<Point> pts = toCgal(points);
   SurfaceMesh hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
-  std::map<SurfaceMesh::Vertex_index, std::uint32_t> index;
-  for (const SurfaceMesh::Vertex_index v : hull.vertices()) {
-    index[v] = static_cast<std::uint32_t>(out.surface.positions.size());
-    const Point& p = hull.point(v);
-    out.surface.positions.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-  }
-  const Point o = hull.point(*hull.vertices().begin());
+  std::vector<Triangle> triangles;
   for (const SurfaceMesh::Face_index f : hull.faces()) {
-    std::vector<SurfaceMesh::Vertex_index> v;
-    for (const SurfaceMesh::Vertex_index u : CGAL::vertices_around_face(hull.halfedge(f), hull)) v.push_back(u);
-    // A hull face may be a polygon of coplanar points: fanned from its first vertex.
-    for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-      out.surface.triangles.push_back({index[v[0]], index[v[k]], index[v[k + 1]]});
-      out.volume += CGAL::to_double(CGAL::volume(o, hull.point(v[0]), hull.point(v[k]), hull.point(v[k + 1])));
-    }
+    std::vector<Point> v;
+    for (const SurfaceMesh::Vertex_index u : CGAL::vertices_around_face(hull.halfedge(f), hull)) v.push_back(hull.point(u));
+    // A hull face may be a polygon of coplanar points: fanned from its least vertex.
+    const auto first = std::min_element(v.begin(), v.end(), [](const Point& a, const Point& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; });
+    std::rotate(v.begin(), first, v.end());
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) triangles.push_back({v[0], v[k], v[k + 1]});
   }
-  out.volume = std::abs(out.volume);
-  out.vertices = out.surface.positions.size();
+  canonicalSurface(std::move(triangles), out, true);
   return out;
 }
 
@@ -112,18 +141,17 @@ AlphaShape alphaShape(const std::vector<fact::Vec3>& points, std::optional<doubl
   }
   shape.set_alpha(out.alpha);
   out.components = shape.number_of_solid_components(out.alpha);
+  // The interior cells' volumes summed smallest first: the same sum whatever order the
+  // triangulation keeps its cells in.
+  std::vector<double> cells;
   for (auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
-    if (shape.classify(c) == Alpha::INTERIOR)
-      out.volume += tetraVolume(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+    if (shape.classify(c) == Alpha::INTERIOR) cells.push_back(tetraVolume(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()));
+  std::sort(cells.begin(), cells.end());
+  for (double v : cells) out.volume += v;
   // The boundary: each REGULAR facet, seen from its interior cell so that it faces out.
   std::vector<Alpha::Facet> facets;
   shape.get_alpha_shape_facets(std::back_inserter(facets), Alpha::REGULAR);
-  std::map<Delaunay::Vertex_handle, std::uint32_t> index;
-  const auto vertexOf = [&](Delaunay::Vertex_handle v) {
-    const auto [it, added] = index.emplace(v, static_cast<std::uint32_t>(out.surface.positions.size()));
-    if (added) out.surface.positions.emplace_back(static_cast<float>(v->point().x()), static_cast<float>(v->point().y()), static_cast<float>(v->point().z()));
-    return it->second;
-  };
+  std::vector<Triangle> triangles;
   for (Alpha::Facet f : facets) {
     if (shape.classify(f.first) != Alpha::INTERIOR) f = shape.mirror_facet(f);
     const Delaunay::Cell_handle c = f.first;
@@ -131,9 +159,9 @@ AlphaShape alphaShape(const std::vector<fact::Vec3>& points, std::optional<doubl
     // The facet opposite vertex i of a positively oriented cell, ordered to face away from it.
     std::array<int, 3> v{(i + 1) & 3, (i + 2) & 3, (i + 3) & 3};
     if (i % 2 == 1) std::swap(v[0], v[1]);
-    out.surface.triangles.push_back({vertexOf(c->vertex(v[0])), vertexOf(c->vertex(v[1])), vertexOf(c->vertex(v[2]))});
+    triangles.push_back({c->vertex(v[0])->point(), c->vertex(v[1])->point(), c->vertex(v[2])->point()});
   }
-  out.vertices = out.surface.positions.size();
+  canonicalSurface(std::move(triangles), out, false);
   return out;
 }
 

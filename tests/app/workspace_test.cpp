@@ -2,6 +2,8 @@
 // zonotope (its volume in closed form); one chamber of a free TCA bends it into circular
 // arcs (constant curvature r F / EI); Fig. 10's workspace turns into itself by 120 deg; a
 // warm-started sample is where a solve from rest lands; parts merge into the whole run.
+// The four that solve thousands of samples are [repetition]: the sanitizer build runs the
+// warm steps they repeat in tests/fact/workspace_test.cpp's walk instead.
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -54,7 +56,7 @@ app::Scene withModel(app::Scene scene, app::MotionModel model) {
 
 }  // namespace
 
-TEST_CASE("workspace, linear model: Fig. 10's nine chambers reach a zonotope, and the sampled hull converges to its volume from below", "[workspace]") {
+TEST_CASE("workspace, linear model: Fig. 10's nine chambers reach a zonotope, and the sampled hull converges to its volume from below", "[workspace][repetition]") {
   const app::Scene scene = withModel(app::loadScene(source("scenes/fig10-tca-robot.yaml")), app::MotionModel::Linear);
   const fact::Analysis a = fact::analyze(scene.mechanism);
   app::WorkspaceOptions o;
@@ -96,7 +98,7 @@ TEST_CASE("workspace, linear model: Fig. 10's nine chambers reach a zonotope, an
   }
 }
 
-TEST_CASE("workspace, large model over a thousandth of the calibrated range: the linear model's hull, to 1e-2", "[workspace]") {
+TEST_CASE("workspace, large model over a thousandth of the calibrated range: the linear model's hull, to 1e-2", "[workspace][repetition]") {
   const app::Scene linearScene = withModel(app::loadScene(source("scenes/fig10-tca-robot.yaml")), app::MotionModel::Linear);
   const app::Scene largeScene = withModel(linearScene, app::MotionModel::Large);
   const fact::Analysis a = fact::analyze(linearScene.mechanism);
@@ -182,7 +184,7 @@ std::string exactFig10() {
 
 }  // namespace
 
-TEST_CASE("workspace: Fig. 10's hull over a sample set closed under 120 deg turns is turned into itself", "[workspace]") {
+TEST_CASE("workspace: Fig. 10's hull over a sample set closed under 120 deg turns is turned into itself", "[workspace][repetition]") {
   const app::Scene scene = app::parseScene(exactFig10(), "fig10-exact.yaml");
   const fact::Analysis a = fact::analyze(scene.mechanism);
   app::WorkspaceOptions o;
@@ -208,7 +210,7 @@ TEST_CASE("workspace: Fig. 10's hull over a sample set closed under 120 deg turn
   }
 }
 
-TEST_CASE("workspace: warm-started samples are where solves from rest land", "[workspace]") {
+TEST_CASE("workspace: warm-started samples are where solves from rest land", "[workspace][repetition]") {
   const app::Scene scene = app::loadScene(source("scenes/fig10-tca-robot.yaml"));
   REQUIRE(scene.model.model == app::MotionModel::Large);
   const fact::Analysis a = fact::analyze(scene.mechanism);
@@ -245,9 +247,10 @@ TEST_CASE("workspace: warm-started samples are where solves from rest land", "[w
 TEST_CASE("factstudio workspace: parts merge into the whole run byte for byte, on any number of threads", "[workspace][cli]") {
   const testing::TempDir tmp;
   const std::string scene = source("scenes/fig10-tca-robot.yaml");
-  const std::string args = "workspace " + scene + " --samples 700 --actuate leg1=0:9.3psi --actuate leg2.chamber2=0:5psi --actuate leg3.chamber1=0:9.3psi -q";
+  const std::string args = "workspace " + scene + " --samples 400 --actuate leg1=0:9.3psi --actuate leg2.chamber2=0:5psi --actuate leg3.chamber1=0:9.3psi -q";
   REQUIRE(factstudio(args + " --threads 1 --size 320x240 -o " + tmp.file("whole")).exitCode == 0);
-  REQUIRE(factstudio(args + " --threads 2 --no-figure -o " + tmp.file("two")).exitCode == 0);
+  REQUIRE(factstudio(args + " --threads 2 --size 320x240 -o " + tmp.file("two")).exitCode == 0);
+  REQUIRE(factstudio(args + " --no-figure -o " + tmp.file("nofigure")).exitCode == 0);
   // The figure: a PNG of the size asked for, and a binary glTF.
   const std::string png = testing::slurp(tmp.file("whole/workspace.png"));
   REQUIRE(png.size() > 24);
@@ -259,7 +262,8 @@ TEST_CASE("factstudio workspace: parts merge into the whole run byte for byte, o
   CHECK(be32(16) == 320);
   CHECK(be32(20) == 240);
   CHECK(testing::slurp(tmp.file("whole/workspace.glb")).substr(0, 4) == "glTF");
-  CHECK_FALSE(std::filesystem::exists(tmp.file("two/workspace.png")));
+  for (const char* f : {"workspace.png", "workspace.glb"}) CHECK(testing::slurp(tmp.file(std::string("two/") + f)) == testing::slurp(tmp.file(std::string("whole/") + f)));
+  CHECK_FALSE(std::filesystem::exists(tmp.file("nofigure/workspace.png")));
   for (int k = 1; k <= 3; ++k) REQUIRE(factstudio(args + fmt::format(" --shard {}/3 -o ", k) + tmp.file(fmt::format("part{}", k))).exitCode == 0);
   const Run m = factstudio("merge " + tmp.file("part3") + " " + tmp.file("part1") + " " + tmp.file("part2") + " -o " + tmp.file("merged"));
   INFO(m.err);
@@ -268,10 +272,11 @@ TEST_CASE("factstudio workspace: parts merge into the whole run byte for byte, o
     const std::string whole = testing::slurp(tmp.file(std::string("whole/") + f));
     CHECK(whole.size() > 1000);
     CHECK(testing::slurp(tmp.file(std::string("two/") + f)) == whole);
+    CHECK(testing::slurp(tmp.file(std::string("nofigure/") + f)) == whole);
     CHECK(testing::slurp(tmp.file(std::string("merged/") + f)) == whole);
   }
   const Json j = Json::parse(testing::slurp(tmp.file("whole/workspace.json")));
-  CHECK(j["samples"] == 700);
+  CHECK(j["samples"] == 400);
   CHECK(j["run"]["axes"][1]["name"] == "leg2.chamber2");
   CHECK(j["run"]["axes"][1]["to"] == 5.0);
 }
