@@ -75,6 +75,12 @@ views:
     show: [mechanism]
     motions: [leg1 at 9.3 psi, "FEA 9.3 psi (Table 3) [exact finite screw]"]
     markers: [[1.1549, -0.4784, 5.1300], [-0.9917, -0.7610, 5.1300], [-0.1632, 1.2393, 5.1300]]
+  # The stage's reach over every chamber's calibrated range at large deflection (as
+  # `factstudio workspace` samples it; docs/workspace.md): the reached positions' hull, the
+  # samples shaded by how evenly the chambers steer the stage there, the extreme poses.
+  - name: fig10-workspace
+    show: [mechanism]
+    workspace: {samples: 1000}
 animations:
   # Sec. 6: pressurising all chambers of TCA (1) from 0 to 9.3 psi, the FEA's range, solved
   # at large deflection (the plot shows both models' curves and the FEA points).

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "app/model/motions.h"
+#include "app/output/workspace_report.h"
 #include "geometry/mesh_import.h"
 #include "geometry/part_frames.h"
 #include "render/rasterizer.h"
@@ -104,7 +105,11 @@ std::vector<geometry::TriangleMesh> legMeshesOf(const Scene& scene) {
 }  // namespace
 
 geometry::Figure figureFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame) {
-  return geometry::drawFigure(scene.mechanism, a, drawOptionsFor(scene, a, view, frame), extentFor(scene, view));
+  geometry::DrawOptions o = drawOptionsFor(scene, a, view, frame);
+  if (view.workspace && !frame) drawWorkspaceView(o, scene, a, view);
+  geometry::Figure fig = geometry::drawFigure(scene.mechanism, a, o, extentFor(scene, view));
+  if (o.workspace) showWorkspace(fig);
+  return fig;
 }
 
 geometry::DrawOptions drawOptionsFor(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const FrameState* frame) {

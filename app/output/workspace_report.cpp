@@ -290,14 +290,9 @@ Json WorkspaceSummary::finish(std::optional<double> alpha) const {
   return s;
 }
 
-void writeWorkspaceFigure(const Scene& scene, const fact::Analysis& a, const Workspace& w, const WorkspaceSummary& summary, const Json& result,
-                          const render::RenderSettings& settings, const std::string& png, const std::string& glb) {
+void addWorkspaceDrawing(geometry::DrawOptions& o, const Scene& scene, const Workspace& w, const WorkspaceSummary& summary, const Json& result) {
   const UnitSystem& u = scene.units;
   const double m = u.metresPerLength;
-  ViewSpec view;
-  view.name = "workspace";
-  view.mechanism = true;
-  geometry::DrawOptions o = drawOptionsFor(scene, a, view);
   geometry::WorkspaceDrawing d;
   d.hull = summary.hull().surface;
   for (auto& p : d.hull.positions) p *= static_cast<float>(m);
@@ -337,10 +332,49 @@ void writeWorkspaceFigure(const Scene& scene, const fact::Analysis& a, const Wor
       o.motions.push_back(g);
     }
   o.exaggeration = 1.0;
-  geometry::Figure fig = geometry::drawFigure(scene.mechanism, a, o, extentFor(scene, view));
+}
+
+void drawWorkspaceView(geometry::DrawOptions& o, const Scene& scene, const fact::Analysis& a, const ViewSpec& view) {
+  const ViewSpec::Workspace& spec = *view.workspace;
+  WorkspaceOptions wo;
+  try {
+    wo.axes = workspaceAxes(scene, spec.actuate);
+  } catch (const UnitError& e) {
+    throw SceneError(spec.where, "views." + view.name + ".workspace.actuate", e.what());
+  }
+  wo.samples = spec.grid > 0 ? 0 : spec.samples;
+  wo.grid = spec.grid;
+  wo.point = spec.point.value_or(scene.mechanism.referencePoint);
+  const ModelOptions model = scene.model.with(view.model);
+  std::optional<Workspace> w;
+  try {
+    w.emplace(scene, a, model, wo);
+  } catch (const UnitError& e) {
+    throw SceneError(spec.where, "views." + view.name + ".workspace", e.what());
+  }
+  const Json run = workspaceRun(scene, *w, model, "csv");
+  WorkspaceSummary summary(run);
+  const auto solver = w->solver();
+  for (std::size_t b = 0; b < w->blocks(); ++b)
+    for (const WorkspaceSample& sample : w->block(*solver, b)) summary.add(workspaceRow(run, scene.units, sample));
+  addWorkspaceDrawing(o, scene, *w, summary, summary.finish(std::nullopt));
+}
+
+void showWorkspace(geometry::Figure& fig) {
   // The stage at rest would hide the workspace it moves through: drawn as a sheet.
   for (geometry::Part& p : fig.parts)
     if (p.name == "stage") p.look.opacity = 0.3f;
+}
+
+void writeWorkspaceFigure(const Scene& scene, const fact::Analysis& a, const Workspace& w, const WorkspaceSummary& summary, const Json& result,
+                          const render::RenderSettings& settings, const std::string& png, const std::string& glb) {
+  ViewSpec view;
+  view.name = "workspace";
+  view.mechanism = true;
+  geometry::DrawOptions o = drawOptionsFor(scene, a, view);
+  addWorkspaceDrawing(o, scene, w, summary, result);
+  geometry::Figure fig = geometry::drawFigure(scene.mechanism, a, o, extentFor(scene, view));
+  showWorkspace(fig);
   if (!glb.empty()) render::writeGltf(fig, scene.name + ": workspace", nullptr, glb);
   if (!png.empty()) render::writePng(renderFigure(scene, view, fig, settings, false), png);
 }

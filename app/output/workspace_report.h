@@ -65,6 +65,14 @@ class WorkspaceSummary {
   mutable geometry::AlphaShape alpha_;
 };
 
+/// A view's `workspace:` (figureFor): its samples solved, and the drawing added to `o`. A
+/// bad actuator or range is a SceneError at the view's `workspace:`.
+void drawWorkspaceView(geometry::DrawOptions& o, const Scene& scene, const fact::Analysis& a, const ViewSpec& view);
+/// The drawing of a workspace added to `o`, from a summary (and the extremes it names).
+void addWorkspaceDrawing(geometry::DrawOptions& o, const Scene& scene, const Workspace& w, const WorkspaceSummary& summary, const Json& result);
+/// After drawFigure: the stage at rest made a sheet, so that the workspace shows through it.
+void showWorkspace(geometry::Figure& fig);
+
 /// The summary as text, for the terminal.
 std::string workspaceSummaryText(const Json& summary);
 

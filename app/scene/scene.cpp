@@ -609,7 +609,7 @@ class SceneReader {
       for (std::size_t i = 0; i < vs.size(); ++i) {
         const YAML::Node v = vs[i];
         const std::string field = Reader::index("views", i);
-        rd.expectMap(v, field, {"name", "camera", "extent", "show", "motions", "exaggeration", "size", "cutaway", "crop", "markers", "labels", "model"});
+        rd.expectMap(v, field, {"name", "camera", "extent", "show", "motions", "exaggeration", "size", "cutaway", "crop", "markers", "labels", "model", "workspace"});
         ViewSpec view;
         view.where = rd.at(v);
         if (v["model"]) view.model = modelName(rd, v["model"], field + ".model");
@@ -676,6 +676,33 @@ class SceneReader {
             rd.expectMap(lb[k], lf, {"text", "at"});
             view.labels.emplace_back(rd.string(rd.require(lb[k], "text", lf), lf + ".text"), rd.vec3(rd.require(lb[k], "at", lf), lf + ".at", Dimension::Length, U));
           }
+        }
+        if (const YAML::Node ws = v["workspace"]) {
+          const std::string wf = field + ".workspace";
+          rd.expectMap(ws, wf, {"actuate", "samples", "grid", "point"});
+          ViewSpec::Workspace w;
+          w.where = rd.at(ws);
+          if (const YAML::Node ac = ws["actuate"]) {
+            if (!ac.IsSequence()) rd.fail(ac, wf + ".actuate", "expected a list of NAME=a:b ranges, as --actuate takes them");
+            for (std::size_t k = 0; k < ac.size(); ++k) {
+              const std::string a = rd.string(ac[k], Reader::index(wf + ".actuate", k));
+              if (a.find('=') == std::string::npos || a.find(':') == std::string::npos)
+                rd.fail(ac[k], Reader::index(wf + ".actuate", k), "expected NAME=a:b (an actuator and its range, as --actuate takes them)");
+              w.actuate.push_back(a);
+            }
+          }
+          if (ws["samples"] && ws["grid"]) rd.fail(ws, wf, "give samples or grid, not both");
+          if (ws["samples"]) {
+            const int n = rd.integer(ws["samples"], wf + ".samples");
+            if (n < 1 || n > 1000000) rd.fail(ws["samples"], wf + ".samples", "between 1 and 1,000,000 samples (a view is drawn from them; more belong to `factstudio workspace`)");
+            w.samples = static_cast<std::size_t>(n);
+          }
+          if (ws["grid"]) {
+            w.grid = rd.integer(ws["grid"], wf + ".grid");
+            if (w.grid < 2 || w.grid > 1000) rd.fail(ws["grid"], wf + ".grid", "between 2 and 1000 levels per axis");
+          }
+          if (ws["point"]) w.point = rd.vec3(ws["point"], wf + ".point", Dimension::Length, U);
+          view.workspace = w;
         }
         if (v["exaggeration"]) {
           view.exaggeration = rd.quantity(v["exaggeration"], field + ".exaggeration", Dimension::Number, U);

@@ -165,6 +165,16 @@ struct ViewSpec {
   int width = 0, height = 0;  ///< 0: the command's default
   std::vector<fact::Vec3> markers;  ///< SI
   std::vector<std::pair<std::string, fact::Vec3>> labels;  ///< text and anchor (SI)
+  /// `workspace:` — the view draws the robot's workspace (docs/workspace.md): what
+  /// `factstudio workspace` would sample, with these options.
+  struct Workspace {
+    std::vector<std::string> actuate;  ///< "NAME=a:b" as --actuate takes them (empty: every chamber)
+    std::size_t samples = 2000;        ///< or a grid of `grid` levels per axis
+    int grid = 0;
+    std::optional<fact::Vec3> point;   ///< SI; empty: the reference point
+    SceneLocation where;
+  };
+  std::optional<Workspace> workspace;
   /// Set by a study, never read from a file: twists drawn beside `motions` (name, SI twist;
   /// no ghost stage), and a family of axes (point, direction; SI) drawn faint, as a
   /// tolerance study draws its sampled axes around the nominal one.

@@ -304,3 +304,33 @@ TEST_CASE("factstudio workspace: bad input names the option and writes nothing",
   testing::rejected(r, "0x10");
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("A view may draw the workspace; its mistakes are located in the scene", "[workspace][cli]") {
+  const testing::TempDir tmp;
+  const std::string base = testing::slurp(source("scenes/fig10-tca-robot.yaml"));
+  const auto withView = [&](const std::string& name, const std::string& workspace) {
+    std::string text = base;
+    const std::string at = "animations:";
+    text.replace(text.find(at), at.size(), "  - {name: ws, show: [mechanism], workspace: " + workspace + "}\n" + at);
+    // The meshes beside the shipped scene, from the temporary folder.
+    for (std::size_t k = text.find("../assets/"); k != std::string::npos; k = text.find("../assets/", k + 1)) text.replace(k, 10, source("assets/"));
+    return tmp.write(name + ".yaml", text);
+  };
+  const std::string good = withView("good", "{actuate: [leg1=0:9.3psi, leg2.chamber1=0:5psi], samples: 300}");
+  const Run r = factstudio("render " + good + " --view ws --size 160x120 --spp 2 -q -o " + tmp.file("ws.png"));
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  CHECK(std::filesystem::file_size(tmp.file("ws.png")) > 1000);
+
+  const std::string unknown = withView("unknown", "{actuate: [leg9=0:9.3psi]}");
+  const Run u = factstudio("render " + unknown + " --view ws --size 160x120 -q -o " + tmp.file("u.png"));
+  testing::rejected(u, "views.ws.workspace.actuate");
+  CHECK_THAT(u.err, Catch::Matchers::Contains("no actuator 'leg9'"));
+  CHECK_THAT(u.err, Catch::Matchers::Contains("unknown.yaml:"));
+  CHECK_FALSE(std::filesystem::exists(tmp.file("u.png")));
+
+  testing::rejected(factstudio("analyze " + withView("zero", "{samples: 0}")), "workspace.samples");
+  testing::rejected(factstudio("analyze " + withView("both", "{samples: 10, grid: 3}")), "give samples or grid, not both");
+  testing::rejected(factstudio("analyze " + withView("key", "{sample: 10}")), "sample");
+  testing::rejected(factstudio("analyze " + withView("form", "{actuate: [leg1]}")), "expected NAME=a:b");
+}
