@@ -107,6 +107,7 @@ endif()
 # #include lines point one way, between the modules and between app/'s folders; the check
 # itself must catch a back-edge planted in a copy of the tree.
 add_test(NAME "layers: includes point one way" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME "test names: every one runs under CTest as itself" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/check_test_names.py ${PROJECT_SOURCE_DIR})
 add_test(NAME "layers: a planted back-edge is reported" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py --planted ${PROJECT_SOURCE_DIR})
 
 # Every paper scene's JSON report against the schemas in docs/schema/ (Debian's

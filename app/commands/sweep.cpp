@@ -23,6 +23,8 @@ Command sweepCommand() {
             "eight random designs, as JSON lines"},
            {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[0].from[0]=15:35:4' -o moved.csv --figures moved --view fig5a-wire1",
             "and a figure of each design, in a gallery (moved/index.html)"},
+           {"factstudio sweep scenes/fig10-tca-robot.yaml --set 'constraints[*].chambers.offset=0.09:0.17:3' --workspace 600 -o offsets.csv -q",
+            "three chamber offsets compared by what each robot reaches: workspace volume, box, tilt and conditioning per design"},
            {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:6' --shard 1/2 -o part-1.csv",
             "the first of two parts of a sweep (for a cluster), for `factstudio merge`"},
            {"factstudio sweep scenes/fig3-three-wires.yaml --set 'constraints[*].diameter=0.8:1.2:6' --shard 2/2 -o part-2.csv", "and the second"}},
@@ -32,6 +34,7 @@ Command sweepCommand() {
               SceneArgument scene;
               SweepOptions sweep;
               std::string output, shard, figures, view, size = "320x240";
+              WorkspaceRequest workspace;
             };
             auto o = std::make_shared<Options>();
             cli.add_option("scene", o->scene.path, "scene file (YAML); - reads it from standard input")->required();
@@ -49,6 +52,10 @@ Command sweepCommand() {
                            "also draw each design into this folder (design-NNNNNN.png, and an index.html when not sharded)");
             cli.add_option("--view", o->view, "--figures: the view to draw (default: the scene's first)");
             cli.add_option("--size", o->size, "--figures: image size WIDTHxHEIGHT (default 320x240)");
+            cli.add_option("--workspace", o->workspace.samples,
+                           "also each design's workspace from this many samples (docs/workspace.md): its hull and alpha-shape volumes, the "
+                           "box it spans, its largest tilt, rank and worst condition");
+            cli.add_option("--actuate", o->workspace.actuate, "--workspace: NAME=a:b, as `workspace --actuate` (default: every chamber over its calibration)");
             cli.add_option("--threads", o->sweep.threads, "designs solved at once (default: every core; at most 4 per core)")->check(threadCount());
             cli.add_flag("-q,--quiet", o->sweep.quiet, "no progress on stderr");
             return [o]() {
@@ -57,7 +64,9 @@ Command sweepCommand() {
               for (const std::string& s : o->scene.sets)
                 if (isRange(parseSceneOverride(s).value)) o->sweep.factors.push_back(parseSweepFactor(s, o->sweep.random > 0));
                 else fixed.push_back(parseSceneOverride(s));
-              const Study study(o->scene.path, fixed, o->scene.model);
+              if (!o->workspace.actuate.empty() && o->workspace.samples == 0) throw UnitError("sweep --actuate: give --workspace N, the samples of each design's workspace");
+              Study study(o->scene.path, fixed, o->scene.model);
+              if (o->workspace.samples > 0) study.setWorkspace(o->workspace);
               const Sweep sweep(study, o->sweep);
               if (!o->figures.empty()) {
                 parseSize(o->size);  // a bad size or view fails before anything is written

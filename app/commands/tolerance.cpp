@@ -27,6 +27,7 @@ Command toleranceCommand() {
               ToleranceOptions tolerance;
               std::string output, shard, figures;
               bool json = false;
+              WorkspaceRequest workspace;
             };
             auto o = std::make_shared<Options>();
             addSceneArgument(cli, o->scene);
@@ -42,6 +43,10 @@ Command toleranceCommand() {
             cli.add_option("-o,--output", o->output, "write the report (or, with --shard, the part) here instead of standard output");
             cli.add_option("--figures", o->figures, "also write histograms, the sampled axes and an index.html gallery into this folder");
             cli.add_option("--shard", o->shard, "K/N: compute the K-th of N equal blocks of samples and write it as a part for `factstudio merge`");
+            cli.add_option("--workspace", o->workspace.samples,
+                           "also each sample's workspace from this many samples of its actuation box (docs/workspace.md): the spread of its "
+                           "volumes, largest tilt and worst condition");
+            cli.add_option("--actuate", o->workspace.actuate, "--workspace: NAME=a:b, as `workspace --actuate` (default: every chamber over its calibration)");
             cli.add_option("--threads", o->tolerance.threads, "samples solved at once (default: every core; at most 4 per core)")->check(threadCount());
             cli.add_flag("-q,--quiet", o->tolerance.quiet, "no progress on stderr");
             return [o]() {
@@ -54,7 +59,10 @@ Command toleranceCommand() {
               }
               std::vector<SceneOverride> fixed;
               for (const std::string& s : o->scene.sets) fixed.push_back(parseSceneOverride(s));
-              const Study study(o->scene.path, fixed, o->scene.model, studied);
+              if (!o->workspace.actuate.empty() && o->workspace.samples == 0)
+                throw UnitError("tolerance --actuate: give --workspace N, the samples of each design's workspace");
+              Study study(o->scene.path, fixed, o->scene.model, studied);
+              if (o->workspace.samples > 0) study.setWorkspace(o->workspace);
               const ToleranceStudy tolerance(study, o->tolerance);
               const auto [first, last] = shard.range(o->tolerance.samples);
               // Shard 1 carries the nominal design and the sensitivities; the others only samples.
@@ -65,7 +73,8 @@ Command toleranceCommand() {
                 for (const std::string& t : o->tolerances) spec.push_back(t);
                 const std::string digest = digestOf(study.identity() + spec.dump() + std::to_string(o->tolerance.samples) + "/" + std::to_string(o->tolerance.seed) + "/" +
                                                     o->tolerance.distribution + "/" + (o->json ? "json/" : "text/") + o->scene.model.model + o->scene.model.activeLegs +
-                                                    std::to_string(o->scene.model.segments) + o->scene.model.pastLimitPoints);
+                                                    std::to_string(o->scene.model.segments) + o->scene.model.pastLimitPoints + "/workspace " +
+                                                    std::to_string(o->workspace.samples) + Json(o->workspace.actuate).dump());
                 Json sets = Json::array();
                 for (const std::string& s : o->scene.sets) sets.push_back(s);
                 for (const std::string& p : studied) sets.push_back("#studied " + p);

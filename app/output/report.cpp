@@ -737,4 +737,9 @@ std::string jsonText(const Json& report) {
   return report.dump(2, ' ', false, Json::error_handler_t::replace);
 }
 
+std::string jsonLine(const Json& record) {
+  requireFinite(record, "");
+  return record.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 }  // namespace app

@@ -58,5 +58,7 @@ Json unitsJson(const UnitSystem& u);
 /// encoding) is written with U+FFFD for its bad bytes. A non-finite number is a bug, never
 /// something to print: throws std::logic_error naming where it is.
 std::string jsonText(const Json& report);
+/// The same on one line: a JSON lines record.
+std::string jsonLine(const Json& record);
 
 }  // namespace app

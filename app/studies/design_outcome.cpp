@@ -1,7 +1,9 @@
 #include "app/studies/design_outcome.h"
 
 #include "app/model/motions.h"
+#include "app/model/workspace.h"
 #include "app/output/unit_json.h"
+#include "app/output/workspace_report.h"
 #include "fact/analysis.h"
 #include "fact/mechanism.h"
 
@@ -43,7 +45,39 @@ std::vector<std::string> analyticalMotionNames(const Scene& scene) {
   return names;
 }
 
-DesignOutcome evaluateDesign(const Scene& scene, const ModelOptions& options) {
+namespace {
+
+// The design's workspace, one thread, summarised from its rows as `workspace` does.
+WorkspaceOutcome workspaceOf(const Scene& scene, const fact::Analysis& a, const ModelOptions& options, const WorkspaceRequest& request) {
+  WorkspaceOptions wo;
+  wo.axes = workspaceAxes(scene, request.actuate);
+  wo.samples = request.samples;
+  wo.point = scene.mechanism.referencePoint;
+  const Workspace w(scene, a, options, wo);
+  const Json run = workspaceRun(scene, w, options, "csv");
+  WorkspaceSummary summary(run);
+  const auto solver = w.solver();
+  for (std::size_t b = 0; b < w.blocks(); ++b)
+    for (const WorkspaceSample& s : w.block(*solver, b)) summary.add(workspaceRow(run, scene.units, s));
+  const Json j = summary.finish(std::nullopt);
+  WorkspaceOutcome out;
+  out.convergedFraction = j.at("converged_fraction").get<double>();
+  out.hullVolume = j.at("convex_hull").at("volume").get<double>();
+  out.alphaVolume = j.at("alpha_shape").at("volume").get<double>();
+  const Json& r = j.at("ranges");
+  if (!r.at("x").is_null()) {
+    out.box = std::array<double, 6>{r.at("x")[0].get<double>(), r.at("x")[1].get<double>(), r.at("y")[0].get<double>(),
+                                    r.at("y")[1].get<double>(), r.at("z")[0].get<double>(), r.at("z")[1].get<double>()};
+    out.maxTilt = r.at("tilt")[1].get<double>();
+  }
+  out.rank = j.at("rank").get<int>();
+  if (!j.at("worst_condition").is_null()) out.worstCondition = j.at("worst_condition").at("condition").get<double>();
+  return out;
+}
+
+}  // namespace
+
+DesignOutcome evaluateDesign(const Scene& scene, const ModelOptions& options, const WorkspaceRequest* workspace) {
   DesignOutcome out;
   try {
     const fact::Analysis a = fact::analyze(scene.mechanism);
@@ -56,6 +90,10 @@ DesignOutcome evaluateDesign(const Scene& scene, const ModelOptions& options) {
       if (!m) throw std::logic_error("the motion of actuation entry '" + name + "' was not computed");
       out.motions.push_back(outcomeOf(*m, scene, a.lengthScale));
     }
+    if (workspace && workspace->samples > 0) out.workspace = workspaceOf(scene, a, options, *workspace);
+  } catch (const UnitError& e) {  // the workspace's actuators, as this design has them
+    out = DesignOutcome{};
+    out.error = std::string("workspace: ") + e.what();
   } catch (const fact::MechanismError& e) {
     out = DesignOutcome{};
     out.error = e.what();

@@ -4,6 +4,7 @@
 // translation of X'Y'Z'), in the scene's units. `sweep`, `tolerance` and `fit` all go
 // through here, so they agree with `analyze` to the last digit.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,11 +27,30 @@ struct MotionOutcome {
   fact::Vec3 translation = fact::Vec3::Zero();  ///< of the reference point X'Y'Z'
 };
 
+/// A study's request for each design's workspace (`--workspace N`): its samples (the box's
+/// corners first, then the Kronecker sequence) over `actuate` (as --actuate takes them;
+/// empty: every chamber over its calibration), of the scene's reference point.
+struct WorkspaceRequest {
+  std::size_t samples = 0;
+  std::vector<std::string> actuate;
+};
+
+/// A design's workspace, in the scene's units (docs/workspace.md).
+struct WorkspaceOutcome {
+  double convergedFraction = 0.0;
+  double hullVolume = 0.0, alphaVolume = 0.0;
+  std::optional<std::array<double, 6>> box;  ///< x, y, z: min then max of each; empty: nothing converged
+  double maxTilt = 0.0;                      ///< deg
+  int rank = 0;
+  std::optional<double> worstCondition;
+};
+
 struct DesignOutcome {
   std::string error;  ///< the design cannot be analysed (a leg of zero length...); empty: it was
   int dof = 0;
   std::string pfsType, afsType;
   std::vector<MotionOutcome> motions;  ///< the scene's analytical motions, in file order
+  std::optional<WorkspaceOutcome> workspace;  ///< when the study asked for it
   const MotionOutcome* find(const std::string& name) const {
     for (const MotionOutcome& m : motions)
       if (m.name == name) return &m;
@@ -40,7 +60,8 @@ struct DesignOutcome {
 
 /// The scene analysed under `options`. A design the scene reader or the analysis rejects
 /// gets its message in `error`; failures of FACT Studio itself still throw.
-DesignOutcome evaluateDesign(const Scene& scene, const ModelOptions& options);
+/// With `workspace`, its workspace too; an actuator the design lacks is its error.
+DesignOutcome evaluateDesign(const Scene& scene, const ModelOptions& options, const WorkspaceRequest* workspace = nullptr);
 
 /// The names of the motions evaluateDesign reports for `scene` (its actuation entries).
 std::vector<std::string> analyticalMotionNames(const Scene& scene);

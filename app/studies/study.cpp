@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/model/workspace.h"
 #include "app/scene/scene_paths.h"
 #include "app/scene/units.h"
 #include "app/scene/yaml_reader.h"
@@ -41,6 +42,12 @@ Study::Study(const std::string& path, const std::vector<SceneOverride>& fixed, c
   model_ = nominal_.model;
   model.applyTo(model_);
   nominal_.model = model_;
+}
+
+void Study::setWorkspace(WorkspaceRequest request) {
+  if (request.samples == 0) throw UnitError("--workspace: at least one sample");
+  workspaceAxes(nominal_, request.actuate);
+  workspace_ = std::move(request);
 }
 
 YAML::Node Study::freshTree() const {
@@ -83,7 +90,7 @@ DesignOutcome Study::evaluateTree(YAML::Node tree, const std::vector<SceneOverri
     out.error = e.what();
     return out;
   }
-  return evaluateDesign(s, model_);
+  return evaluateDesign(s, model_, workspace_ ? &*workspace_ : nullptr);
 }
 
 std::vector<DesignOutcome> Study::evaluateAll(std::size_t count, const std::function<std::vector<SceneOverride>(std::size_t)>& overridesOf, int threads,

@@ -38,6 +38,11 @@ class Study {
   /// The text and the fixed overrides: what a part's digest starts from.
   const std::string& identity() const { return identity_; }
 
+  /// Every design's workspace too (`--workspace N`), as `request` says.
+  /// Its actuators are checked against the nominal design (UnitError names one it lacks).
+  void setWorkspace(WorkspaceRequest request);
+  const std::optional<WorkspaceRequest>& workspace() const { return workspace_; }
+
   /// The scene with `overrides` applied (throws SceneError, UnitError).
   Scene scene(const std::vector<SceneOverride>& overrides) const;
   /// The design with `overrides` analysed; a design the reader rejects gets its message
@@ -63,6 +68,7 @@ class Study {
   YAML::Node tree_;
   Scene nominal_;
   ModelOptions model_;
+  std::optional<WorkspaceRequest> workspace_;
 };
 
 /// "sweep: 40 of 100 designs" on stderr, about ten times in a run; nothing when quiet.

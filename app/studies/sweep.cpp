@@ -139,10 +139,28 @@ std::string Sweep::header() const {
           "p (" + L + "/rad)", "X'Y'Z' dx (" + L + ")", "X'Y'Z' dy (" + L + ")", "X'Y'Z' dz (" + L + ")"})
       cols.push_back(m + ": " + q);
   }
+  if (study_.workspace())
+    for (const std::string& q : {std::string("converged"), "hull volume (" + L + "^3)", "alpha volume (" + L + "^3)", "x min (" + L + ")", "x max (" + L + ")",
+                                 "y min (" + L + ")", "y max (" + L + ")", "z min (" + L + ")", "z max (" + L + ")", std::string("max tilt (deg)"),
+                                 std::string("rank"), std::string("worst condition")})
+      cols.push_back("workspace: " + q);
   std::string line;
   for (const std::string& c : cols) line += (line.empty() ? "" : ",") + csvField(c);
   return line + "\n";
 }
+
+namespace {
+
+constexpr std::size_t kWorkspaceColumns = 12;
+
+Json workspaceJson(const WorkspaceOutcome& w) {
+  Json j{{"converged_fraction", w.convergedFraction}, {"hull_volume", w.hullVolume}, {"alpha_volume", w.alphaVolume}, {"max_tilt", w.maxTilt}, {"rank", w.rank}};
+  j["box"] = w.box ? Json(*w.box) : Json();
+  j["worst_condition"] = w.worstCondition ? Json(*w.worstCondition) : Json();
+  return j;
+}
+
+}  // namespace
 
 std::string Sweep::row(std::size_t i, const DesignOutcome& d) const {
   const std::vector<SceneOverride> inputs = design(i);
@@ -165,8 +183,9 @@ std::string Sweep::row(std::size_t i, const DesignOutcome& d) const {
                           {"translation", vec(m.translation)}});
       }
       j["motions"] = ms;
+      if (d.workspace) j["workspace"] = workspaceJson(*d.workspace);
     }
-    return jsonText(j) + "\n";
+    return jsonLine(j) + "\n";
   }
   std::vector<std::string> f{std::to_string(i)};
   for (const SceneOverride& o : inputs) {
@@ -188,8 +207,18 @@ std::string Sweep::row(std::size_t i, const DesignOutcome& d) const {
       f.push_back(m.p ? num(*m.p) : "");
       three(m.translation);
     }
+    if (d.workspace) {
+      const WorkspaceOutcome& w = *d.workspace;
+      f.push_back(num(w.convergedFraction));
+      f.push_back(num(w.hullVolume));
+      f.push_back(num(w.alphaVolume));
+      for (int k = 0; k < 6; ++k) f.push_back(w.box ? num((*w.box)[static_cast<std::size_t>(k)]) : "");
+      f.push_back(num(w.maxTilt));
+      f.push_back(std::to_string(w.rank));
+      f.push_back(w.worstCondition ? num(*w.worstCondition) : "");
+    }
   } else {
-    for (std::size_t k = 0; k < 3 + 11 * motions_.size(); ++k) f.push_back("");
+    for (std::size_t k = 0; k < 3 + 11 * motions_.size() + (study_.workspace() ? kWorkspaceColumns : 0); ++k) f.push_back("");
   }
   std::string line;
   for (const std::string& s : f) line += (line.empty() ? "" : ",") + s;
@@ -218,6 +247,7 @@ Json Sweep::describe() const {
               {"seed", options_.seed},
               {"format", options_.format},
               {"designs", size()},
+              {"workspace", study_.workspace() ? Json{{"samples", study_.workspace()->samples}, {"actuate", study_.workspace()->actuate}} : Json()},
               {"header", header()}};
 }
 

@@ -50,6 +50,17 @@ Json outcomeJson(const DesignOutcome& d) {
   return motions;
 }
 
+// What a sample's workspace comes to, in the order workspaceQuantityNames() names them.
+const std::vector<std::string>& workspaceQuantityNames() {
+  static const std::vector<std::string> names{"hull volume", "alpha volume", "max tilt", "worst condition", "converged"};
+  return names;
+}
+Json workspaceJson(const DesignOutcome& d) {
+  if (!d.workspace) return Json();
+  const WorkspaceOutcome& w = *d.workspace;
+  return Json::array({w.hullVolume, w.alphaVolume, w.maxTilt, w.worstCondition ? Json(*w.worstCondition) : Json(), w.convergedFraction});
+}
+
 // Quantile of sorted values, linearly interpolated between order statistics (Hyndman and
 // Fan's type 7, the default of R and NumPy).
 double quantile(const std::vector<double>& sorted, double q) {
@@ -180,7 +191,9 @@ std::vector<std::string> ToleranceStudy::sampleLines(std::size_t first, std::siz
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
     Json values = Json::array();
     for (double x : sample(first + k)) values.push_back(x);
-    lines.push_back(Json::array({first + k, values, outcomeJson(outcomes[k])}).dump());
+    Json line = Json::array({first + k, values, outcomeJson(outcomes[k])});
+    if (study_.workspace()) line.push_back(workspaceJson(outcomes[k]));
+    lines.push_back(line.dump());
   }
   return lines;
 }
@@ -233,7 +246,12 @@ Json ToleranceStudy::runDescription() const {
     for (const auto& x : nominalQ) nq_.push_back(x ? Json(*x) : Json());
     motions.push_back(Json{{"name", mo.name}, {"nominal", mo.failure.empty() ? nq_ : Json()}, {"failure", mo.failure}, {"sensitivities", sens}});
   }
+  Json workspace;
+  if (study_.workspace())
+    workspace = Json{{"samples", study_.workspace()->samples}, {"actuate", study_.workspace()->actuate}, {"nominal", workspaceJson(d[0])},
+                     {"length_unit", scene.units.length}};
   return Json{{"scene", study_.path()},
+              {"workspace", workspace},
               {"model", study_.model().model == MotionModel::Large ? "large" : "linear"},
               {"samples", options_.samples},
               {"seed", options_.seed},
@@ -334,6 +352,38 @@ Json toleranceReport(const Json& run, const std::vector<std::string>& lines) {
               {"parameters", params},
               {"motions", motions}};
   if (!firstFailure.empty()) report["first_failure"] = firstFailure;
+  if (run.contains("workspace") && !run["workspace"].is_null()) {
+    // Each sample's workspace: the statistics of its volumes, tilt and conditioning.
+    const std::vector<std::string>& wn = workspaceQuantityNames();
+    std::vector<std::vector<double>> wv(wn.size());
+    for (const std::string& line : lines) {
+      const Json s = Json::parse(line);
+      if (s.size() < 4 || !s.at(3).is_array()) continue;
+      for (std::size_t k = 0; k < wn.size(); ++k)
+        if (s.at(3).at(k).is_number()) wv[k].push_back(s.at(3).at(k).get<double>());
+    }
+    Json quantities = Json::array();
+    for (std::size_t k = 0; k < wn.size(); ++k) {
+      std::vector<double> v = wv[k];
+      const Json& nominal = run["workspace"]["nominal"];
+      Json q{{"name", wn[k]}, {"n", v.size()}, {"nominal", nominal.is_array() ? nominal[k] : Json()}};
+      if (v.size() >= 2) {
+        double sum = 0;
+        for (double x : v) sum += x - v.front();
+        const double mean = v.front() + sum / static_cast<double>(v.size());
+        double ss = 0;
+        for (double x : v) ss += (x - mean) * (x - mean);
+        std::sort(v.begin(), v.end());
+        q["mean"] = mean;
+        q["sd"] = std::sqrt(ss / static_cast<double>(v.size() - 1));
+        q["q05"] = quantile(v, 0.05);
+        q["q50"] = quantile(v, 0.50);
+        q["q95"] = quantile(v, 0.95);
+      }
+      quantities.push_back(q);
+    }
+    report["workspace"] = Json{{"samples", run["workspace"]["samples"]}, {"actuate", run["workspace"]["actuate"]}, {"quantities", quantities}};
+  }
   return report;
 }
 
@@ -371,6 +421,14 @@ std::string toleranceText(const Json& r) {
       if (shown++ == 5) break;
       out += fmt::format("    {:>5.1f} %  {}\n", 100.0 * k["share_of_c_variance"].get<double>(), k["parameter"].get<std::string>());
     }
+  }
+  if (r.contains("workspace")) {
+    const Json& w = r["workspace"];
+    out += fmt::format("\nWorkspace of each sample ({} samples of the actuation box; volumes in {}^3, tilt in deg)\n", w["samples"].get<std::size_t>(), L);
+    out += fmt::format("  {:<16} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "", "nominal", "mean", "sd", "5 %", "50 %", "95 %");
+    for (const Json& q : w["quantities"])
+      out += fmt::format("  {:<16} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}\n", q["name"].get<std::string>(), cell(q["nominal"]), cell(q.value("mean", Json())),
+                         cell(q.value("sd", Json())), cell(q.value("q05", Json())), cell(q.value("q50", Json())), cell(q.value("q95", Json())));
   }
   out += fmt::format("\nLengths in {}; c and the translations in {}, p in {}/rad, dtheta in rad.\n", L, L, L);
   return out;

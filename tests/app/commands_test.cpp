@@ -114,7 +114,7 @@ TEST_CASE("A value set with --set replaces a scene value as an edited file would
   }
 }
 
-TEST_CASE("A scene from standard input; a folder given as a scene says so", "[cli][stdin]") {
+TEST_CASE("A scene from standard input, a folder given as a scene says so", "[cli][stdin]") {
   TempDir tmp;
   const std::string scene = tmp.write("fig3.yaml", shippedScene("scenes/fig3-three-wires.yaml"));
   const Run piped = factstudio("analyze - --json", "", scene);

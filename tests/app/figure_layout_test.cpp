@@ -53,7 +53,7 @@ int inkOnBorder(const render::Image& img) {
 
 }  // namespace
 
-TEST_CASE("Every shipped view: labels and key overlap nothing, stay inside, sit by what they name; nothing drawn touches the edge", "[figures][layout]") {
+TEST_CASE("Every shipped view: labels and key overlap nothing, stay inside, sit by what they name, nothing drawn touches the edge", "[figures][layout]") {
   int views = 0, labels = 0;
   for (const auto& entry : fs::directory_iterator(testing::source("scenes"))) {
     if (entry.path().extension() != ".yaml") continue;
@@ -91,7 +91,7 @@ TEST_CASE("Every shipped view: labels and key overlap nothing, stay inside, sit 
   CHECK(labels >= 20);
 }
 
-TEST_CASE("annotate: labels of one point spread apart with leaders; a label with no room is listed in the key", "[figures][layout]") {
+TEST_CASE("annotate: labels of one point spread apart with leaders, a label with no room is listed in the key", "[figures][layout]") {
   geometry::Figure figure;
   figure.add("stage", geometry::cylinder({0, 0, 0}, {0, 0, 0.01}, 0.05, 16), geometry::style::kStage);
   for (int k = 1; k <= 12; ++k) figure.labels.push_back({"T" + std::to_string(k), {0.02, 0.0, 0.01}, geometry::style::kRotation});

@@ -151,7 +151,7 @@ TEST_CASE("turntable: an .mp4 through ffmpeg, and bad frame counts refused", "[t
   CHECK_FALSE(fs::exists(tmp.file("z.mp4")));
 }
 
-TEST_CASE("render: a stage mesh from a file replaces the generated plate; a missing mesh is a scene error", "[render][import]") {
+TEST_CASE("render: a stage mesh from a file replaces the generated plate, a missing mesh is a scene error", "[render][import]") {
   testing::TempDir tmp;
   // A 60 mm square stage plate as an OBJ, in mm, beside the scene.
   tmp.write("plate.obj", "v -30 -30 50\nv 30 -30 50\nv 30 30 50\nv -30 30 50\nv -30 -30 53\nv 30 -30 53\nv 30 30 53\nv -30 30 53\n"

@@ -37,7 +37,7 @@ TEST_CASE("parseQuantity: wrong or unknown units and non-numbers are explained",
   CHECK_THROWS_AS(UnitSystem::make("parsec", "N"), app::UnitError);
 }
 
-TEST_CASE("Reports keep small values: four decimals, or four significant digits below 0.001; round-off is 0", "[units][text]") {
+TEST_CASE("Reports keep small values: four decimals, or four significant digits below 0.001, round-off is 0", "[units][text]") {
   CHECK(app::decimalText(0.3693) == "0.3693");
   CHECK(app::decimalText(-0.0299) == "-0.0299");
   CHECK(app::decimalText(2.87e-5) == "2.870e-05");

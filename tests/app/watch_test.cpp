@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -106,7 +107,7 @@ void replaceInFile(const std::string& path, const std::string& from, const std::
 
 }  // namespace
 
-TEST_CASE("factstudio watch: a moved leg updates preview and report; a broken value shows on the page and the loop survives; Ctrl-C exits 0",
+TEST_CASE("factstudio watch: a moved leg updates preview and report, a broken value shows on the page and the loop survives, Ctrl-C exits 0",
           "[cli][watch]") {
   testing::TempDir tmp;
   const std::string scene = tmp.file("robot.yaml"), out = tmp.file("out"), log = tmp.file("watch.log");
@@ -146,7 +147,10 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report; a broken va
     replaceInFile(scene, "to: [27, 0, 50], diameter: 1,", "to: [27, 0, 50], diameter: abc,");
     REQUIRE(waitFor([&] { return testing::slurp(page).find("class=\"error\"") != std::string::npos; }));
     const std::string html = testing::slurp(page);
-    CHECK_THAT(html, Contains("robot.yaml:12:") && Contains("constraints[0].diameter"));
+    // The line of wire 1 in the shipped scene, where the broken diameter now is.
+    const std::string shipped = testing::slurp(testing::source("scenes/fig3-three-wires.yaml"));
+    const auto wireLine = 1 + std::count(shipped.begin(), shipped.begin() + static_cast<std::ptrdiff_t>(shipped.find("name: wire1")), '\n');
+    CHECK_THAT(html, Contains("robot.yaml:" + std::to_string(wireLine) + ":") && Contains("constraints[0].diameter"));
     CHECK_THAT(html, Contains("from the last good version"));
     CHECK_THAT(testing::slurp(log), Contains("constraints[0].diameter"));
     CHECK_THAT(testing::slurp(status), Contains("ok: false"));

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <random>
+#include <sstream>
 
 #include "app/model/workspace.h"
 #include "app/output/workspace_report.h"
@@ -305,7 +306,7 @@ TEST_CASE("factstudio workspace: bad input names the option and writes nothing",
   CHECK_FALSE(std::filesystem::exists(out));
 }
 
-TEST_CASE("A view may draw the workspace; its mistakes are located in the scene", "[workspace][cli]") {
+TEST_CASE("A view may draw the workspace, and its mistakes are located in the scene", "[workspace][cli]") {
   const testing::TempDir tmp;
   const std::string base = testing::slurp(source("scenes/fig10-tca-robot.yaml"));
   const auto withView = [&](const std::string& name, const std::string& workspace) {
@@ -333,4 +334,55 @@ TEST_CASE("A view may draw the workspace; its mistakes are located in the scene"
   testing::rejected(factstudio("analyze " + withView("both", "{samples: 10, grid: 3}")), "give samples or grid, not both");
   testing::rejected(factstudio("analyze " + withView("key", "{sample: 10}")), "sample");
   testing::rejected(factstudio("analyze " + withView("form", "{actuate: [leg1]}")), "expected NAME=a:b");
+}
+
+TEST_CASE("sweep --workspace: thicker legs bend less under the same chamber forces, so each reaches less", "[workspace][cli]") {
+  const testing::TempDir tmp;
+  const std::string scene = tmp.write("fig10-exact.yaml", exactFig10());
+  const Run r = factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.55:0.65:3' --workspace 1024 --format jsonl -q");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  std::vector<double> volumes, tilts;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    const Json j = Json::parse(line);
+    REQUIRE(j.contains("workspace"));
+    CHECK(j["workspace"]["converged_fraction"] == 1.0);
+    volumes.push_back(j["workspace"]["hull_volume"].get<double>());
+    tilts.push_back(j["workspace"]["max_tilt"].get<double>());
+  }
+  REQUIRE(volumes.size() == 3);
+  CHECK(volumes[0] > volumes[1]);
+  CHECK(volumes[1] > volumes[2]);
+  CHECK(tilts[0] > tilts[2]);
+  // The middle design's numbers are what `workspace` says of the scene with its diameter.
+  const Run w = factstudio("workspace " + scene + " --set 'constraints[*].diameter=0.6' --samples 1024 --no-figure --json -q -o " + tmp.file("w"));
+  REQUIRE(w.exitCode == 0);
+  CHECK(Json::parse(w.out)["convex_hull"]["volume"].get<double>() == Approx(volumes[1]).epsilon(1e-9));  // the grid value 0.55 + 0.05 in double
+  // The CSV has the workspace's columns, with their units.
+  const Run csv = factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.45:0.6:2' --workspace 300 -q");
+  CHECK_THAT(csv.out, Catch::Matchers::Contains("workspace: hull volume (in^3)"));
+  testing::rejected(factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.45:0.6:2' --actuate leg1=0:1psi -q"), "give --workspace N");
+  testing::rejected(factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.45:0.6:2' --workspace 10 --actuate leg7=0:1psi -q"), "no actuator 'leg7'");
+}
+
+TEST_CASE("tolerance --workspace: the spread of each sample's workspace, about the nominal one", "[workspace][cli]") {
+  const testing::TempDir tmp;
+  const std::string scene = tmp.write("fig10-exact.yaml", exactFig10());
+  const Run r = factstudio("tolerance " + scene + " --tolerance 'constraints[*].diameter=±3%' --samples 12 --workspace 300 --json -q");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const Json j = Json::parse(r.out);
+  REQUIRE(j.contains("workspace"));
+  const Json& q = j["workspace"]["quantities"];
+  REQUIRE(q.size() == 5);
+  CHECK(q[0]["name"] == "hull volume");
+  CHECK(q[0]["n"] == 12);
+  CHECK(q[0]["q05"].get<double>() <= q[0]["q50"].get<double>());
+  CHECK(q[0]["q50"].get<double>() <= q[0]["q95"].get<double>());
+  CHECK(q[0]["sd"].get<double>() > 0.0);
+  CHECK(q[0]["mean"].get<double>() == Approx(q[0]["nominal"].get<double>()).epsilon(0.1));
+  const Run w = factstudio("workspace " + scene + " --samples 300 --no-figure --json -q -o " + tmp.file("w"));
+  REQUIRE(w.exitCode == 0);
+  CHECK(Json::parse(w.out)["convex_hull"]["volume"].get<double>() == q[0]["nominal"].get<double>());
 }

@@ -94,7 +94,7 @@ TEST_CASE("Fig. 6: two wires give 4 DOF, 2 constraints and a 2DOF Type 2 AFS hal
   CHECK(solveLoads(a.afs, Twist::translation(Vec3(0, 0, 1e-4))).inSpace);
 }
 
-TEST_CASE("Fig. 7: the Stewart platform has 0 DOF and an AFS of every twist; Eq. (16) is exact", "[actuation][paper]") {
+TEST_CASE("Fig. 7: the Stewart platform has 0 DOF and an AFS of every twist, Eq. (16) is exact", "[actuation][paper]") {
   const Analysis a = analyze(testing::stewartPlatform());
   CHECK(a.dof() == 0);
   CHECK(a.pfsType.name == "0DOF Type 1");

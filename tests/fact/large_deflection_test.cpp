@@ -115,7 +115,7 @@ TEST_CASE("Refining the rods changes the Fig. 10 9.3 psi result by less than 1e-
   CHECK((tip[0] - tip[1]).norm() < 1e-4 * kInch);
 }
 
-TEST_CASE("Equal chamber pressures do not twist a TCA; turning the chambers by 120 deg turns the motion with them") {
+TEST_CASE("Equal chamber pressures do not twist a TCA, turning the chambers by 120 deg turns the motion with them") {
   // A single TCA whose stage is its free end, leaning so that nothing lines up with the axes.
   Mechanism m;
   Constraint tca = testing::wire("tca", Vec3(0.01, -0.02, 0.0), Vec3(0.03, 0.0, 0.12), 0.5298 * kInch, 316e3, 117.55e3);

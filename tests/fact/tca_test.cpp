@@ -85,7 +85,7 @@ TEST_CASE("turning the chamber phase by 120 deg turns the predicted motion by 12
   CHECK(before.angular().norm() > 0.0);
 }
 
-TEST_CASE("solveBoundedLoads: chamber forces stay non-negative; a pull is out of reach", "[tca]") {
+TEST_CASE("solveBoundedLoads: chamber forces stay non-negative, a pull is out of reach", "[tca]") {
   Mechanism m = testing::fig10Robot();
   for (Constraint& c : m.constraints) c.loads = chamberLoads(c, kChambers);
   const Analysis a = analyze(m);

@@ -89,7 +89,7 @@ TEST_CASE("The serpentine order of a grid steps one level of one axis at a time,
   }
 }
 
-TEST_CASE("A zonotope's volume: a box's is its product; a cube swept along its diagonal adds the hexagon it casts times the sweep") {
+TEST_CASE("A zonotope's volume: a box's is its product, and a cube swept along its diagonal adds the hexagon it casts times the sweep") {
   Eigen::Matrix3Xd box(3, 3);
   box << 2, 0, 0, 0, 3, 0, 0, 0, 0.5;
   CHECK(zonotopeVolume(box) == Approx(3.0).epsilon(1e-15));
