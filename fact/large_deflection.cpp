@@ -524,8 +524,9 @@ RobotLoading ActuationBasis::at(const Eigen::VectorXd& alpha) const {
 }
 
 ActuatedRobot::ActuatedRobot(LargeDeflectionSolver solver, ActuationBasis basis)
-    : solver_(std::move(solver)), basis_(std::move(basis)), alpha_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(basis_.directions.size()))) {
+    : solver_(std::move(solver)), start_(solver_), basis_(std::move(basis)), alpha_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(basis_.directions.size()))) {
   solver_.loading_ = basis_.base;
+  start_.loading_ = basis_.base;
 }
 
 const RobotEquilibrium& ActuatedRobot::equilibrium() {
@@ -707,13 +708,24 @@ ActuatedEquilibrium ActuatedRobot::solve(const Eigen::VectorXd& alpha) {
       return out;
     }
   }
-  // Continuation from where the robot stands; on failure it stays where it got to.
+  // Continuation from where the robot stands. Where that path meets a limit point, the
+  // sample is solved as a motion is, from the start along the straight line to it: what a
+  // sample is does not depend on the way the walk came to it, except where that path too
+  // turns back (then the robot stays where it did, and the limit is reported).
   const RobotLoading target = basis_.at(alpha);
   const Eigen::VectorXd from = alpha_;
   out.report = solver_.solve(target);
-  legsCurrent_ = true;
   alpha_ = from + out.report.loadReached * (alpha - from);
-  if (!out.report.converged) solver_.loading_ = basis_.at(alpha_);
+  if (!out.report.converged) {
+    LargeDeflectionSolver fresh = start_;
+    const int tried = out.report.iterations;
+    out.report = fresh.solve(target);
+    out.report.iterations += tried;
+    solver_ = std::move(fresh);
+    alpha_ = out.report.loadReached * alpha;
+    if (!out.report.converged) solver_.loading_ = basis_.at(alpha_);
+  }
+  legsCurrent_ = true;
   refresh(sys);
   out.alphaReached = alpha_;
   out.poseSensitivity = poseOf(sys);

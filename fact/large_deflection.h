@@ -199,8 +199,10 @@ struct ActuatedEquilibrium {
 /// and Newton corrects. The step is kept only under solve()'s checks that it stayed on the
 /// branch it started on (Newton converged, no block of the Jacobian changed sign, the
 /// corrector ended near the predictor, the tangent turned little); a step that fails them
-/// is taken by solve()'s continuation instead, which finds and reports limit points. Leg
-/// shapes are integrated only when asked for (equilibrium()).
+/// is taken by solve()'s continuation instead, which finds and reports limit points; where
+/// it meets one, the sample is solved from alpha = 0 along the straight line to it, as a
+/// motion is, so that a sample does not depend on the way the walk came to it unless that
+/// path too turns back. Leg shapes are integrated only when asked for (equilibrium()).
 class ActuatedRobot {
  public:
   /// `solver` stands at an equilibrium of `basis.base` (alpha = 0).
@@ -223,6 +225,7 @@ class ActuatedRobot {
   Eigen::Matrix<double, 6, Eigen::Dynamic> poseOf(const LargeDeflectionSolver::System& sys) const;
 
   LargeDeflectionSolver solver_;
+  LargeDeflectionSolver start_;  ///< at alpha = 0, where a sample past a limit point is solved from
   ActuationBasis basis_;
   Eigen::VectorXd alpha_;  ///< where the solver stands
   Eigen::MatrixXd dzda_;   ///< at alpha_; empty: not known (singular, or not yet computed)

@@ -386,3 +386,39 @@ TEST_CASE("tolerance --workspace: the spread of each sample's workspace, about t
   REQUIRE(w.exitCode == 0);
   CHECK(Json::parse(w.out)["convex_hull"]["volume"].get<double>() == q[0]["nominal"].get<double>());
 }
+
+TEST_CASE("workspace: a sample past a limit point is kept and marked, and a motion solved from rest meets the limit there too", "[workspace][repetition]") {
+  // Fig. 10 on thinner legs (0.45 in) with the chambers' blocked force held: near the top of
+  // its range the path from rest to some pressures turns back (a leg buckles).
+  std::string text = exactFig10();
+  for (std::size_t k = text.find("diameter: 0.5298"); k != std::string::npos; k = text.find("diameter: 0.5298", k)) text.replace(k, 16, "diameter: 0.45");
+  const app::Scene scene = app::parseScene(text, "fig10-thin.yaml");
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  app::WorkspaceOptions o;
+  o.axes = app::workspaceAxes(scene, {});
+  o.samples = 1024;
+  o.point = scene.mechanism.referencePoint;
+  const Solved s = solveAll(scene, app::Workspace(scene, a, scene.model, o));
+  std::vector<const app::WorkspaceSample*> limits;
+  for (const app::WorkspaceSample& x : s.samples)
+    if (x.limitPoint) limits.push_back(&x);
+  REQUIRE(limits.size() >= 5);
+  CHECK(s.samples.size() == 1024);  // kept, every one
+  CHECK(s.summary["limit_points"] == limits.size());
+  CHECK(s.summary["converged"] == 1024 - limits.size());
+  app::LargeDeflectionModel cold(scene, a, scene.model);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const app::WorkspaceSample& x = *limits[k * limits.size() / 3];
+    CHECK_FALSE(x.converged);
+    CHECK(x.singularValues.size() == 0);
+    std::vector<app::LargeDeflectionModel::Term> terms;
+    for (std::size_t axis = 0; axis < 9; ++axis) {
+      const std::size_t i = axis / 3, c = axis % 3;
+      terms.push_back({i, c, scene.tcas[i].chamberForce(c, cold.calibrationFor(i).force(x.actuation[static_cast<Eigen::Index>(axis)]))});
+    }
+    const app::LargeMotion m = cold.solve(terms);
+    INFO("sample " << x.index);
+    CHECK_FALSE(m.converged);
+    CHECK(m.limitPoint.has_value());
+  }
+}

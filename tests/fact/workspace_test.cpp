@@ -70,7 +70,8 @@ TEST_CASE("The Hilbert order visits a grid's cells so that each is next to the o
 }
 
 TEST_CASE("The serpentine order of a grid steps one level of one axis at a time, and visits every point once") {
-  for (auto [n, d] : {std::pair{3, 4}, std::pair{2, 9}, std::pair{5, 2}}) {
+  for (const std::pair<int, int>& grid : {std::pair{3, 4}, std::pair{2, 9}, std::pair{5, 2}}) {
+    const int n = grid.first, d = grid.second;  // levels, axes (named, not bound: the lambda below takes them)
     const std::vector<std::size_t> order = serpentineOrder(n, d);
     const auto total = static_cast<std::size_t>(std::pow(n, d));
     REQUIRE(order.size() == total);
