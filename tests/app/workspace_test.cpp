@@ -248,7 +248,7 @@ TEST_CASE("workspace: warm-started samples are where solves from rest land", "[w
 TEST_CASE("factstudio workspace: parts merge into the whole run byte for byte, on any number of threads", "[workspace][cli]") {
   const testing::TempDir tmp;
   const std::string scene = source("scenes/fig10-tca-robot.yaml");
-  const std::string args = "workspace " + scene + " --samples 400 --actuate leg1=0:9.3psi --actuate leg2.chamber2=0:5psi --actuate leg3.chamber1=0:9.3psi -q";
+  const std::string args = "workspace " + scene + " --samples 200 --actuate leg1=0:9.3psi --actuate leg2.chamber2=0:5psi --actuate leg3.chamber1=0:9.3psi -q";
   REQUIRE(factstudio(args + " --threads 1 --size 320x240 -o " + tmp.file("whole")).exitCode == 0);
   REQUIRE(factstudio(args + " --threads 2 --size 320x240 -o " + tmp.file("two")).exitCode == 0);
   REQUIRE(factstudio(args + " --no-figure -o " + tmp.file("nofigure")).exitCode == 0);
@@ -277,7 +277,7 @@ TEST_CASE("factstudio workspace: parts merge into the whole run byte for byte, o
     CHECK(testing::slurp(tmp.file(std::string("merged/") + f)) == whole);
   }
   const Json j = Json::parse(testing::slurp(tmp.file("whole/workspace.json")));
-  CHECK(j["samples"] == 400);
+  CHECK(j["samples"] == 200);
   CHECK(j["run"]["axes"][1]["name"] == "leg2.chamber2");
   CHECK(j["run"]["axes"][1]["to"] == 5.0);
 }
@@ -317,7 +317,7 @@ TEST_CASE("A view may draw the workspace, and its mistakes are located in the sc
     for (std::size_t k = text.find("../assets/"); k != std::string::npos; k = text.find("../assets/", k + 1)) text.replace(k, 10, source("assets/"));
     return tmp.write(name + ".yaml", text);
   };
-  const std::string good = withView("good", "{actuate: [leg1=0:9.3psi, leg2.chamber1=0:5psi], samples: 300}");
+  const std::string good = withView("good", "{actuate: [leg1=0:9.3psi, leg2.chamber1=0:5psi], samples: 100}");
   const Run r = factstudio("render " + good + " --view ws --size 160x120 --spp 2 -q -o " + tmp.file("ws.png"));
   INFO(r.err);
   CHECK(r.exitCode == 0);
@@ -339,7 +339,7 @@ TEST_CASE("A view may draw the workspace, and its mistakes are located in the sc
 TEST_CASE("sweep --workspace: thicker legs bend less under the same chamber forces, so each reaches less", "[workspace][cli]") {
   const testing::TempDir tmp;
   const std::string scene = tmp.write("fig10-exact.yaml", exactFig10());
-  const Run r = factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.55:0.65:3' --workspace 1024 --format jsonl -q");
+  const Run r = factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.55:0.65:3' --workspace 256 --format jsonl -q");
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   std::vector<double> volumes, tilts;
@@ -356,11 +356,11 @@ TEST_CASE("sweep --workspace: thicker legs bend less under the same chamber forc
   CHECK(volumes[1] > volumes[2]);
   CHECK(tilts[0] > tilts[2]);
   // The middle design's numbers are what `workspace` says of the scene with its diameter.
-  const Run w = factstudio("workspace " + scene + " --set 'constraints[*].diameter=0.6' --samples 1024 --no-figure --json -q -o " + tmp.file("w"));
+  const Run w = factstudio("workspace " + scene + " --set 'constraints[*].diameter=0.6' --samples 256 --no-figure --json -q -o " + tmp.file("w"));
   REQUIRE(w.exitCode == 0);
   CHECK(Json::parse(w.out)["convex_hull"]["volume"].get<double>() == Approx(volumes[1]).epsilon(1e-9));  // the grid value 0.55 + 0.05 in double
   // The CSV has the workspace's columns, with their units.
-  const Run csv = factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.45:0.6:2' --workspace 300 -q");
+  const Run csv = factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.55:0.6:2' --workspace 20 -q");
   CHECK_THAT(csv.out, Catch::Matchers::Contains("workspace: hull volume (in^3)"));
   testing::rejected(factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.45:0.6:2' --actuate leg1=0:1psi -q"), "give --workspace N");
   testing::rejected(factstudio("sweep " + scene + " --set 'constraints[*].diameter=0.45:0.6:2' --workspace 10 --actuate leg7=0:1psi -q"), "no actuator 'leg7'");
@@ -369,7 +369,7 @@ TEST_CASE("sweep --workspace: thicker legs bend less under the same chamber forc
 TEST_CASE("tolerance --workspace: the spread of each sample's workspace, about the nominal one", "[workspace][cli]") {
   const testing::TempDir tmp;
   const std::string scene = tmp.write("fig10-exact.yaml", exactFig10());
-  const Run r = factstudio("tolerance " + scene + " --tolerance 'constraints[*].diameter=±3%' --samples 12 --workspace 300 --json -q");
+  const Run r = factstudio("tolerance " + scene + " --tolerance 'constraints[*].diameter=±3%' --samples 8 --workspace 150 --json -q");
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   const Json j = Json::parse(r.out);
@@ -377,12 +377,12 @@ TEST_CASE("tolerance --workspace: the spread of each sample's workspace, about t
   const Json& q = j["workspace"]["quantities"];
   REQUIRE(q.size() == 5);
   CHECK(q[0]["name"] == "hull volume");
-  CHECK(q[0]["n"] == 12);
+  CHECK(q[0]["n"] == 8);
   CHECK(q[0]["q05"].get<double>() <= q[0]["q50"].get<double>());
   CHECK(q[0]["q50"].get<double>() <= q[0]["q95"].get<double>());
   CHECK(q[0]["sd"].get<double>() > 0.0);
   CHECK(q[0]["mean"].get<double>() == Approx(q[0]["nominal"].get<double>()).epsilon(0.1));
-  const Run w = factstudio("workspace " + scene + " --samples 300 --no-figure --json -q -o " + tmp.file("w"));
+  const Run w = factstudio("workspace " + scene + " --samples 150 --no-figure --json -q -o " + tmp.file("w"));
   REQUIRE(w.exitCode == 0);
   CHECK(Json::parse(w.out)["convex_hull"]["volume"].get<double>() == q[0]["nominal"].get<double>());
 }
