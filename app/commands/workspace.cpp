@@ -114,6 +114,7 @@ int run(const Options& o) {
     rs.validate();
   }
   const Workspace w(scene, a, scene.model, wo);
+  w.solver();  // a robot with no equilibrium to start from fails here, before anything is written
   const Json run = workspaceRun(scene, w, scene.model, o.format);
   const std::optional<double> alpha = o.alpha > 0 ? std::optional<double>(o.alpha) : std::nullopt;
 

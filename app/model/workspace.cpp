@@ -280,8 +280,8 @@ Workspace::Solver::Solver(const Workspace& w) : w_(w) {
     std::vector<LargeDeflectionModel::Term> units;
     for (const Chamber& c : directions_) units.push_back({c.constraint, c.load, 1.0});
     LargeDeflectionModel::Start s = model_->startFor(units);
-    startConverged_ = s.converged;
-    startMessage_ = s.message;
+    // Every block starts there: without it no sample has anything to continue from.
+    if (!s.converged) throw UnitError(scene.path + ": workspace: the robot finds no equilibrium to start from, " + s.message);
     basis_ = s.basis;
     start_.emplace(std::move(s.solver));
     return;
@@ -375,10 +375,6 @@ WorkspaceSample Workspace::Solver::solve(std::size_t index, bool firstOfBlock) {
     s.twist = w.z();
     dPose = linear_;
   } else {
-    if (!startConverged_) {
-      s.converged = false;
-      return s;
-    }
     if (firstOfBlock || !robot_) robot_ = std::make_unique<fact::ActuatedRobot>(*start_, basis_);
     const fact::ActuatedEquilibrium e = robot_->solve(alpha);
     s.converged = e.report.converged;
@@ -422,7 +418,6 @@ Workspace::Pose Workspace::poseAt(const Eigen::VectorXd& values) const {
     out.stage = fact::RigidTransform(fact::exp(fact::Twist(fact::Vec3(t.head<3>()), fact::Vec3::Zero())).rotation(), t.tail<3>());
     return out;
   }
-  if (!s.startConverged_) return out;
   fact::ActuatedRobot robot(*s.start_, s.basis_);
   out.converged = robot.solve(s.coordinates(values, nullptr)).report.converged;
   const fact::RobotEquilibrium& e = robot.equilibrium();

@@ -103,7 +103,9 @@ class Workspace {
   std::size_t size() const { return order_.size(); }
   std::size_t blocks() const { return (size() + kWorkspaceBlock - 1) / kWorkspaceBlock; }
   /// The samples of block b, in path order. Independent of the other blocks: blocks may be
-  /// solved on several threads at once (each thread with its own Workspace::Solver).
+  /// solved on several threads at once (each thread with its own Workspace::Solver). A
+  /// solver throws UnitError when the robot finds no equilibrium to start from (under its
+  /// weight, or at its operating point).
   class Solver;
   std::unique_ptr<Solver> solver() const;
   std::vector<WorkspaceSample> block(Solver& solver, std::size_t b) const;
@@ -157,8 +159,6 @@ class Workspace::Solver {
   std::vector<double> operatingForce_;  ///< per constraint: the TCA's force at its operating pressure
   std::optional<fact::LargeDeflectionSolver> start_;  ///< at the base equilibrium
   fact::ActuationBasis basis_;
-  bool startConverged_ = true;
-  std::string startMessage_;
   std::unique_ptr<fact::ActuatedRobot> robot_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> linear_;  ///< linear model: the twist per unit of each direction (else empty)
 };

@@ -301,6 +301,15 @@ TEST_CASE("factstudio workspace: bad input names the option and writes nothing",
   bad("--point '1 psi,0,0'", "--point '1 psi,0,0': its x coordinate");
   bad("--point 1,2", "expected X,Y,Z");
   bad("--samples 10 --grid 3", "not both");
+  // A robot that cannot stand under its own weight has nothing to start its samples from.
+  std::string heavy = exactFig10();
+  const auto swap = [&](const std::string& from, const std::string& to) { heavy.replace(heavy.find(from), from.size(), to); };
+  swap("model: large", "model: large\ngravity: [0, 0, -1 g0]");
+  swap("stage: {reference_point: [0, 0, 4.88]}", "stage: {reference_point: [0, 0, 4.88], mass: 50 kg}");
+  const std::string heavyScene = tmp.write("heavy.yaml", heavy);
+  const Run h = factstudio("workspace " + heavyScene + " --samples 10 --no-figure -o " + out);
+  testing::rejected(h, "heavy.yaml: workspace: the robot finds no equilibrium to start from, under its own weight alone");
+  CHECK_FALSE(std::filesystem::exists(out));
   const Run r = factstudio("workspace " + scene + " --size 0x10 -o " + out);
   testing::rejected(r, "0x10");
   CHECK_FALSE(std::filesystem::exists(out));
