@@ -70,6 +70,24 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
+// The sample mean, standard deviation and 5/50/95 % quantiles of `v` into `q` (two
+// samples at least). The mean is shifted by the first sample: exact when every sample is
+// the same, and without the cancellation of a small spread about a large mean.
+void addStatistics(Json& q, std::vector<double> v) {
+  if (v.size() < 2) return;
+  double shiftedSum = 0;
+  for (double x : v) shiftedSum += x - v.front();
+  const double mean = v.front() + shiftedSum / static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  std::sort(v.begin(), v.end());
+  q["mean"] = mean;
+  q["sd"] = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  q["q05"] = quantile(v, 0.05);
+  q["q50"] = quantile(v, 0.50);
+  q["q95"] = quantile(v, 0.95);
+}
+
 }  // namespace
 
 const std::vector<std::string>& toleranceQuantities() {
@@ -312,21 +330,7 @@ Json toleranceReport(const Json& run, const std::vector<std::string>& lines) {
         if (k < 3) shareOfC[j] += part;
       }
       q["predicted_sd"] = known ? Json(std::sqrt(predicted)) : Json();
-      if (v.size() >= 2) {
-        // Shifted by the first sample: exact when every sample is the same, and without the
-        // cancellation of a small spread about a large mean.
-        double shiftedSum = 0;
-        for (double x : v) shiftedSum += x - v.front();
-        const double mean = v.front() + shiftedSum / static_cast<double>(v.size());
-        double ss = 0;
-        for (double x : v) ss += (x - mean) * (x - mean);
-        std::sort(v.begin(), v.end());
-        q["mean"] = mean;
-        q["sd"] = std::sqrt(ss / static_cast<double>(v.size() - 1));
-        q["q05"] = quantile(v, 0.05);
-        q["q50"] = quantile(v, 0.50);
-        q["q95"] = quantile(v, 0.95);
-      }
+      addStatistics(q, std::move(v));
       quantities.push_back(q);
     }
     const double total = std::accumulate(shareOfC.begin(), shareOfC.end(), 0.0);
@@ -367,19 +371,7 @@ Json toleranceReport(const Json& run, const std::vector<std::string>& lines) {
       std::vector<double> v = wv[k];
       const Json& nominal = run["workspace"]["nominal"];
       Json q{{"name", wn[k]}, {"n", v.size()}, {"nominal", nominal.is_array() ? nominal[k] : Json()}};
-      if (v.size() >= 2) {
-        double sum = 0;
-        for (double x : v) sum += x - v.front();
-        const double mean = v.front() + sum / static_cast<double>(v.size());
-        double ss = 0;
-        for (double x : v) ss += (x - mean) * (x - mean);
-        std::sort(v.begin(), v.end());
-        q["mean"] = mean;
-        q["sd"] = std::sqrt(ss / static_cast<double>(v.size() - 1));
-        q["q05"] = quantile(v, 0.05);
-        q["q50"] = quantile(v, 0.50);
-        q["q95"] = quantile(v, 0.95);
-      }
+      addStatistics(q, std::move(v));
       quantities.push_back(q);
     }
     report["workspace"] = Json{{"samples", run["workspace"]["samples"]}, {"actuate", run["workspace"]["actuate"]}, {"quantities", quantities}};
