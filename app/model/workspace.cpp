@@ -137,13 +137,20 @@ std::vector<WorkspaceAxis> workspaceAxes(const Scene& scene, const std::vector<s
       if (!chambered(scene, i)) continue;
       const auto r = pressureRange(scene, i);
       if (!r) continue;
+      // At an operating point, the pressures around it that the table holds on both sides.
+      double lo = r->first, hi = r->second;
+      if (const auto p0 = scene.tcas[i].operatingPressure) {
+        const double half = std::min(*p0 - lo, hi - *p0);
+        lo = *p0 - half;
+        hi = *p0 + half;
+      }
       for (std::size_t k = 0; k < 3; ++k) {
         WorkspaceAxis a;
         a.name = fmt::format("{}.chamber{}", cs[i].name, k + 1);
         a.constraint = i;
         a.weight[k] = 1.0;
-        a.lo = r->first;
-        a.hi = r->second;
+        a.lo = lo;
+        a.hi = hi;
         axes.push_back(a);
       }
     }

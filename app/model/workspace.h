@@ -46,7 +46,8 @@ struct WorkspaceAxis {
 std::vector<std::string> workspaceActuators(const Scene& scene);
 
 /// The axes `--actuate NAME=a:b` asks for (empty: every chamber of every TCA with a
-/// calibration, each over its calibration's range). NAME is a TCA (its chambers alike), a
+/// calibration, each over its calibration's range, or at an operating point over the
+/// pressures around it that the table holds on both sides). NAME is a TCA (its chambers alike), a
 /// TCA's chamber (`leg1.chamber2`), an actuation entry with pressures (its pattern scaled
 /// by a number), or a constraint whose load an actuation entry drives (a wire's force); a
 /// pressure range must lie in the calibration. Throws UnitError naming the option.
