@@ -352,12 +352,16 @@ void drawWorkspaceView(geometry::DrawOptions& o, const Scene& scene, const fact:
   } catch (const UnitError& e) {
     throw SceneError(spec.where, "views." + view.name + ".workspace", e.what());
   }
-  const Json run = workspaceRun(scene, *w, model, "csv");
-  WorkspaceSummary summary(run);
-  const auto solver = w->solver();
-  for (std::size_t b = 0; b < w->blocks(); ++b)
-    for (const WorkspaceSample& sample : w->block(*solver, b)) summary.add(workspaceRow(run, scene.units, sample));
+  const WorkspaceSummary summary = summariseWorkspace(scene, *w, workspaceRun(scene, *w, model, "csv"));
   addWorkspaceDrawing(o, scene, *w, summary, summary.finish(std::nullopt));
+}
+
+WorkspaceSummary summariseWorkspace(const Scene& scene, const Workspace& w, const Json& run) {
+  WorkspaceSummary summary(run);
+  const auto solver = w.solver();
+  for (std::size_t b = 0; b < w.blocks(); ++b)
+    for (const WorkspaceSample& s : w.block(*solver, b)) summary.add(workspaceRow(run, scene.units, s));
+  return summary;
 }
 
 void showWorkspace(geometry::Figure& fig) {

@@ -73,6 +73,10 @@ void addWorkspaceDrawing(geometry::DrawOptions& o, const Scene& scene, const Wor
 /// After drawFigure: the stage at rest made a sheet, so that the workspace shows through it.
 void showWorkspace(geometry::Figure& fig);
 
+/// Every block of `w` solved on this thread, its rows (as workspaceRow writes them) added to
+/// a summary of `run`: what a view or a study's design needs of a workspace.
+WorkspaceSummary summariseWorkspace(const Scene& scene, const Workspace& w, const Json& run);
+
 /// The summary as text, for the terminal.
 std::string workspaceSummaryText(const Json& summary);
 

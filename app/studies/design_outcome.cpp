@@ -54,12 +54,7 @@ WorkspaceOutcome workspaceOf(const Scene& scene, const fact::Analysis& a, const 
   wo.samples = request.samples;
   wo.point = scene.mechanism.referencePoint;
   const Workspace w(scene, a, options, wo);
-  const Json run = workspaceRun(scene, w, options, "csv");
-  WorkspaceSummary summary(run);
-  const auto solver = w.solver();
-  for (std::size_t b = 0; b < w.blocks(); ++b)
-    for (const WorkspaceSample& s : w.block(*solver, b)) summary.add(workspaceRow(run, scene.units, s));
-  const Json j = summary.finish(std::nullopt);
+  const Json j = summariseWorkspace(scene, w, workspaceRun(scene, w, options, "csv")).finish(std::nullopt);
   WorkspaceOutcome out;
   out.convergedFraction = j.at("converged_fraction").get<double>();
   out.hullVolume = j.at("convex_hull").at("volume").get<double>();
