@@ -88,6 +88,14 @@ long statusVersion(const std::string& file) {
   return std::regex_search(s, m, re) ? std::stol(m[1].str()) : -1;
 }
 
+// The version the page was written at (it reloads when status.js says another).
+long pageVersion(const std::string& file) {
+  std::smatch m;
+  const std::string s = testing::slurp(file);
+  static const std::regex re("version !== ([0-9]+)");
+  return std::regex_search(s, m, re) ? std::stol(m[1].str()) : -2;
+}
+
 // The x of wire1's ground end in the last analysis written, or NaN before there is one.
 double wire1X(const std::string& analysis) {
   try {
@@ -134,13 +142,15 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report, a broken va
   SECTION("edit, break, fix, stop") {
     // Move wire 1 out by 2 mm: the report and the page show the new numbers, and the preview is redrawn.
     const auto previewTime = std::filesystem::last_write_time(preview);
+    REQUIRE(waitFor([&] { return statusVersion(status) == pageVersion(page); }));
     const long before = statusVersion(status);
     replaceInFile(scene, "from: [25, 0, 0], to: [25, 0, 50]", "from: [27, 0, 0], to: [27, 0, 50]");
     REQUIRE(waitFor([&] { return wire1X(analysis) == 27.0; }));
     CHECK(testing::slurp(analysis) != firstReport);
     REQUIRE(waitFor([&] { return testing::slurp(page).find("(27.0000, 0.0000, 0.0000)") != std::string::npos; }));
     CHECK(std::filesystem::last_write_time(preview) != previewTime);
-    CHECK(statusVersion(status) > before);
+    // status.js is written after the page (it is what tells an open page to reload).
+    CHECK(waitFor([&] { return statusVersion(status) > before; }));
 
     // A broken value: the error, with file, line and field, on the page and on stderr; the
     // loop stays alive and the last good images and report stay.
