@@ -24,9 +24,9 @@ configure_file(commands/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ap
 
 add_library(factstudio_app
   scene/scene.cpp scene/scene_paths.cpp scene/points_file.cpp scene/desired_motions.cpp
-  output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp output/unit_json.cpp output/workspace_report.cpp
+  output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp output/workspace_report.cpp
   studies/design_outcome.cpp studies/study.cpp studies/shards.cpp studies/sweep.cpp studies/tolerance.cpp studies/tolerance_figures.cpp studies/fit.cpp
-  watch/watch.cpp)
+  watch/watch.cpp web/live_robot.cpp)
 add_library(FactStudio::app ALIAS factstudio_app)
 target_link_libraries(factstudio_app PUBLIC FactStudio::model FactStudio::render nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt factstudio_warnings)
 

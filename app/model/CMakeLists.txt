@@ -7,7 +7,7 @@
 # the rest (docs/api.md); tests/install/consumer/fig10_pose.cpp shows it.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_library(factstudio_model STATIC motions.cpp model_json.cpp synthesized_scene.cpp workspace.cpp ../scene/units.cpp ../scene/scene_types.cpp)
+add_library(factstudio_model STATIC motions.cpp model_json.cpp unit_json.cpp synthesized_scene.cpp workspace.cpp ../scene/units.cpp ../scene/scene_types.cpp)
 add_library(FactStudio::model ALIAS factstudio_model)
 set_target_properties(factstudio_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(factstudio_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <tuple>
 
-#include "app/output/unit_json.h"
+#include "app/model/unit_json.h"
 #include "fact/screw.h"
 
 namespace app {

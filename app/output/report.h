@@ -11,7 +11,7 @@
 #include <string>
 
 #include "app/model/motions.h"
-#include "app/output/unit_json.h"
+#include "app/model/unit_json.h"
 #include "app/scene/scene.h"
 #include "fact/analysis.h"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/output/unit_json.h"
+#include "app/model/unit_json.h"
 #include "app/scene/desired_motions.h"
 #include "fact/synthesis.h"
 

@@ -2,7 +2,7 @@
 
 #include "app/model/motions.h"
 #include "app/model/workspace.h"
-#include "app/output/unit_json.h"
+#include "app/model/unit_json.h"
 #include "app/output/workspace_report.h"
 #include "fact/analysis.h"
 #include "fact/mechanism.h"

@@ -1,4 +1,4 @@
-#include "app/output/unit_json.h"
+#include "app/model/unit_json.h"
 
 #include <cmath>
 
