@@ -61,6 +61,7 @@ if(FACT_BUILD_APP)
   add_subdirectory(render)
   add_subdirectory(app)
   add_subdirectory(web)
+  add_subdirectory(app/web)
 endif()
 
 if(FACT_BUILD_TESTS)
