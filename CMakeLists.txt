@@ -11,6 +11,7 @@ option(FACT_BUILD_APP "Build the factstudio program and its modules (needs Embre
 option(FACT_BUILD_MODEL "Build the studio's model library FactStudio::model (Eigen and header-only fmt; on with the app)" ON)
 option(FACT_BUILD_TESTS "Build the Catch2 test suites" ${FACT_TOP_LEVEL})
 option(FACT_BUILD_BENCH "Build the Google Benchmark programs" ${FACT_TOP_LEVEL})
+option(FACT_BUILD_LIVE "Build the 3D views' live solver (WebAssembly, when emcc is found)" ON)
 option(FACT_INSTALL "Install rules and packaging" ${FACT_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 17)
@@ -61,7 +62,9 @@ if(FACT_BUILD_APP)
   add_subdirectory(render)
   add_subdirectory(app)
   add_subdirectory(web)
-  add_subdirectory(app/web)
+  if(FACT_BUILD_LIVE)
+    add_subdirectory(app/web)
+  endif()
 endif()
 
 if(FACT_BUILD_TESTS)

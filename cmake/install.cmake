@@ -4,6 +4,7 @@
 #   <libdir>/libfact.{a,so}            include/factstudio/fact/*.h
 #   <libdir>/cmake/FactStudio/         <libdir>/pkgconfig/factstudio.pc
 #   share/factstudio/viewer.js         share/factstudio/examples/{scenes,assets}
+#   share/factstudio/factstudio-live.js (built with Emscripten only)
 #   share/man/man1/factstudio.1        bash and zsh completion
 #   share/doc/factstudio/              README, LICENSE, CHANGELOG, docs/
 include(CMakePackageConfigHelpers)
@@ -42,6 +43,9 @@ if(FACT_BUILD_APP)
   # Fixed at lib/factstudio (not the multiarch libdir): the program finds them from its bin/.
   install(TARGETS factstudio_embree factstudio_assimp LIBRARY DESTINATION lib/factstudio)
   install(FILES ${PROJECT_BINARY_DIR}/share/factstudio/viewer.js DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio)
+  if(TARGET factstudio_live)
+    install(FILES ${PROJECT_BINARY_DIR}/share/factstudio/factstudio-live.js DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio)
+  endif()
   install(FILES ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   install(FILES ${PROJECT_BINARY_DIR}/share/completion/factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
   install(FILES ${PROJECT_BINARY_DIR}/share/completion/_factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)

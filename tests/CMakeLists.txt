@@ -67,11 +67,15 @@ fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/study_test.cpp
   app/untrusted_scene_test.cpp
   app/model_json_test.cpp
-  app/workspace_test.cpp app/live_robot_test.cpp)
+  app/workspace_test.cpp app/live_robot_test.cpp app/actuation_panel_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
-  FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FACT_LIVE_MODULE_BUILT=$<BOOL:$<TARGET_EXISTS:factstudio_live>>)
 add_dependencies(app_tests factstudio)
+if(TARGET factstudio_live)
+  add_dependencies(app_tests factstudio_live)
+endif()
 add_test(NAME "app_tests: Mutated scenes give a report or a located error, never an internal error" COMMAND app_tests "[mutation]")
 set_tests_properties("app_tests: Mutated scenes give a report or a located error, never an internal error" PROPERTIES COST 900)
 add_subdirectory(fuzz)

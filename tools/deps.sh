@@ -21,6 +21,7 @@ FACT_PACKAGES=(
   ffmpeg                 # render: turntable and animation videos
   chromium               # tests: the HTML gallery and watch page in a real browser
   nodejs                 # web/: the 3D viewer's bundle (three.js, esbuild) and its tests
+  emscripten node-acorn  # app/web/: the 3D views' live solver in WebAssembly (acorn: emcc's optimizer)
   python3 man-db         # tests: the documented examples, the installed man page
   python3-jsonschema     # tests: the JSON reports against docs/schema/
   poppler-utils          # tests: the text of PDF figures

@@ -10,6 +10,6 @@ set(FACT_VIEWER ${PROJECT_BINARY_DIR}/share/factstudio/viewer.js)
 add_custom_command(OUTPUT ${FACT_VIEWER}
                    COMMAND ${FACT_ESBUILD} ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js --bundle --format=iife --minify --legal-comments=eof
                            --target=es2020 --log-level=warning --outfile=${FACT_VIEWER}
-                   DEPENDS viewer.js package-lock.json
+                   DEPENDS viewer.js actuation.js package-lock.json
                    COMMENT "Bundling the 3D viewer with three.js")
 add_custom_target(factstudio_viewer ALL DEPENDS ${FACT_VIEWER})

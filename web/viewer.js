@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { attachActuation } from './actuation.js';
 
 const waiting = new Map();  // model id -> resolve(base64)
 window.factModel = (id, data) => {
@@ -75,22 +76,56 @@ async function show(box, button) {
   camera.up.set(0, 0, 1);
   const distance = radius / Math.sin((15 * Math.PI) / 180);
   const az = (-35 * Math.PI) / 180, el = (25 * Math.PI) / 180;
-  camera.position.set(centre.x + distance * Math.sin(az) * Math.cos(el), centre.y - distance * Math.cos(az) * Math.cos(el), centre.z + distance * Math.sin(el));
+  const home = new THREE.Vector3(centre.x + distance * Math.sin(az) * Math.cos(el), centre.y - distance * Math.cos(az) * Math.cos(el), centre.z + distance * Math.sin(el));
+  camera.position.copy(home);
   const controls = new OrbitControls(camera, canvas);
   controls.target.copy(centre);
+
+  // Labels in 3D: the figure's own (the glTF's "labels" node, each with its text in extras),
+  // and whatever the Actuation panel adds, placed over the canvas where their anchors project.
+  const frame = document.createElement('div');
+  frame.className = 'frame';
+  const layer = document.createElement('div');
+  layer.className = 'labels3d';
+  frame.append(canvas, layer);
+  const overlays = [];
+  const labelGroup = gltf.scene.children.find((g) => g.name === 'labels');
+  for (const node of labelGroup ? labelGroup.children : [])
+    if (node.userData && node.userData.label) overlays.push({ object: node, text: node.userData.label, at: () => node.getWorldPosition(new THREE.Vector3()), color: node.userData.color });
+  const placeLabels = () => {
+    while (layer.children.length < overlays.length) layer.append(document.createElement('span'));
+    overlays.forEach((o, k) => {
+      const tag = layer.children[k];
+      const at = o.at();
+      let visible = !!at;
+      for (let p = o.object; p && visible; p = p.parent) visible = p.visible;
+      const q = visible ? at.clone().project(camera) : null;
+      if (!q || q.z > 1 || Math.abs(q.x) > 1 || Math.abs(q.y) > 1) {
+        tag.hidden = true;
+        return;
+      }
+      tag.hidden = false;
+      tag.textContent = o.text;
+      if (o.color) tag.style.color = 'rgb(' + o.color.map((c) => Math.round(255 * c)).join(',') + ')';
+      tag.style.left = ((q.x + 1) / 2) * 100 + '%';
+      tag.style.top = ((1 - q.y) / 2) * 100 + '%';
+    });
+  };
   const draw = () => {
     sun.position.copy(camera.position).add(new THREE.Vector3(0, 0, radius));
     renderer.render(scene, camera);
+    placeLabels();
   };
   controls.addEventListener('change', draw);
   controls.update();
   draw();
 
-  // A switch for each family of the figure (mechanism, constraint lines, spaces, motions...).
+  // The key: a switch for each family of the figure (mechanism, constraint lines, spaces,
+  // motions...), with its colour; labels have their own switch.
   const switches = document.createElement('div');
-  switches.className = 'families';
+  switches.className = 'families key';
   for (const group of gltf.scene.children) {
-    if (!group.name || group.name === 'labels') continue;
+    if (!group.name) continue;
     const label = document.createElement('label');
     const tick = document.createElement('input');
     tick.type = 'checkbox';
@@ -100,17 +135,35 @@ async function show(box, button) {
       group.visible = tick.checked;
       draw();
     });
-    label.append(tick, ' ' + group.name.replace(/_/g, ' '));  // three.js writes node names with _ for spaces
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    let mesh = null;
+    group.traverse((o) => (mesh = mesh || (o.isMesh ? o : null)));
+    if (mesh && mesh.material && mesh.material.color) swatch.style.background = '#' + mesh.material.color.getHexString();
+    label.append(tick, swatch, ' ' + group.name.replace(/_/g, ' '));  // three.js writes node names with _ for spaces
     switches.append(label);
   }
+  const resetView = document.createElement('button');
+  resetView.type = 'button';
+  resetView.className = 'reset-view';
+  resetView.textContent = 'Reset view';
+  resetView.addEventListener('click', () => {
+    camera.position.copy(home);
+    controls.target.copy(centre);
+    controls.update();
+    draw();
+  });
   const hint = document.createElement('p');
   hint.className = 'hint';
   hint.textContent = 'Drag to orbit, scroll to zoom, right-drag to pan.';
-  box.replaceChildren(canvas, switches, hint);
+  hint.append(' ', resetView);
+  box.replaceChildren(frame, switches, hint);
   box.classList.add('open');
-  const viewer = { id, box, button, canvas, renderer, draw };
+  const viewer = { id, box, button, canvas, renderer, draw, scene, camera, radius, overlays };
+  box.factViewer = viewer;
   open.push(viewer);
   box.dataset.ready = 'true';
+  if (box.dataset.robot) attachActuation(viewer).catch((e) => { box.dataset.actuation = 'error: ' + e.message; });
   return viewer;
 }
 

@@ -19,7 +19,7 @@ namespace app::commands {
 Command exportCommand() {
   return {"export",
           "write the 3D figure of a view, or a scene animation, as glTF (.glb or .gltf) for Blender and three.js; or the robot's model description (.json)",
-          {{"factstudio export scenes/fig10-tca-robot.yaml --view fig11a-twists -o fig11a.glb", "Fig. 11(a) as a binary glTF"},
+          {{"factstudio export scenes/fig10-tca-robot.yaml --view fig11a-twists -o fig11a.glb", "Fig. 11(a) as a binary glTF, and the robot as fig11a.robot.json"},
            {"factstudio export scenes/fig10-tca-robot.yaml -o fig10.json", "the robot in SI as JSON, for a program on the model library (docs/api.md)"}},
           "",
           [](CLI::App& cli) {
@@ -50,7 +50,10 @@ Command exportCommand() {
               const fact::Analysis a = fact::analyze(scene.mechanism);
               if (!o->animation.empty()) exportAnimation(scene, a, o->animation, o->out);
               else exportView(scene, a, o->view.empty() ? viewsOf(scene).front() : findView(scene, o->view), o->out);
-              if (!o->quiet) std::cerr << "wrote " << o->out << "\n";
+              // Beside the figure, the robot it shows, for a page's live solver (factstudio-live.js).
+              const std::string robot = std::filesystem::path(out).replace_extension(".robot.json").string();
+              render::writeFileAtomically(robot, modelJson(scene));
+              if (!o->quiet) std::cerr << "wrote " << o->out << " and " << robot << "\n";
               return 0;
             };
           }};

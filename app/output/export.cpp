@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/model/model_json.h"
 #include "app/output/animate.h"
 #include "app/output/figures.h"
 #include "geometry/module.h"
@@ -46,6 +47,9 @@ void exportViewForGallery(const Scene& scene, const ViewSpec& view, const geomet
   render::writeFileAtomically(at.string(), bytes);
   // The name is data: a JavaScript string literal, whatever the scene's file is called.
   render::writeFileAtomically(at.string() + ".js", "factModel(" + render::jsString(file) + ", \"" + render::base64(bytes) + "\");\n");
+  // The robot's model description, for the view's Actuation panel: what the page's solver
+  // reads is what the command line's solves read (model_json.h).
+  render::writeFileAtomically(at.string() + ".robot.js", "factRobot(" + render::jsString(file) + ", " + render::jsString(modelJson(scene)) + ");\n");
 }
 
 bool installViewer(const std::string& dir) {
@@ -58,6 +62,10 @@ bool installViewer(const std::string& dir) {
   for (const std::filesystem::path& p : places) {
     if (std::filesystem::is_regular_file(p / "viewer.js", ec)) {
       render::copyFileAtomically((p / "viewer.js").string(), (std::filesystem::path(dir) / "factstudio-viewer.js").string());
+      // The Actuation panel's solver, where this installation was built with Emscripten;
+      // without it the page says so and keeps the rest of each 3D view.
+      if (std::filesystem::is_regular_file(p / "factstudio-live.js", ec))
+        render::copyFileAtomically((p / "factstudio-live.js").string(), (std::filesystem::path(dir) / "factstudio-live.js").string());
       return true;
     }
     tried += (tried.empty() ? "" : ", ") + p.string();

@@ -92,6 +92,21 @@ figcaption { font-size: 0.86em; color: #333; margin-top: 6px; }
 .viewer3d canvas { width: 100%; height: auto; display: block; border: 1px solid #ddd; border-radius: 4px; touch-action: none; }
 .viewer3d .families { font-size: 0.82em; margin-top: 4px; display: flex; flex-wrap: wrap; gap: 4px 12px; }
 .viewer3d .hint { font-size: 0.78em; color: #666; margin: 2px 0 0; }
+.viewer3d .frame { position: relative; }
+.viewer3d .labels3d { position: absolute; inset: 0; pointer-events: none; overflow: hidden; }
+.viewer3d .labels3d span { position: absolute; transform: translate(4px, -50%); font-size: 0.78em; white-space: nowrap; text-shadow: 0 0 2px #fff, 0 0 2px #fff; }
+.viewer3d .swatch { display: inline-block; width: 0.8em; height: 0.8em; margin-left: 3px; border: 1px solid #999; vertical-align: -1px; }
+.viewer3d .actuation { margin-top: 6px; border: 1px solid #ddd; border-radius: 4px; padding: 4px 8px; font-size: 0.85em; max-width: 100%; box-sizing: border-box; }
+.viewer3d .actuation summary { font-weight: bold; cursor: pointer; }
+.viewer3d .actuation .status[data-state="limit"], .viewer3d .actuation .status[data-state="error"] { color: #a40000; }
+.viewer3d .actuation fieldset { border: 0; padding: 0; margin: 4px 0; display: flex; flex-wrap: wrap; gap: 4px 12px; }
+.viewer3d .actuation .sliders label { display: grid; grid-template-columns: minmax(7em, 11em) minmax(0, 1fr) 6.5em; gap: 6px; align-items: center; }
+.viewer3d .actuation input[type=range] { width: 100%; min-width: 0; }
+.viewer3d .actuation output { font-variant-numeric: tabular-nums; }
+.viewer3d .actuation dl { display: grid; grid-template-columns: auto minmax(0, 1fr); gap: 1px 8px; margin: 6px 0; }
+.viewer3d .actuation dt { color: #555; }
+.viewer3d .actuation dd { margin: 0; font-variant-numeric: tabular-nums; overflow-wrap: anywhere; }
+.viewer3d .actuation textarea { width: 100%; box-sizing: border-box; font-family: monospace; font-size: 0.9em; }
 figcaption b { display: block; color: #111; }
 .table { overflow-x: auto; max-width: 100%; margin: 6px 0 14px; }
 table { border-collapse: collapse; font-size: 0.88em; background: #fff; overflow-wrap: normal; }
@@ -310,8 +325,8 @@ std::string pageHtml(const std::vector<GallerySection>& sections, const PageOpti
           // Full size on a click; for a reader who cannot see it, the alt text says what it shows.
           h << "<a href=\"" << linkTo(it.file) << "\"><img src=\"" << src << "\" alt=\"" << htmlEscape(it.caption.empty() ? it.title : it.caption) << "\"></a>";
         if (o.viewer && !it.model.empty())
-          h << "<div class=\"viewer3d\" data-id=\"" << htmlEscape(it.model) << "\" data-model=\"" << linkTo(it.model + ".js") << bust
-            << "\"><button type=\"button\">3D view</button></div>";
+          h << "<div class=\"viewer3d\" data-id=\"" << htmlEscape(it.model) << "\" data-model=\"" << linkTo(it.model + ".js") << bust << "\" data-robot=\""
+            << linkTo(it.model + ".robot.js") << bust << "\"><button type=\"button\">3D view</button></div>";
         h << "<figcaption><b>" << htmlEscape(it.title) << "</b><span class=\"caption\">" << htmlEscape(it.caption) << "</span>";
         for (const auto& [text, href] : it.links) h << " <a href=\"" << linkTo(href) << "\">" << htmlEscape(text) << "</a>";
         if (!it.model.empty()) h << " <a href=\"" << linkTo(it.model) << "\">glTF</a>";

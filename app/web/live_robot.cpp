@@ -104,6 +104,7 @@ Json LiveRobot::describe() const {
               {"model", scene_.model.model == MotionModel::Large ? "large" : "linear"},
               {"units", Json{{"length", u.label(Dimension::Length)}, {"force", u.label(Dimension::Force)}, {"pressure", u.label(Dimension::Pressure)}}},
               {"reference_point", vec(scene_.mechanism.referencePoint / u.metresPerLength)},
+              {"metres_per_length", u.metresPerLength},
               {"length_scale", analysis_.lengthScale},
               {"legs", legs}};
 }

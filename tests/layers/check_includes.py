@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks that #include lines point one way: between the modules (fact <- geometry <-
 render <- app) and between the folders of app/ (scene <- model <- output <- studies, watch
-<- commands <- main.cpp). Each layer's allowed includes are read from its main header's
+<- commands <- main.cpp; model <- web, the browser's solver). Each layer's allowed includes are read from its main header's
 opening comment, the line that starts "// May include:", so the rule and its
 documentation cannot drift apart.
 
@@ -24,6 +24,7 @@ LAYERS = [
     ("app/output", "app/output/report.h"),
     ("app/studies", "app/studies/study.h"),
     ("app/watch", "app/watch/watch.h"),
+    ("app/web", "app/web/live_robot.h"),
     ("app/commands", "app/commands/command.h"),
     ("app", "app/main.cpp"),
 ]
