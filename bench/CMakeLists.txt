@@ -27,3 +27,6 @@ target_compile_definitions(study_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(workspace_bench workspace_bench.cpp)
 target_link_libraries(workspace_bench PRIVATE factstudio_app benchmark::benchmark factstudio_warnings)
 target_compile_definitions(workspace_bench PRIVATE FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(live_bench live_bench.cpp)
+target_link_libraries(live_bench PRIVATE factstudio_app factstudio_warnings)

@@ -21,8 +21,8 @@ add_executable(factstudio-live
 target_include_directories(factstudio-live PRIVATE ${FACT_ROOT} ${FACT_HEADERS})
 target_compile_definitions(factstudio-live PRIVATE FMT_HEADER_ONLY NDEBUG)
 # The model reports a user's mistake by an exception: the module must catch them.
-target_compile_options(factstudio-live PRIVATE -O2 -fexceptions)
-target_link_options(factstudio-live PRIVATE -O3 -fexceptions -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=factLiveModule -sALLOW_MEMORY_GROWTH=1
+target_compile_options(factstudio-live PRIVATE -O3 -fwasm-exceptions -msimd128)
+target_link_options(factstudio-live PRIVATE -O3 -fwasm-exceptions -msimd128 -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=factLiveModule -sALLOW_MEMORY_GROWTH=1
                     -sEXPORTED_FUNCTIONS=_factLiveLoad,_factLiveSolve,_factLiveFree -sEXPORTED_RUNTIME_METHODS=cwrap -sENVIRONMENT=web,node)
 # Debian's Emscripten optimizes the script on node with Debian's acorn, found by NODE_PATH
 # (the node first on PATH may be another one).
