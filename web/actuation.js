@@ -132,6 +132,7 @@ export async function attachActuation(viewer) {
     return;
   }
   if (robot.error) return say('error', 'The robot of this view could not be loaded: ' + robot.error);
+  viewer.onClose = () => live.free(robot.id);
   if (!robot.actuators.length) return say('none', 'This robot has no actuator with a range (a TCA needs a calibration).');
 
   // The parts the solve moves, by their glTF names (three.js writes them sanitised).

@@ -36,6 +36,7 @@ const kMaxOpen = 6;
 const open = [];
 
 function close(viewer) {
+  if (viewer.onClose) viewer.onClose();
   viewer.renderer.dispose();
   viewer.renderer.forceContextLoss();
   viewer.box.replaceChildren(viewer.button);
