@@ -12,6 +12,7 @@ option(FACT_BUILD_MODEL "Build the studio's model library FactStudio::model (Eig
 option(FACT_BUILD_TESTS "Build the Catch2 test suites" ${FACT_TOP_LEVEL})
 option(FACT_BUILD_BENCH "Build the Google Benchmark programs" ${FACT_TOP_LEVEL})
 option(FACT_BUILD_LIVE "Build the 3D views' live solver (WebAssembly, when emcc is found)" ON)
+option(FACT_BUILD_PYTHON "Build the Python package factstudio (pybind11, when found)" ON)
 option(FACT_INSTALL "Install rules and packaging" ${FACT_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 17)
@@ -64,6 +65,9 @@ if(FACT_BUILD_APP)
   add_subdirectory(web)
   if(FACT_BUILD_LIVE)
     add_subdirectory(app/web)
+  endif()
+  if(FACT_BUILD_PYTHON)
+    add_subdirectory(python)
   endif()
 endif()
 

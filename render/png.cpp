@@ -38,6 +38,8 @@ void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, co
   out.commit();  // checks the writes reached the file (a full disk), then renames
 }
 
+}  // namespace
+
 std::vector<std::uint8_t> srgbOverWhite(const Image& image) {
   const std::vector<std::uint8_t> rgba = image.toSrgb8();
   std::vector<std::uint8_t> rgb;
@@ -48,8 +50,6 @@ std::vector<std::uint8_t> srgbOverWhite(const Image& image) {
   }
   return rgb;
 }
-
-}  // namespace
 
 void writePng(const Image& image, const std::string& path, bool withAlpha, PngEffort effort) {
   if (withAlpha) return writeRgba(image.toSrgb8().data(), image.width(), image.height(), 4, path, effort);

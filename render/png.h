@@ -3,7 +3,9 @@
 // so a failed or interrupted run never leaves a broken PNG.
 
 #include <stdexcept>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
 
@@ -17,6 +19,9 @@ class ImageError : public std::runtime_error {
 /// How hard zlib works: kSmall (its default, for files that are kept) or kFast (level 1,
 /// for images redrawn often and read once, like the studio loop's preview).
 enum class PngEffort { kSmall, kFast };
+
+/// 8-bit sRGB RGB bytes of `image` composited on white, row-major: what writePng stores.
+std::vector<std::uint8_t> srgbOverWhite(const Image& image);
 
 /// 8-bit sRGB RGBA (alpha kept when `withAlpha`, else RGB on white). Throws ImageError.
 void writePng(const Image& image, const std::string& path, bool withAlpha = false, PngEffort effort = PngEffort::kSmall);

@@ -121,3 +121,29 @@ if(NOT FACT_SANITIZED)
   add_test(NAME "reports: JSON of every paper scene validates against docs/schema"
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_reports.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)
 endif()
+
+# The Python package (python/) against the command line, with Debian's pytest.
+if(TARGET factstudio_python)
+  add_test(NAME "python: the factstudio package is the command line's numbers, arrays and pixels"
+           COMMAND ${FACT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: the factstudio package is the command line's numbers, arrays and pixels" PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FACTSTUDIO_BIN=$<TARGET_FILE:factstudio>")
+endif()
+# The examples, run as a user runs them: the lab script, and the notebook top to bottom,
+# headless, from a copy in the build tree (the notebook writes its figure where it runs).
+# PATH puts Debian's python3 first, which the notebook's kernel is.
+if(TARGET factstudio_python)
+  set(FACT_EXAMPLES_RUN ${CMAKE_CURRENT_BINARY_DIR}/examples-run)
+  file(MAKE_DIRECTORY ${FACT_EXAMPLES_RUN})
+  configure_file(${PROJECT_SOURCE_DIR}/examples/fig10.ipynb ${FACT_EXAMPLES_RUN}/fig10.ipynb COPYONLY)
+  set(FACT_EXAMPLES_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PATH=/usr/bin:/bin;FACT_SCENE=${PROJECT_SOURCE_DIR}/scenes/fig10-tca-robot.yaml")
+  add_test(NAME "python: examples/fig10_pressure_sweep.py" COMMAND ${FACT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/fig10_pressure_sweep.py
+           WORKING_DIRECTORY ${FACT_EXAMPLES_RUN})
+  set_tests_properties("python: examples/fig10_pressure_sweep.py" PROPERTIES ENVIRONMENT "${FACT_EXAMPLES_ENV}" PASS_REGULAR_EXPRESSION "wrote fig10_pressure_sweep.png")
+  find_program(FACT_NBCONVERT jupyter-nbconvert)
+  if(FACT_NBCONVERT)
+    add_test(NAME "python: examples/fig10.ipynb runs top to bottom" COMMAND ${FACT_NBCONVERT} --to notebook --execute --output executed.ipynb fig10.ipynb
+             WORKING_DIRECTORY ${FACT_EXAMPLES_RUN})
+    set_tests_properties("python: examples/fig10.ipynb runs top to bottom" PROPERTIES ENVIRONMENT "${FACT_EXAMPLES_ENV}")
+  endif()
+endif()

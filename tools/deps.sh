@@ -22,6 +22,9 @@ FACT_PACKAGES=(
   chromium               # tests: the HTML gallery and watch page in a real browser
   nodejs                 # web/: the 3D viewer's bundle (three.js, esbuild) and its tests
   emscripten node-acorn  # app/web/: the 3D views' live solver in WebAssembly (acorn: emcc's optimizer)
+  pybind11-dev python3-dev python3-numpy   # python/: the factstudio package
+  python3-pytest python3-pil               # tests/python/: the package against the command line
+  jupyter-nbconvert python3-ipykernel python3-matplotlib python3-pandas   # examples/: the notebook, run by the tests
   python3 man-db         # tests: the documented examples, the installed man page
   python3-jsonschema     # tests: the JSON reports against docs/schema/
   poppler-utils          # tests: the text of PDF figures

@@ -1,0 +1,111 @@
+# Type stubs of the factstudio package (python/factstudio/__init__.py), for editors.
+from os import PathLike
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+_Set = Mapping[str, str | float] | Sequence[str] | None
+_Array = npt.NDArray[np.float64]
+
+class SceneError(ValueError):
+    file: str
+    line: int
+    column: int
+    field: str
+    message: str
+
+def load(path: str | PathLike[str], set: _Set = ...) -> Scene: ...
+def loads(text: str, name: str = ..., set: _Set = ...) -> Scene: ...
+
+class Space:
+    report: dict[str, Any]
+    type: str | None
+    dimension: int | None
+    basis: _Array  # (k, 6)
+    description: str | None
+
+class _Screw:
+    twist: _Array  # (6,)
+    kind: str
+    dtheta: float
+    v: _Array | None  # (3,)
+    c: _Array | None  # (3,)
+    p: float | None
+    reference_point: _Array
+    rotation: _Array
+    translation: _Array
+
+class Leg:
+    name: str
+    model: str
+    centre_line: _Array  # (N, 3)
+    ground_wrench: _Array | None  # (6,)
+
+class LargeMotion(_Screw):
+    report: dict[str, Any]
+    converged: bool
+    load_reached: float
+    limit_point: float | None
+    stable: bool
+    pose: _Array  # (4, 4)
+    legs: list[Leg]
+    finite_screw: dict[str, Any]
+
+class Motion(_Screw):
+    report: dict[str, Any]
+    name: str
+    source: str
+    large: LargeMotion | None
+
+class Analysis:
+    report: dict[str, Any]
+    stiffness: _Array  # (6, 6)
+    freedom_space: Space
+    constraint_space: Space
+    afs: Space
+    motions: list[Motion]
+    units: dict[str, str]
+    def motion(self, name: str) -> Motion: ...
+
+class Actuator:
+    name: str
+    constraint: str
+    chamber: int | None
+    lo: float
+    hi: float
+    start: float
+    unit: str
+
+class Solution(_Screw):
+    report: dict[str, Any]
+    converged: bool
+    kept: bool
+    limit_point: float | None
+    model: str
+    scene_entry: str
+    pose: _Array  # (4, 4), metres
+    centre_lines: dict[str, _Array]  # (N, 3), metres
+
+class Image(np.ndarray):
+    def save(self, path: str | PathLike[str]) -> None: ...
+
+class Scene:
+    @property
+    def name(self) -> str: ...
+    @property
+    def path(self) -> str: ...
+    @property
+    def views(self) -> list[str]: ...
+    @property
+    def constraints(self) -> list[str]: ...
+    @property
+    def units(self) -> dict[str, str]: ...
+    @property
+    def actuators(self) -> list[Actuator]: ...
+    def analyze(self, model: str | None = ..., active_legs: str | None = ..., segments: int | None = ..., past_limit_points: str | None = ...) -> Analysis: ...
+    def solve(self, pressures: Mapping[str, float | Sequence[float]] | None = ..., forces: Mapping[str, float] | None = ..., model: str = ...) -> Solution: ...
+    def render(self, view: str | None = ..., size: str | tuple[int, int] | None = ..., spp: int = ..., noise: float | None = ..., threads: int = ...,
+               seed: int = ..., renderer: str = ..., quiet: bool = ...) -> Image: ...
+    def export_gltf(self, path: str | PathLike[str], view: str | None = ...) -> None: ...
+    def model_description(self) -> dict[str, Any]: ...

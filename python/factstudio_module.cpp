@@ -1,0 +1,168 @@
+// factstudio._core: the studio library under the Python package (python/factstudio/). It
+// keeps to what C++ must do, computing, with the GIL released: a scene is read as the
+// command line reads it, and each result is the command line's own JSON report (the same
+// functions make both, so the two cannot disagree), or pixels as a numpy array. The package
+// turns the reports into typed results with numpy arrays (python/factstudio/__init__.py).
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "app/model/model_json.h"
+#include "app/model/motions.h"
+#include "app/output/export.h"
+#include "app/output/figures.h"
+#include "app/output/render_jobs.h"
+#include "app/output/report.h"
+#include "app/scene/scene.h"
+#include "app/scene/units.h"
+#include "app/web/live_robot.h"
+#include "fact/analysis.h"
+#include "render/png.h"
+
+namespace py = pybind11;
+
+namespace {
+
+std::vector<app::SceneOverride> overridesOf(const std::vector<std::string>& sets) {
+  std::vector<app::SceneOverride> out;
+  for (const std::string& s : sets) out.push_back(app::parseSceneOverride(s));
+  return out;
+}
+
+// A scene read once, its linear analysis, and (made when first asked for) the live robot a
+// warm-started solve continues from. One scene serves one thread at a time.
+class PyScene {
+ public:
+  explicit PyScene(app::Scene scene) : scene_(std::move(scene)), analysis_(fact::analyze(scene_.mechanism)) {}
+
+  const app::Scene& scene() const { return scene_; }
+
+  std::string analyzeJson(const std::string& model, const std::string& activeLegs, int segments, const std::string& pastLimitPoints) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    app::ModelOptions options = scene_.model;
+    app::ModelOverride o{model, activeLegs, segments, pastLimitPoints};
+    o.applyTo(options);
+    const app::SceneMotions motions = app::computeMotions(scene_, analysis_, options);
+    app::Scene asRun = scene_;
+    asRun.model = options;
+    return app::jsonText(app::analysisJson(asRun, analysis_, motions));
+  }
+
+  std::string actuatorsJson() { return live().describe().dump(); }
+
+  std::string solveJson(const std::string& request) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return live().solve(nlohmann::json::parse(request)).dump();
+  }
+
+  std::string modelJson() const { return app::modelJson(scene_); }
+
+  // The view drawn as `factstudio render` draws it: sRGB on white, row-major RGB.
+  std::vector<std::uint8_t> render(const std::string& viewName, const app::RenderOptions& ro, int& width, int& height) const {
+    const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene_).front() : app::findView(scene_, viewName);
+    const render::RenderSettings rs = app::settingsFor(view, ro);
+    const geometry::Figure figure = app::figureFor(scene_, analysis_, view);
+    const render::Image img = app::renderFigure(scene_, view, figure, rs, ro.renderer == "raster", app::progressPrinter("render " + view.name, ro.quiet));
+    width = img.width(), height = img.height();
+    return render::srgbOverWhite(img);
+  }
+
+  void exportGltf(const std::string& path, const std::string& viewName) const {
+    const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene_).front() : app::findView(scene_, viewName);
+    app::exportView(scene_, analysis_, view, path);
+  }
+
+ private:
+  app::LiveRobot& live() {
+    if (!live_) live_ = std::make_unique<app::LiveRobot>(scene_);
+    return *live_;
+  }
+  app::Scene scene_;
+  fact::Analysis analysis_;
+  std::unique_ptr<app::LiveRobot> live_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "FACT Studio's C++ core. Use the factstudio package, which wraps it.";
+  static py::exception<app::SceneError> sceneError(m, "SceneError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const app::SceneError& e) {
+      py::object err = py::reinterpret_borrow<py::object>(sceneError.ptr())(e.what());
+      err.attr("file") = e.where().file;
+      err.attr("line") = e.where().line;
+      err.attr("column") = e.where().column;
+      err.attr("field") = e.field();
+      err.attr("message") = e.message();
+      PyErr_SetObject(sceneError.ptr(), err.ptr());
+    } catch (const app::UnitError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const fact::MechanismError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const nlohmann::json::exception& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  py::class_<PyScene, std::shared_ptr<PyScene>>(m, "Scene")
+      .def_property_readonly("name", [](const PyScene& s) { return s.scene().name; })
+      .def_property_readonly("path", [](const PyScene& s) { return s.scene().path; })
+      .def_property_readonly("views", [](const PyScene& s) {
+        std::vector<std::string> names;
+        for (const app::ViewSpec& v : app::viewsOf(s.scene())) names.push_back(v.name);
+        return names;
+      })
+      .def_property_readonly("constraints", [](const PyScene& s) {
+        std::vector<std::string> names;
+        for (const fact::Constraint& c : s.scene().mechanism.constraints) names.push_back(c.name);
+        return names;
+      })
+      .def("_units", [](const PyScene& s) { return app::unitsJson(s.scene().units).dump(); })
+      .def("_analyze", &PyScene::analyzeJson, py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"),
+           py::call_guard<py::gil_scoped_release>())
+      .def("_actuators", &PyScene::actuatorsJson, py::call_guard<py::gil_scoped_release>())
+      .def("_solve", &PyScene::solveJson, py::call_guard<py::gil_scoped_release>())
+      .def("_model_json", &PyScene::modelJson)
+      .def("_render",
+           [](const PyScene& s, const std::string& view, const std::string& size, int spp, double noise, int threads, unsigned seed, const std::string& renderer,
+              bool quiet) {
+             app::RenderOptions ro;
+             ro.size = size, ro.spp = spp, ro.threads = threads, ro.seed = seed, ro.renderer = renderer, ro.quiet = quiet;
+             if (noise >= 0) ro.noise = noise;  // else the command line's default
+             int w = 0, h = 0;
+             std::vector<std::uint8_t> rgb;
+             {
+               py::gil_scoped_release release;
+               rgb = s.render(view, ro, w, h);
+             }
+             py::array_t<std::uint8_t> out({h, w, 3});
+             std::copy(rgb.begin(), rgb.end(), out.mutable_data());
+             return out;
+           })
+      .def("_export_gltf", &PyScene::exportGltf, py::call_guard<py::gil_scoped_release>());
+
+  m.def(
+      "load",
+      [](const std::string& path, const std::vector<std::string>& sets) {
+        py::gil_scoped_release release;
+        return std::make_shared<PyScene>(app::loadScene(path, overridesOf(sets)));
+      },
+      py::arg("path"), py::arg("sets"));
+  m.def(
+      "loads",
+      [](const std::string& text, const std::string& name, const std::vector<std::string>& sets) {
+        py::gil_scoped_release release;
+        return std::make_shared<PyScene>(app::parseScene(text, name, overridesOf(sets)));
+      },
+      py::arg("text"), py::arg("name"), py::arg("sets"));
+}

@@ -1,0 +1,176 @@
+"""The Python package against the command line: every number it returns for the shipped
+scenes is the command line's JSON for the same scene and options, arrays have their
+documented shapes, a render is `factstudio render`'s PNG pixel for pixel, errors are Python
+exceptions with their place, and no bad call crashes the interpreter.
+Run by ctest: PYTHONPATH names build/python, FACTSTUDIO_BIN the program."""
+import concurrent.futures
+import json
+import math
+import os
+import random
+import subprocess
+
+import numpy as np
+import pytest
+
+import factstudio
+
+SOURCE = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+BIN = os.environ["FACTSTUDIO_BIN"]
+SCENES = ["fig3-three-wires", "fig6-two-wires", "fig7-stewart-platform", "fig9-tca-hexapod", "fig10-tca-robot"]
+
+
+def scene_path(name):
+    return os.path.join(SOURCE, "scenes", name + ".yaml")
+
+
+def cli_json(*args):
+    r = subprocess.run([BIN, *args, "--json"], capture_output=True, text=True)
+    assert r.returncode in (0, 1), r.stderr
+    return json.loads(r.stdout)
+
+
+def close(a, b, path="report"):
+    """a and b alike, numbers to 1e-12 relative (of the larger, or absolute below 1e-300)."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), path
+        for k in a:
+            close(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), path
+        for k, (x, y) in enumerate(zip(a, b)):
+            close(x, y, f"{path}[{k}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert abs(a - b) <= 1e-12 * max(abs(a), abs(b), 1e-300), f"{path}: {a} != {b}"
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"
+
+
+@pytest.mark.parametrize("name", SCENES)
+@pytest.mark.parametrize("model", ["linear", "large"])
+def test_analysis_is_the_command_lines(name, model):
+    result = factstudio.load(scene_path(name)).analyze(model=model)
+    close(result.report, cli_json("analyze", scene_path(name), "--model", model))
+    # Every typed field is its report's number.
+    assert result.stiffness.shape == (6, 6) and result.stiffness.dtype == np.float64
+    np.testing.assert_array_equal(result.stiffness, np.array(result.report["stiffness"]["K_TW"]))
+    assert result.freedom_space.basis.shape[1] == 6
+    assert len(result.motions) == len(result.report["motions"])
+    for m, j in zip(result.motions, result.report["motions"]):
+        assert m.twist.shape == (6,)
+        np.testing.assert_array_equal(m.twist, j["twist"])
+        assert m.dtheta == j["dtheta"]
+        np.testing.assert_array_equal(m.translation, j["at_reference"]["translation"])
+        if m.large is not None:
+            assert model == "large"
+            assert m.large.pose.shape == (4, 4)
+            R = m.large.pose[:3, :3]
+            np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+            np.testing.assert_allclose(m.large.pose[:3, 3], j["large"]["pose"]["translation"], rtol=0, atol=0)
+            for leg, lj in zip(m.large.legs, j["large"]["legs"]):
+                assert leg.centre_line.ndim == 2 and leg.centre_line.shape[1] == 3
+                np.testing.assert_array_equal(leg.centre_line, lj["centre_line"])
+                assert leg.ground_wrench is None or leg.ground_wrench.shape == (6,)
+
+
+def test_set_is_the_command_lines_set():
+    path = scene_path("fig10-tca-robot")
+    ours = factstudio.load(path, set={"constraints[0].diameter": 0.6}).analyze()
+    close(ours.report, cli_json("analyze", path, "--set", "constraints[0].diameter=0.6"))
+
+
+def test_solve_is_analyze_of_a_pressures_entry():
+    # Fig. 10's leg 1 at 9.3 psi, reached in slider steps; analyze solves it from rest.
+    robot = factstudio.load(scene_path("fig10-tca-robot"))
+    for p in (3.0, 6.0, 9.3):
+        s = robot.solve(pressures={"leg1": p})
+    large = robot.analyze(model="large").motion("leg1 at 9.3 psi").large
+    assert s.converged and not s.kept
+    assert s.dtheta == pytest.approx(large.dtheta, rel=1e-9)
+    np.testing.assert_allclose(s.c, large.c, rtol=1e-9)
+    np.testing.assert_allclose(s.pose[:3, 3] / 0.0254, large.pose[:3, 3], rtol=1e-9, atol=1e-12)
+    assert s.centre_lines["leg1"].shape == (25, 3)
+    assert "pressures: [9.3 psi, 9.3 psi, 9.3 psi]" in s.scene_entry
+    assert [a.name for a in robot.actuators][:3] == ["leg1.chamber1", "leg1.chamber2", "leg1.chamber3"]
+
+
+def test_render_is_the_command_lines_png(tmp_path):
+    from PIL import Image as PilImage
+    path = scene_path("fig10-tca-robot")
+    png = tmp_path / "fig.png"
+    subprocess.run([BIN, "render", path, "--view", "fig11a-twists", "--size", "160x120", "--spp", "2", "-q", "-o", str(png)], check=True)
+    theirs = np.asarray(PilImage.open(png).convert("RGB"))
+    ours = factstudio.load(path).render("fig11a-twists", size=(160, 120), spp=2)
+    assert ours.shape == (120, 160, 3) and ours.dtype == np.uint8
+    np.testing.assert_array_equal(ours, theirs)
+    ours.save(tmp_path / "ours.png")
+    np.testing.assert_array_equal(np.asarray(PilImage.open(tmp_path / "ours.png").convert("RGB")), theirs)
+
+
+def test_results_are_the_same_on_threads():
+    robot = factstudio.load(scene_path("fig10-tca-robot"))
+    alone = robot.analyze(model="large").report
+    others = [factstudio.load(scene_path("fig10-tca-robot")) for _ in range(4)]
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        for r in pool.map(lambda s: s.analyze(model="large").report, others):
+            assert r == alone
+
+
+def test_a_scene_error_says_where():
+    text = open(scene_path("fig3-three-wires")).read().replace("../assets/", SOURCE + "/assets/").replace("diameter: 1,", "diameter: abc,", 1)
+    line = 1 + text[: text.index("diameter: abc")].count("\n")
+    with pytest.raises(factstudio.SceneError) as e:
+        factstudio.loads(text, name="robot.yaml")
+    assert isinstance(e.value, ValueError)
+    assert e.value.file == "robot.yaml" and e.value.line == line and e.value.field == "constraints[0].diameter"
+    r = subprocess.run([BIN, "analyze", "-"], input=text, capture_output=True, text=True)
+    assert e.value.message in r.stderr
+
+
+@pytest.mark.parametrize(
+    "call, error, words",
+    [
+        (lambda: factstudio.load(3), TypeError, "path"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot"), set=5), TypeError, "set"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot"), set={"constraints[0].diameter": [1]}), TypeError, "set["),
+        (lambda: factstudio.load(scene_path("nope")), factstudio.SceneError, "nope"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).analyze(model="big"), ValueError, "model"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).analyze(segments=0), ValueError, "segments"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).solve(pressures={"leg9": 1}), ValueError, "leg9"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).solve(pressures={"leg1": 99}), ValueError, "outside its range"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).solve(pressures={"leg1": [1, 2]}), ValueError, "expected 3"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).render(view="nope"), factstudio.SceneError, "nope"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).render(size="big"), ValueError, "size"),
+        (lambda: factstudio.load(scene_path("fig10-tca-robot")).render(spp=0), ValueError, "spp"),
+    ],
+)
+def test_bad_arguments(call, error, words):
+    with pytest.raises(error) as e:
+        call()
+    assert words in str(e.value)
+
+
+def test_random_bad_calls_raise_and_never_crash():
+    rng = random.Random(7)
+    robot = factstudio.load(scene_path("fig10-tca-robot"))
+    junk = [None, -1, 0, 1e308, math.nan, math.inf, "", "x" * 1000, "\x00", [], {}, [1, 2, 3], {"leg1": "a"}, {"leg1": math.nan}, b"bytes", object(), True]
+    calls = [
+        lambda a: robot.analyze(model=a),
+        lambda a: robot.analyze(segments=a),
+        lambda a: robot.solve(pressures=a),
+        lambda a: robot.solve(forces=a),
+        lambda a: robot.solve(model=a),
+        lambda a: robot.render(view=a, size=(8, 8), spp=1),
+        lambda a: robot.render(size=a, spp=1),
+        lambda a: robot.render(spp=a, size=(8, 8)),
+        lambda a: factstudio.loads(a),
+        lambda a: factstudio.loads("name: x\n" + str(a)),
+        lambda a: factstudio.load(scene_path("fig10-tca-robot"), set={"constraints[0].diameter": a}),
+    ]
+    for _ in range(300):
+        call, arg = rng.choice(calls), rng.choice(junk)
+        try:
+            call(arg)
+        except (TypeError, ValueError, KeyError):
+            pass
+    assert robot.analyze().freedom_space.type == "3DOF Type 2"  # still whole
