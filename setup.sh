@@ -10,6 +10,13 @@ source tools/deps.sh
 fact_install_missing
 fact_build build
 cmake --install build --prefix "$HOME/.local" >/dev/null
+# import factstudio in a new shell: the user site of Debian's python3 names the package's folder.
+if [ -d "$HOME/.local/lib/python3/dist-packages/factstudio" ]; then
+  site=$(/usr/bin/python3 -m site --user-site)
+  mkdir -p "$site"
+  echo "$HOME/.local/lib/python3/dist-packages" > "$site/factstudio.pth"
+  echo "installed the Python package factstudio in $HOME/.local/lib/python3/dist-packages (on python3's path through $site/factstudio.pth)" >&2
+fi
 echo "installed factstudio in $HOME/.local/bin (man factstudio; examples in $HOME/.local/share/factstudio/examples)" >&2
 case ":$PATH:" in
   *":$HOME/.local/bin:"*) ;;

@@ -5,6 +5,7 @@
 #   <libdir>/cmake/FactStudio/         <libdir>/pkgconfig/factstudio.pc
 #   share/factstudio/viewer.js         share/factstudio/examples/{scenes,assets}
 #   share/factstudio/factstudio-live.js (built with Emscripten only)
+#   lib/python3/dist-packages/factstudio/   the Python package (built with pybind11 only)
 #   share/man/man1/factstudio.1        bash and zsh completion
 #   share/doc/factstudio/              README, LICENSE, CHANGELOG, docs/
 include(CMakePackageConfigHelpers)
@@ -46,6 +47,13 @@ if(FACT_BUILD_APP)
   if(TARGET factstudio_live)
     install(FILES ${PROJECT_BINARY_DIR}/share/factstudio/factstudio-live.js DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio)
   endif()
+  if(TARGET factstudio_python)
+    # Where Debian's python3 finds packages under a prefix (setup.sh adds the user's to its path).
+    install(TARGETS factstudio_python LIBRARY DESTINATION lib/python3/dist-packages/factstudio)
+    install(FILES ${PROJECT_SOURCE_DIR}/python/factstudio/__init__.py ${PROJECT_SOURCE_DIR}/python/factstudio/__init__.pyi
+                  ${PROJECT_SOURCE_DIR}/python/factstudio/py.typed DESTINATION lib/python3/dist-packages/factstudio)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/factstudio/examples/python)
+  endif()
   install(FILES ${PROJECT_BINARY_DIR}/share/man/man1/factstudio.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   install(FILES ${PROJECT_BINARY_DIR}/share/completion/factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
   install(FILES ${PROJECT_BINARY_DIR}/share/completion/_factstudio DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
@@ -79,6 +87,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${CMAKE_CURRENT_LIST_DIR}/debian/triggers)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, librsvg2-bin")  # videos; PDF figures
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, librsvg2-bin, python3-numpy")  # videos; PDF figures; import factstudio
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev")
 include(CPack)

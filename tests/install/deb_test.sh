@@ -39,3 +39,13 @@ cp -r "$work/root/usr/share/factstudio/examples" "$work/examples"
   fail "the unpacked program cannot render"
 [ -s "$work/examples/robot.png" ] || fail "the unpacked program wrote no image"
 echo "unpacked program: ok"
+
+# The Python package, where the build made one: it imports from the unpacked tree, finds the
+# modules under the same prefix, and renders.
+if [ -d "$build/python/factstudio" ]; then
+  grep -qxF ./usr/lib/python3/dist-packages/factstudio/__init__.py <<<"$contents" || fail "the package has no Python package"
+  (cd "$work/examples" && PYTHONPATH="$work/root/usr/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import factstudio; s = factstudio.load('scenes/fig10-tca-robot.yaml'); assert s.render(size=(32, 24), spp=1).shape == (24, 32, 3)") ||
+    fail "the unpacked Python package cannot render"
+  echo "unpacked Python package: ok"
+fi
