@@ -20,6 +20,9 @@ foreach(f ${FACT_PYTHON_FILES})
   configure_file(factstudio/${f} ${FACT_PYTHON_PACKAGE}/${f} COPYONLY)
 endforeach()
 set(FACT_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
+# The extension is built for one minor version of Python: the .deb depends on it.
+math(EXPR next_minor "${Python_VERSION_MINOR} + 1")
+set(FACT_PYTHON_DEPENDS "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}~), python3 (<< ${Python_VERSION_MAJOR}.${next_minor})" PARENT_SCOPE)
 # The static libraries the module links are made position-independent, as a shared object needs.
 foreach(t factstudio_app factstudio_render factstudio_geometry)
   set_property(TARGET ${t} PROPERTY POSITION_INDEPENDENT_CODE ON)
