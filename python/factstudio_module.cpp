@@ -20,6 +20,8 @@
 #include "app/output/render_jobs.h"
 #include "app/output/report.h"
 #include "app/scene/scene.h"
+#include "app/studies/study.h"
+#include "app/studies/tolerance.h"
 #include "app/scene/units.h"
 #include "app/web/live_robot.h"
 #include "fact/analysis.h"
@@ -28,6 +30,29 @@
 namespace py = pybind11;
 
 namespace {
+
+// A JSON value as Python objects, without a round trip through text.
+py::object toPython(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string: return py::str(j.get_ref<const std::string&>());
+    case nlohmann::json::value_t::array: {
+      py::list l(j.size());
+      for (std::size_t k = 0; k < j.size(); ++k) l[k] = toPython(j[k]);
+      return std::move(l);
+    }
+    case nlohmann::json::value_t::object: {
+      py::dict d;
+      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = toPython(it.value());
+      return std::move(d);
+    }
+    default: return py::none();
+  }
+}
 
 std::vector<app::SceneOverride> overridesOf(const std::vector<std::string>& sets) {
   std::vector<app::SceneOverride> out;
@@ -56,9 +81,9 @@ class PyScene {
 
   std::string actuatorsJson() { return live().describe().dump(); }
 
-  std::string solveJson(const std::string& request) {
+  nlohmann::json solve(const std::vector<double>& values, const std::string& model) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    return live().solve(nlohmann::json::parse(request)).dump();
+    return live().solve(nlohmann::json{{"values", values}, {"model", model}});
   }
 
   std::string modelJson() const { return app::modelJson(scene_); }
@@ -131,7 +156,15 @@ PYBIND11_MODULE(_core, m) {
       .def("_analyze", &PyScene::analyzeJson, py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"),
            py::call_guard<py::gil_scoped_release>())
       .def("_actuators", &PyScene::actuatorsJson, py::call_guard<py::gil_scoped_release>())
-      .def("_solve", &PyScene::solveJson, py::call_guard<py::gil_scoped_release>())
+      .def("_solve",
+           [](PyScene& s, const std::vector<double>& values, const std::string& model) {
+             nlohmann::json r;
+             {
+               py::gil_scoped_release release;
+               r = s.solve(values, model);
+             }
+             return toPython(r);
+           })
       .def("_model_json", &PyScene::modelJson)
       .def("_render",
            [](const PyScene& s, const std::string& view, const std::string& size, int spp, double noise, int threads, unsigned seed, const std::string& renderer,
@@ -151,6 +184,29 @@ PYBIND11_MODULE(_core, m) {
            })
       .def("_export_gltf", &PyScene::exportGltf, py::call_guard<py::gil_scoped_release>());
 
+  m.def(
+      "_tolerance",
+      [](const std::string& path, const std::vector<std::string>& sets, const std::string& model, const std::string& activeLegs, int segments,
+         const std::string& pastLimitPoints, const std::vector<std::string>& tolerances, std::size_t samples, std::uint64_t seed, const std::string& distribution,
+         int threads, bool quiet) {
+        py::gil_scoped_release release;
+        app::ToleranceOptions o;
+        std::vector<std::string> studied;
+        for (const std::string& t : tolerances) {
+          o.specs.push_back(app::parseTolerance(t));
+          studied.push_back(o.specs.back().pattern);
+        }
+        if (samples == 0) throw app::UnitError("samples: expected at least 1");
+        o.samples = samples, o.seed = seed, o.distribution = distribution, o.threads = threads, o.quiet = quiet;
+        if (distribution != "uniform" && distribution != "normal") throw app::UnitError("distribution: expected 'uniform' or 'normal'");
+        const app::Study study(path, overridesOf(sets), app::ModelOverride{model, activeLegs, segments, pastLimitPoints}, studied);
+        const app::ToleranceStudy tolerance(study, o);
+        const std::vector<std::string> lines = tolerance.sampleLines(0, samples);
+        const std::string report = app::jsonText(app::toleranceReport(tolerance.runDescription(), lines));
+        return std::make_tuple(report, lines, app::toleranceQuantities());
+      },
+      py::arg("path"), py::arg("sets"), py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"), py::arg("tolerances"),
+      py::arg("samples"), py::arg("seed"), py::arg("distribution"), py::arg("threads"), py::arg("quiet"));
   m.def(
       "load",
       [](const std::string& path, const std::vector<std::string>& sets) {

@@ -38,7 +38,7 @@ if not _os.environ.get("FACTSTUDIO_MODULE_DIR"):
 from . import _core
 from ._core import SceneError
 
-__all__ = ["load", "loads", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
+__all__ = ["load", "loads", "tolerance", "Tolerance", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
 
 
 def _sets(set_):
@@ -322,7 +322,9 @@ class Scene:
     @property
     def actuators(self):
         """The robot's sliders: each TCA chamber with a calibration, each wire actuator."""
-        return [Actuator(a) for a in _json.loads(self._core._actuators())["actuators"]]
+        if not hasattr(self, "_actuators"):
+            self._actuators = [Actuator(a) for a in _json.loads(self._core._actuators())["actuators"]]
+        return list(self._actuators)
 
     def solve(self, pressures=None, forces=None, model="large"):
         """The robot with TCA chambers at `pressures` ({'leg1': [p1, p2, p3]} or {'leg1': p}
@@ -354,7 +356,7 @@ class Scene:
         for k, a in enumerate(acts):
             if not (a.lo - 1e-9 * max(abs(a.lo), abs(a.hi)) <= values[k] <= a.hi + 1e-9 * max(abs(a.lo), abs(a.hi))):
                 raise ValueError(f"{a.name}: {values[k]:g} {a.unit} is outside its range, {a.lo:g} to {a.hi:g} {a.unit}")
-        return Solution(_json.loads(self._core._solve(_json.dumps({"values": values, "model": model}))))
+        return Solution(self._core._solve(values, model))
 
     def render(self, view=None, size=None, spp=16, noise=None, threads=0, seed=1, renderer="ray", quiet=True):
         """The view (default: the first) drawn as `factstudio render` draws it with the same
@@ -383,3 +385,50 @@ class Scene:
     def model_description(self):
         """The robot as `factstudio export SCENE -o robot.json` writes it (SI), as a dict."""
         return _json.loads(self._core._model_json())
+
+
+class Tolerance:
+    """A Monte Carlo tolerance study (factstudio.tolerance): `report` is the dict
+    `factstudio tolerance --json` prints; `records` has one dict a sample and motion, the
+    parameters' values and the motion's quantities, as pandas.DataFrame(records) takes it."""
+
+    def __init__(self, report, lines, quantities):
+        self.report = _json.loads(report)
+        self.quantities = list(quantities)
+        params = [p["path"] for p in self.report["parameters"]]
+        names = [m["name"] for m in self.report["motions"]]
+        self.records = []
+        for line in lines:
+            row = _json.loads(line)
+            index, values, outcome = row[0], row[1], row[2]
+            base = {"sample": index, **dict(zip(params, values))}
+            motions = outcome if isinstance(outcome, list) else [None] * len(names)
+            for name, q in zip(names, motions):
+                rec = dict(base, motion=name)
+                rec.update({k: (None if q is None else v) for k, v in zip(self.quantities, q if isinstance(q, list) else [None] * len(self.quantities))})
+                self.records.append(rec)
+
+    def __repr__(self):
+        return f"Tolerance({self.report['samples']} samples, {len(self.report['motions'])} motions)"
+
+
+def tolerance(path, tolerances, samples=1000, seed=1, distribution="uniform", threads=0, set=None, model=None, active_legs=None, segments=None,
+              past_limit_points=None, quiet=True):
+    """`factstudio tolerance PATH --tolerance T ...` from Python: `tolerances` such as
+    ['constraints[*].diameter=±0.01 in', 'materials.*.E=±5%'], sampled `samples` times from
+    `seed` (uniform on ±X, or normal with X = 3 sigma), on `threads` threads (0: every core).
+    The same report as the command line's, and its samples as records."""
+    import os
+    if isinstance(tolerances, str):
+        tolerances = [tolerances]
+    if not isinstance(tolerances, (list, tuple)) or not all(isinstance(t, str) for t in tolerances):
+        raise TypeError("tolerances: expected a list of 'PATH=±X' strings")
+    for name, v in (("samples", samples), ("seed", seed), ("threads", threads)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise ValueError(f"{name}: expected a whole number >= 0, not {v!r}")
+    if model is not None and model not in _MODELS:
+        raise ValueError(f"model: expected 'linear' or 'large', not {model!r}")
+    report, lines, quantities = _core._tolerance(os.fspath(path), _sets(set), _str("model", model), _str("active_legs", active_legs), segments or 0,
+                                                 _str("past_limit_points", past_limit_points), list(tolerances), samples, seed,
+                                                 _str("distribution", distribution, False), threads, bool(quiet))
+    return Tolerance(report, lines, quantities)

@@ -174,3 +174,19 @@ def test_random_bad_calls_raise_and_never_crash():
         except (TypeError, ValueError, KeyError):
             pass
     assert robot.analyze().freedom_space.type == "3DOF Type 2"  # still whole
+
+
+def test_tolerance_is_the_command_lines():
+    path = scene_path("fig10-tca-robot")
+    ours = factstudio.tolerance(path, ["constraints[*].diameter=±0.01 in"], samples=16, seed=3, threads=2)
+    close(ours.report, cli_json("tolerance", path, "--tolerance", "constraints[*].diameter=±0.01 in", "--samples", "16", "--seed", "3", "-q"))
+    assert len(ours.records) == 16 * len(ours.report["motions"])
+    first = ours.records[0]
+    assert first["sample"] == 0 and "constraints[0].diameter" in first and "dtheta" in first
+    # One thread or two: the same samples.
+    alone = factstudio.tolerance(path, ["constraints[*].diameter=±0.01 in"], samples=16, seed=3, threads=1)
+    assert alone.records == ours.records
+    with pytest.raises(ValueError, match="samples"):
+        factstudio.tolerance(path, ["constraints[*].diameter=±0.01 in"], samples=0)
+    with pytest.raises(TypeError, match="tolerances"):
+        factstudio.tolerance(path, [3])
