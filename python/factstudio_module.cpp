@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -25,6 +26,7 @@
 #include "app/scene/units.h"
 #include "app/web/live_robot.h"
 #include "fact/analysis.h"
+#include "fact/point_twist.h"
 #include "render/png.h"
 
 namespace py = pybind11;
@@ -87,6 +89,44 @@ class PyScene {
   }
 
   std::string modelJson() const { return app::modelJson(scene_); }
+
+  // `factstudio loads SCENE --twist T [--pressures [--max-pressure P]] [--model M] --json`.
+  std::string loadsFor(const std::array<double, 6>& t, bool pressures, double maxPressure, const std::string& model) const {
+    app::Scene scene = scene_;
+    app::ModelOverride{model, "", 0, ""}.applyTo(scene.model);
+    const double L = scene.units.metresPerLength;
+    const fact::Twist desired(fact::Vec3(t[0], t[1], t[2]), fact::Vec3(t[3], t[4], t[5]) * L);
+    if (analysis_.afs.loads.empty()) throw app::UnitError("the scene has no active loads with a defined motion, so no twist can be driven");
+    const bool large = scene.model.model == app::MotionModel::Large;
+    const std::optional<double> pmax = maxPressure > 0 ? std::optional<double>(scene.units.toSi(maxPressure, app::Dimension::Pressure)) : std::nullopt;
+    app::Json r;
+    if (pressures) {
+      r = app::pressuresJson(scene, analysis_, desired, pmax);
+    } else {
+      r = app::loadsJson(scene, analysis_, desired, fact::solveLoads(analysis_.afs, desired));
+    }
+    if (large) r["large"] = app::largeLoadsJson(scene, analysis_, desired, pressures, pmax);
+    return app::jsonText(r);
+  }
+
+  // The paper's three-point script on points in the scene's length unit, reported at the
+  // scene's reference point and axis plane.
+  std::string pointsTwist(const std::array<std::array<double, 3>, 3>& before, const std::array<std::array<double, 3>, 3>& after) const {
+    const double L = scene_.units.metresPerLength;
+    fact::StagePoints b, a;
+    for (std::size_t k = 0; k < 3; ++k) {
+      b[k] = fact::Vec3(before[k][0], before[k][1], before[k][2]) * L;
+      a[k] = fact::Vec3(after[k][0], after[k][1], after[k][2]) * L;
+    }
+    for (const fact::StagePoints* pts : {&b, &a}) {
+      try {
+        fact::frameFromPoints(*pts);
+      } catch (const std::invalid_argument& e) {
+        throw app::UnitError(std::string(pts == &b ? "before" : "after") + ": " + e.what());
+      }
+    }
+    return app::jsonText(app::pointsTwistJson(b, a, scene_.units, scene_.mechanism.referencePoint, scene_.axisPlane));
+  }
 
   // The view drawn as `factstudio render` draws it: sRGB on white, row-major RGB.
   std::vector<std::uint8_t> render(const std::string& viewName, const app::RenderOptions& ro, int& width, int& height) const {
@@ -166,6 +206,8 @@ PYBIND11_MODULE(_core, m) {
              return toPython(r);
            })
       .def("_model_json", &PyScene::modelJson)
+      .def("_loads", &PyScene::loadsFor, py::call_guard<py::gil_scoped_release>())
+      .def("_points_twist", &PyScene::pointsTwist)
       .def("_render",
            [](const PyScene& s, const std::string& view, const std::string& size, int spp, double noise, int threads, unsigned seed, const std::string& renderer,
               bool quiet) {

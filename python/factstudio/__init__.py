@@ -85,6 +85,20 @@ def loads(text, name="<string>", set=None):
     return Scene(_core.loads(_str("text", text, False), _str("name", name, False), _sets(set)))
 
 
+def _twist(t):
+    a = _np.asarray(t, dtype=float) if not isinstance(t, (str, bytes)) else None
+    if a is None or a.shape != (6,) or not _np.all(_np.isfinite(a)):
+        raise ValueError(f"twist: expected six finite numbers [w1, w2, w3, v1, v2, v3], not {t!r}")
+    return a.tolist()
+
+
+def _points(p, name):
+    a = _np.asarray(p, dtype=float) if not isinstance(p, (str, bytes)) else None
+    if a is None or a.shape != (3, 3) or not _np.all(_np.isfinite(a)):
+        raise ValueError(f"{name}: expected three points, a 3x3 array of finite numbers, not {p!r}")
+    return a.tolist()
+
+
 def _array(x, shape=None):
     a = _np.asarray(x, dtype=float)
     if shape is not None:
@@ -376,6 +390,26 @@ class Scene:
             raise ValueError(f"noise: expected a number >= 0, not {noise!r}")
         a = self._core._render(_str("view", view), _str("size", size), spp, float(noise), threads, seed, renderer, bool(quiet))
         return a.view(Image)
+
+    def loads(self, twist, model=None):
+        """Eq. (16): the load magnitudes that drive the desired `twist` [w1 w2 w3 v1 v2 v3]
+        (rad and the scene's length unit), as `factstudio loads SCENE --twist T --json` reports
+        them (with `large`, corrected on the large model, when model='large')."""
+        return _json.loads(self._core._loads(_twist(twist), False, -1.0, _str("model", model)))
+
+    def pressures_for(self, twist, max_pressure=None, model=None):
+        """The TCA chamber pressures (chambers push only, each up to `max_pressure` or the top
+        of its calibration) that drive `twist`, as `factstudio loads ... --pressures --json`."""
+        if max_pressure is not None and (isinstance(max_pressure, bool) or not isinstance(max_pressure, _numbers.Real) or not max_pressure > 0):
+            raise ValueError(f"max_pressure: expected a positive pressure in {self.units['pressure']}, not {max_pressure!r}")
+        return _json.loads(self._core._loads(_twist(twist), True, float(max_pressure or -1.0), _str("model", model)))
+
+    def points_twist(self, before, after):
+        """The paper's three-point script: the twist that moves three stage points `before`
+        (3x3, a point a row, the scene's length unit) to `after`, at the scene's reference point,
+        as `factstudio points-twist --json` reports it."""
+        b, a = _points(before, "before"), _points(after, "after")
+        return _json.loads(self._core._points_twist(b, a))
 
     def export_gltf(self, path, view=None):
         """Writes the view's 3D figure as glTF (.glb or .gltf), as `factstudio export` does."""

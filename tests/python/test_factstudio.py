@@ -190,3 +190,27 @@ def test_tolerance_is_the_command_lines():
         factstudio.tolerance(path, ["constraints[*].diameter=±0.01 in"], samples=0)
     with pytest.raises(TypeError, match="tolerances"):
         factstudio.tolerance(path, [3])
+
+
+def test_loads_and_pressures_are_the_command_lines():
+    wires, tcas = scene_path("fig3-three-wires"), scene_path("fig10-tca-robot")
+    close(factstudio.load(wires).loads([0, 0, 0, 0, 0, 1]), cli_json("loads", wires, "--twist", "0 0 0 0 0 1"))
+    close(factstudio.load(tcas).pressures_for([0, 0, 0, 0, 0, 0.01]), cli_json("loads", tcas, "--twist", "0 0 0 0 0 0.01", "--pressures"))
+    close(factstudio.load(tcas).pressures_for([0, 0, 0, 0, 0, 0.01], max_pressure=5, model="large"),
+          cli_json("loads", tcas, "--twist", "0 0 0 0 0 0.01", "--pressures", "--max-pressure", "5 psi", "--model", "large"))
+    with pytest.raises(ValueError, match="twist"):
+        factstudio.load(wires).loads([0, 0, 1])
+
+
+def test_points_twist_finds_a_known_rotation():
+    # Three stage points turned by 0.1 rad about the line along x through (0, 0.3, 1.0) in.
+    robot = factstudio.load(scene_path("fig10-tca-robot"))
+    before = np.array([[1.0, 0.0, 4.75], [0.0, 1.0, 4.75], [-1.0, 0.2, 4.7]])
+    th, c = 0.1, np.array([0.0, 0.3, 1.0])
+    R = np.array([[1, 0, 0], [0, math.cos(th), -math.sin(th)], [0, math.sin(th), math.cos(th)]])
+    r = robot.points_twist(before, (before - c) @ R.T + c)["exact_finite_screw"]
+    assert r["dtheta"] == pytest.approx(0.1, rel=1e-12)
+    np.testing.assert_allclose(np.abs(r["v"]), [1, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(r["c_nearest"], c, atol=1e-12)
+    with pytest.raises(ValueError, match="before"):
+        robot.points_twist([[0, 0, 0]] * 3, before)
