@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "support/arch_scene.h"
 #include "support/cli_runner.h"
 #include "support/temp_dir.h"
 
@@ -26,20 +27,7 @@ Run shell(const std::string& cmd, const testing::TempDir& tmp) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::slurp(tmp.file("shell.out")), testing::slurp(tmp.file("shell.err"))};
 }
 
-const char* kArch = R"(name: Shallow arch pushed down
-units: {length: mm, force: N}
-materials:
-  aluminium: {E: 68 GPa, G: 25 GPa}
-stage:
-  reference_point: [0, 0, 10]
-constraints:
-  - {name: w1, from: [50, 0, 0], to: [2, 0, 10], diameter: 1, material: aluminium, active: false}
-  - {name: w2, from: [-50, 0, 0], to: [-2, 0, 10], diameter: 1, material: aluminium, active: false}
-  - {name: w3, from: [0, 50, 0], to: [0, 2, 10], diameter: 1, material: aluminium, active: false}
-  - {name: pusher, from: [0, 0, 60], to: [0, 0, 10.5], diameter: 0.05, material: aluminium}
-actuation:
-  - {name: push 100 N, constraint: pusher, force: 100 N}
-)";
+const char* const kArch = testing::kShallowArch;
 
 // Fig. 10 (no animations), the hexapod (its first view) and the arch, drawn once for every case.
 struct Gallery {

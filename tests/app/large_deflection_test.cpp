@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "support/arch_scene.h"
 #include "support/cli_runner.h"
 #include "support/report_json.h"
 #include "support/temp_dir.h"
@@ -33,20 +34,7 @@ void checkFinite(const Json& j, const std::string& where = "") {
 
 // A shallow arch of three wires with a fourth, vertical and active, pushing its crown
 // down: it snaps through near 36 N (see the fact tests), so 100 N has no nearby equilibrium.
-const char* kArch = R"(name: Shallow arch pushed down
-units: {length: mm, force: N}
-materials:
-  aluminium: {E: 68 GPa, G: 25 GPa}
-stage:
-  reference_point: [0, 0, 10]
-constraints:
-  - {name: w1, from: [50, 0, 0], to: [2, 0, 10], diameter: 1, material: aluminium, active: false}
-  - {name: w2, from: [-50, 0, 0], to: [-2, 0, 10], diameter: 1, material: aluminium, active: false}
-  - {name: w3, from: [0, 50, 0], to: [0, 2, 10], diameter: 1, material: aluminium, active: false}
-  - {name: pusher, from: [0, 0, 60], to: [0, 0, 10.5], diameter: 0.05, material: aluminium}
-actuation:
-  - {name: push 100 N, constraint: pusher, force: 100 N}
-)";
+const char* const kArch = testing::kShallowArch;
 
 }  // namespace
 

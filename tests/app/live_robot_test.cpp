@@ -7,6 +7,7 @@
 #include "app/model/model_json.h"
 #include "app/scene/scene.h"
 #include "app/web/live_robot.h"
+#include "support/arch_scene.h"
 #include "support/cli_runner.h"
 #include "support/temp_dir.h"
 
@@ -96,20 +97,7 @@ TEST_CASE("LiveRobot: the hexapod off its operating point is analyze with that l
 
 TEST_CASE("LiveRobot: past a limit point the last equilibrium is kept, and coming back recovers", "[live]") {
   testing::TempDir tmp;
-  const std::string scene = tmp.write("arch.yaml", R"(name: Shallow arch pushed down
-units: {length: mm, force: N}
-materials:
-  aluminium: {E: 68 GPa, G: 25 GPa}
-stage:
-  reference_point: [0, 0, 10]
-constraints:
-  - {name: w1, from: [50, 0, 0], to: [2, 0, 10], diameter: 1, material: aluminium, active: false}
-  - {name: w2, from: [-50, 0, 0], to: [-2, 0, 10], diameter: 1, material: aluminium, active: false}
-  - {name: w3, from: [0, 50, 0], to: [0, 2, 10], diameter: 1, material: aluminium, active: false}
-  - {name: pusher, from: [0, 0, 60], to: [0, 0, 10.5], diameter: 0.05, material: aluminium}
-actuation:
-  - {name: push 100 N, constraint: pusher, force: 100 N}
-)");
+  const std::string scene = tmp.write("arch.yaml", testing::kShallowArch);
   app::LiveRobot live = fromDescription(scene);
   REQUIRE(live.actuators().size() == 1);
   CHECK(live.actuators()[0].name == "pusher");
