@@ -22,6 +22,7 @@
 #include "app/output/report.h"
 #include "app/scene/scene.h"
 #include "app/studies/study.h"
+#include "app/studies/sweep.h"
 #include "app/studies/tolerance.h"
 #include "app/scene/units.h"
 #include "app/web/live_robot.h"
@@ -249,6 +250,23 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("path"), py::arg("sets"), py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"), py::arg("tolerances"),
       py::arg("samples"), py::arg("seed"), py::arg("distribution"), py::arg("threads"), py::arg("quiet"));
+  m.def(
+      "_sweep",
+      [](const std::string& path, const std::vector<std::string>& sets, const std::string& model, const std::string& activeLegs, int segments,
+         const std::string& pastLimitPoints, std::size_t random, std::uint64_t seed, int threads, bool quiet) {
+        py::gil_scoped_release release;
+        app::SweepOptions o;
+        o.random = random, o.seed = seed, o.threads = threads, o.quiet = quiet, o.format = "jsonl";
+        std::vector<app::SceneOverride> fixed;
+        for (const std::string& s : sets)
+          if (app::isRange(app::parseSceneOverride(s).value)) o.factors.push_back(app::parseSweepFactor(s, random > 0));
+          else fixed.push_back(app::parseSceneOverride(s));
+        const app::Study study(path, fixed, app::ModelOverride{model, activeLegs, segments, pastLimitPoints});
+        const app::Sweep sweep(study, o);
+        return sweep.rows(0, sweep.size());
+      },
+      py::arg("path"), py::arg("sets"), py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"), py::arg("random"),
+      py::arg("seed"), py::arg("threads"), py::arg("quiet"));
   m.def(
       "load",
       [](const std::string& path, const std::vector<std::string>& sets) {

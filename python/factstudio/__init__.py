@@ -38,7 +38,7 @@ if not _os.environ.get("FACTSTUDIO_MODULE_DIR"):
 from . import _core
 from ._core import SceneError
 
-__all__ = ["load", "loads", "tolerance", "Tolerance", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
+__all__ = ["load", "loads", "tolerance", "Tolerance", "sweep", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
 
 
 def _sets(set_):
@@ -466,3 +466,19 @@ def tolerance(path, tolerances, samples=1000, seed=1, distribution="uniform", th
                                                  _str("past_limit_points", past_limit_points), list(tolerances), samples, seed,
                                                  _str("distribution", distribution, False), threads, bool(quiet))
     return Tolerance(report, lines, quantities)
+
+
+def sweep(path, set, random=0, seed=1, threads=0, model=None, active_legs=None, segments=None, past_limit_points=None, quiet=True):
+    """`factstudio sweep PATH --set ... --format jsonl` from Python: `set` as load()'s, where a
+    value "a:b:n" (n values from a to b; with `random` designs, "a:b" drawn uniformly) is a
+    factor and the others fixed values. A list of records, one a design, as the command
+    line's JSON lines: pandas.DataFrame(records) takes it."""
+    import os
+    for name, v in (("random", random), ("seed", seed), ("threads", threads)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise ValueError(f"{name}: expected a whole number >= 0, not {v!r}")
+    if model is not None and model not in _MODELS:
+        raise ValueError(f"model: expected 'linear' or 'large', not {model!r}")
+    rows = _core._sweep(os.fspath(path), _sets(set), _str("model", model), _str("active_legs", active_legs), segments or 0,
+                        _str("past_limit_points", past_limit_points), random, seed, threads, bool(quiet))
+    return [_json.loads(line) for line in rows.splitlines() if line]

@@ -121,3 +121,6 @@ class Tolerance:
 def tolerance(path: str | PathLike[str], tolerances: Sequence[str] | str, samples: int = ..., seed: int = ..., distribution: str = ..., threads: int = ...,
               set: _Set = ..., model: str | None = ..., active_legs: str | None = ..., segments: int | None = ..., past_limit_points: str | None = ...,
               quiet: bool = ...) -> Tolerance: ...
+
+def sweep(path: str | PathLike[str], set: _Set, random: int = ..., seed: int = ..., threads: int = ..., model: str | None = ...,
+          active_legs: str | None = ..., segments: int | None = ..., past_limit_points: str | None = ..., quiet: bool = ...) -> list[dict[str, Any]]: ...

@@ -214,3 +214,15 @@ def test_points_twist_finds_a_known_rotation():
     np.testing.assert_allclose(r["c_nearest"], c, atol=1e-12)
     with pytest.raises(ValueError, match="before"):
         robot.points_twist([[0, 0, 0]] * 3, before)
+
+
+def test_sweep_is_the_command_lines_json_lines():
+    path = scene_path("fig3-three-wires")
+    ours = factstudio.sweep(path, {"constraints[*].diameter": "0.8:1.2:3", "constraints[0].from[0]": "26"})
+    r = subprocess.run([BIN, "sweep", path, "--set", "constraints[*].diameter=0.8:1.2:3", "--set", "constraints[0].from[0]=26", "--format", "jsonl", "-q"],
+                       capture_output=True, text=True, check=True)
+    theirs = [json.loads(l) for l in r.stdout.splitlines() if l]
+    assert len(ours) == 3
+    close(ours, theirs)
+    import pandas
+    assert pandas.DataFrame(ours).shape[0] == 3
