@@ -175,6 +175,8 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const fact::MechanismError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const render::ImageError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
     } catch (const nlohmann::json::exception& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
@@ -250,6 +252,19 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("path"), py::arg("sets"), py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"), py::arg("tolerances"),
       py::arg("samples"), py::arg("seed"), py::arg("distribution"), py::arg("threads"), py::arg("quiet"));
+  m.def(
+      "_write_png",
+      [](py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> rgb, const std::string& path) {
+        if (rgb.ndim() != 3 || rgb.shape(2) != 3) throw app::UnitError("an image is an (H, W, 3) array of bytes");
+        render::Png png;
+        png.width = static_cast<int>(rgb.shape(1)), png.height = static_cast<int>(rgb.shape(0));
+        const std::uint8_t* p = rgb.data();
+        png.rgba.reserve(static_cast<std::size_t>(png.width) * png.height * 4);
+        for (py::ssize_t i = 0; i < rgb.shape(0) * rgb.shape(1); ++i) png.rgba.insert(png.rgba.end(), {p[3 * i], p[3 * i + 1], p[3 * i + 2], 255});
+        py::gil_scoped_release release;
+        render::writePng(png, path);  // whole or not at all, never through a link
+      },
+      py::arg("rgb"), py::arg("path"));
   m.def(
       "_sweep",
       [](const std::string& path, const std::vector<std::string>& sets, const std::string& model, const std::string& activeLegs, int segments,

@@ -278,26 +278,15 @@ class Solution(_Screw):
 
 
 class Image(_np.ndarray):
-    """An (H, W, 3) uint8 sRGB picture; `save(path)` writes it, the format by its extension
-    (.png, .ppm)."""
+    """An (H, W, 3) uint8 sRGB picture; `save(path)` writes it as a PNG file, as the command
+    line writes one: whole or not at all, and never through a link."""
 
     def save(self, path):
         import os
-        import struct
-        import zlib
         path = os.fspath(path)
-        h, w, _ = self.shape
-        data = _np.ascontiguousarray(self, dtype=_np.uint8)
-        if path.endswith(".ppm"):
-            with open(path, "wb") as f:
-                f.write(b"P6 %d %d 255\n" % (w, h) + data.tobytes())
-            return
         if not path.endswith(".png"):
-            raise ValueError(f"{path}: an image file ends in .png or .ppm")
-        raw = b"".join(b"\x00" + data[y].tobytes() for y in range(h))
-        chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xFFFFFFFF)
-        with open(path, "wb") as f:
-            f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
+            raise ValueError(f"{path}: an image is saved as a .png file")
+        _core._write_png(_np.ascontiguousarray(self, dtype=_np.uint8), path)
 
 
 _MODELS = ("linear", "large")

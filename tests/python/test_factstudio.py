@@ -226,3 +226,15 @@ def test_sweep_is_the_command_lines_json_lines():
     close(ours, theirs)
     import pandas
     assert pandas.DataFrame(ours).shape[0] == 3
+
+
+def test_save_never_writes_through_a_link(tmp_path):
+    image = factstudio.load(scene_path("fig10-tca-robot")).render(size=(16, 12), spp=1)
+    target = tmp_path / "elsewhere.png"
+    target.write_bytes(b"keep")
+    (tmp_path / "link.png").symlink_to(target)
+    image.save(tmp_path / "link.png")  # a new file in the link's place: what it pointed at is left
+    assert target.read_bytes() == b"keep"
+    assert not (tmp_path / "link.png").is_symlink()
+    with pytest.raises(ValueError, match=".png"):
+        image.save(tmp_path / "x.jpg")
