@@ -109,28 +109,34 @@ Json LiveRobot::describe() const {
               {"legs", legs}};
 }
 
-// Each TCA whose chambers are not all at their start, and each wire actuator under a force,
-// as the large model's terms; the others are left as the scene has them, as a `pressures:`
-// entry of one leg leaves the rest.
-std::vector<LargeDeflectionModel::Term> LiveRobot::termsAt(const std::vector<double>& values) {
-  std::vector<LargeDeflectionModel::Term> terms;
+// The values per leg: each TCA's three chamber pressures, each wire actuator's force; with
+// `movedOnly`, only the TCAs whose chambers are not all at their start and the wires under a
+// force (the others are left as the scene has them, as a `pressures:` entry of one leg
+// leaves the rest).
+LiveRobot::Setting LiveRobot::settingOf(const std::vector<double>& values, bool movedOnly) const {
+  Setting out;
   for (std::size_t k = 0; k < actuators_.size();) {
     const LiveActuator& a = actuators_[k];
     if (a.chamber) {
-      std::array<double, 3> p{};
+      const std::array<double, 3> p{values[k], values[k + 1], values[k + 2]};
       bool moved = false;
-      for (std::size_t c = 0; c < 3; ++c) {
-        p[c] = values[k + c];
-        moved = moved || p[c] != actuators_[k + c].start;
-      }
-      if (moved)
-        for (const LargeDeflectionModel::Term& t : large_->chamberTerms(a.constraint, p)) terms.push_back(t);
+      for (std::size_t c = 0; c < 3; ++c) moved = moved || p[c] != actuators_[k + c].start;
+      if (moved || !movedOnly) out.tcas.push_back({a.constraint, p});
       k += 3;
     } else {
-      if (values[k] != 0.0) terms.push_back({a.constraint, *axialLoad(scene_.mechanism.constraints[a.constraint]), values[k]});
+      if (values[k] != 0.0 || !movedOnly) out.wires.push_back({a.constraint, values[k]});
       ++k;
     }
   }
+  return out;
+}
+
+std::vector<LargeDeflectionModel::Term> LiveRobot::termsAt(const std::vector<double>& values) {
+  const Setting set = settingOf(values, true);
+  std::vector<LargeDeflectionModel::Term> terms;
+  for (const auto& [leg, p] : set.tcas)
+    for (const LargeDeflectionModel::Term& t : large_->chamberTerms(leg, p)) terms.push_back(t);
+  for (const auto& [leg, f] : set.wires) terms.push_back({leg, *axialLoad(scene_.mechanism.constraints[leg]), f});
   return terms;
 }
 
@@ -173,27 +179,17 @@ Json LiveRobot::linearSolve(const std::vector<double>& values) {
   Scene s = scene_;
   s.actuation.clear();
   s.measured.clear();
-  for (std::size_t k = 0; k < actuators_.size();) {
-    const LiveActuator& a = actuators_[k];
+  const Setting set = settingOf(values, true);
+  for (const auto& [leg, p] : set.tcas) {
     ActuationSpec e;
-    e.constraint = a.constraint;
-    e.name = scene_.mechanism.constraints[a.constraint].name;
-    if (a.chamber) {
-      e.mode = ActuationSpec::Mode::Pressures;
-      bool moved = false;
-      for (std::size_t c = 0; c < 3; ++c) {
-        e.pressures[c] = values[k + c];
-        moved = moved || values[k + c] != actuators_[k + c].start;
-      }
-      if (moved) s.actuation.push_back(e);
-      k += 3;
-    } else {
-      e.mode = ActuationSpec::Mode::Magnitude;
-      e.load = *axialLoad(scene_.mechanism.constraints[a.constraint]);
-      e.value = values[k];
-      if (e.value != 0.0) s.actuation.push_back(e);
-      ++k;
-    }
+    e.name = scene_.mechanism.constraints[leg].name, e.constraint = leg, e.mode = ActuationSpec::Mode::Pressures, e.pressures = p;
+    s.actuation.push_back(e);
+  }
+  for (const auto& [leg, f] : set.wires) {
+    ActuationSpec e;
+    e.name = scene_.mechanism.constraints[leg].name, e.constraint = leg, e.mode = ActuationSpec::Mode::Magnitude;
+    e.load = *axialLoad(scene_.mechanism.constraints[leg]), e.value = f;
+    s.actuation.push_back(e);
   }
   ModelOptions linear = scene_.model;
   linear.model = MotionModel::Linear;
@@ -226,24 +222,22 @@ Json LiveRobot::solve(const std::vector<double>& asked, MotionModel model) {
   }
   const std::vector<double>& values = v;
   Json out = model == MotionModel::Large ? largeSolve(values) : linearSolve(values);
-  // The pressures as a scene entry per moved TCA, to paste under `actuation:`.
+  // The pressures as a scene entry per TCA (and a force per wire actuator under one), to
+  // paste under `actuation:`.
   const UnitSystem& u = scene_.units;
+  const Setting set = settingOf(values, false);
   std::string entry;
-  for (std::size_t k = 0; k < actuators_.size();) {
-    const LiveActuator& a = actuators_[k];
-    if (!a.chamber) {
-      if (values[k] != 0.0)
-        entry += fmt::format("- {{name: {}, constraint: {}, load: {}, magnitude: {:.6g} {}}}\n", yamlString(a.name + " live"), yamlString(a.name),
-                             *axialLoad(scene_.mechanism.constraints[a.constraint]) + 1, u.fromSi(values[k], Dimension::Force), u.label(Dimension::Force));
-      ++k;
-      continue;
-    }
-    const std::string& leg = scene_.mechanism.constraints[a.constraint].name;
-    const std::string p = u.label(Dimension::Pressure);
-    entry += fmt::format("- {{name: {}, constraint: {}, pressures: [{:.6g} {}, {:.6g} {}, {:.6g} {}]}}\n", yamlString(leg + " live"), yamlString(leg),
-                         u.fromSi(values[k], Dimension::Pressure), p, u.fromSi(values[k + 1], Dimension::Pressure), p,
-                         u.fromSi(values[k + 2], Dimension::Pressure), p);
-    k += 3;
+  const std::string pu = u.label(Dimension::Pressure);
+  for (const auto& [leg, p] : set.tcas) {
+    const std::string& name = scene_.mechanism.constraints[leg].name;
+    entry += fmt::format("- {{name: {}, constraint: {}, pressures: [{:.6g} {}, {:.6g} {}, {:.6g} {}]}}\n", yamlString(name + " live"), yamlString(name),
+                         u.fromSi(p[0], Dimension::Pressure), pu, u.fromSi(p[1], Dimension::Pressure), pu, u.fromSi(p[2], Dimension::Pressure), pu);
+  }
+  for (const auto& [leg, f] : set.wires) {
+    if (f == 0.0) continue;
+    const std::string& name = scene_.mechanism.constraints[leg].name;
+    entry += fmt::format("- {{name: {}, constraint: {}, load: {}, force: {:.6g} {}}}\n", yamlString(name + " live"), yamlString(name),
+                         *axialLoad(scene_.mechanism.constraints[leg]) + 1, u.fromSi(f, Dimension::Force), u.label(Dimension::Force));
   }
   out["scene_entry"] = entry;
   return out;

@@ -7,6 +7,7 @@
 // poses and centre lines, which only a drawing reads, are in metres (the glTF's unit).
 // May include: fact, geometry, app/scene, app/model
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,11 @@ class LiveRobot {
   nlohmann::json solve(const nlohmann::json& request);
 
  private:
+  struct Setting {
+    std::vector<std::pair<std::size_t, std::array<double, 3>>> tcas;  ///< constraint, chamber pressures (Pa)
+    std::vector<std::pair<std::size_t, double>> wires;                ///< constraint, axial force (N)
+  };
+  Setting settingOf(const std::vector<double>& values, bool movedOnly) const;
   std::vector<LargeDeflectionModel::Term> termsAt(const std::vector<double>& values);
   nlohmann::json largeSolve(const std::vector<double>& values);
   nlohmann::json linearSolve(const std::vector<double>& values);

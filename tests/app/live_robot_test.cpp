@@ -109,6 +109,14 @@ TEST_CASE("LiveRobot: past a limit point the last equilibrium is kept, and comin
   CHECK(at30["kept"].get<bool>());
   CHECK(at30["limit_point"].is_number());
   CHECK(at30["stage"] == at10["stage"]);
+  // The entry to paste reads back as the same motion.
+  const std::string entry = at10["scene_entry"].get<std::string>();
+  CHECK(entry == "- {name: \"pusher live\", constraint: \"pusher\", load: 1, force: 10 N}\n");
+  std::string pasted = testing::kShallowArch;
+  pasted.replace(pasted.find("  - {name: push 100 N"), std::string::npos, "  " + entry);
+  const Run again = factstudio("analyze " + tmp.write("pasted.yaml", pasted) + " --model large --json");
+  REQUIRE(again.exitCode == 0);
+  CHECK(Json::parse(again.out)["motions"][0]["large"]["three_point"]["dtheta"].get<double>() == Approx(at10["motion"]["dtheta"].get<double>()).epsilon(1e-9));
   const Json back = live.solve(Json{{"values", {10.0}}, {"model", "large"}});
   CHECK(back["converged"].get<bool>());
   CHECK(back["motion"]["dtheta"].get<double>() == Approx(at10["motion"]["dtheta"].get<double>()).margin(1e-12));
