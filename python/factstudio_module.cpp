@@ -20,6 +20,7 @@
 #include "app/output/figures.h"
 #include "app/output/render_jobs.h"
 #include "app/output/report.h"
+#include "app/output/workspace_report.h"
 #include "app/scene/scene.h"
 #include "app/studies/study.h"
 #include "app/studies/sweep.h"
@@ -139,6 +140,33 @@ class PyScene {
     return render::srgbOverWhite(img);
   }
 
+  // `factstudio workspace SCENE --format jsonl --no-figure`: the summary, and the rows.
+  std::pair<std::string, std::vector<std::string>> workspace(const std::vector<std::string>& actuate, long samples, int grid, bool corners,
+                                                              const std::optional<std::array<double, 3>>& point, double alpha, const std::string& model,
+                                                              int threads, bool quiet) const {
+    app::Scene scene = scene_;
+    app::ModelOverride{model, "", 0, ""}.applyTo(scene.model);
+    app::WorkspaceOptions wo;
+    wo.axes = app::workspaceAxes(scene, actuate);
+    if (samples > 0 && grid > 0) throw app::UnitError("workspace: give samples or grid, not both");
+    if (grid == 1 || grid < 0) throw app::UnitError("grid: at least 2 levels per axis (its two bounds)");
+    if (samples < 0) throw app::UnitError("samples: at least one sample");
+    wo.grid = grid, wo.corners = corners;
+    wo.samples = grid > 0 ? 0 : (samples > 0 ? static_cast<std::size_t>(samples) : 4096);
+    wo.point = point ? fact::Vec3((*point)[0], (*point)[1], (*point)[2]) * scene.units.metresPerLength : scene.mechanism.referencePoint;
+    const app::Workspace w(scene, analysis_, scene.model, wo);
+    const app::Json run = app::workspaceRun(scene, w, scene.model, "jsonl");
+    app::WorkspaceSummary summary(run);
+    std::vector<std::string> rows;
+    app::solveWorkspaceBlocks(w, 0, w.blocks(), threads, quiet, [&](const std::vector<app::WorkspaceSample>& block) {
+      for (const app::WorkspaceSample& s : block) {
+        rows.push_back(app::workspaceRow(run, scene.units, s));
+        summary.add(rows.back());
+      }
+    });
+    return {app::jsonText(summary.finish(alpha > 0 ? std::optional<double>(alpha) : std::nullopt)), rows};
+  }
+
   void exportGltf(const std::string& path, const std::string& viewName) const {
     const app::ViewSpec view = viewName.empty() ? app::viewsOf(scene_).front() : app::findView(scene_, viewName);
     app::exportView(scene_, analysis_, view, path);
@@ -227,7 +255,8 @@ PYBIND11_MODULE(_core, m) {
              std::copy(rgb.begin(), rgb.end(), out.mutable_data());
              return out;
            })
-      .def("_export_gltf", &PyScene::exportGltf, py::call_guard<py::gil_scoped_release>());
+      .def("_export_gltf", &PyScene::exportGltf, py::call_guard<py::gil_scoped_release>())
+      .def("_workspace", &PyScene::workspace, py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "_tolerance",

@@ -57,43 +57,6 @@ struct Options {
   std::string size = "800x600";
 };
 
-// Blocks [first, last) solved on `threads` threads, handed to `emit` in block order. Blocks
-// are solved in waves of two per thread, so that memory holds a wave's rows, not the run's.
-void solveBlocks(const Workspace& w, std::size_t first, std::size_t last, int threads, bool quiet,
-                 const std::function<void(const std::vector<WorkspaceSample>&)>& emit) {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t n = static_cast<std::size_t>(threads > 0 ? threads : static_cast<int>(cores));
-  std::vector<std::unique_ptr<Workspace::Solver>> solvers;
-  for (std::size_t t = 0; t < std::min(n, std::max<std::size_t>(1, last - first)); ++t) solvers.push_back(w.solver());
-  const std::size_t wave = 2 * solvers.size();
-  std::size_t done = 0;
-  const std::size_t total = std::min(w.size(), last * kWorkspaceBlock) - first * kWorkspaceBlock;
-  for (std::size_t b0 = first; b0 < last; b0 += wave) {
-    const std::size_t b1 = std::min(last, b0 + wave);
-    std::vector<std::vector<WorkspaceSample>> results(b1 - b0);
-    std::atomic<std::size_t> next{b0};
-    std::vector<std::exception_ptr> errors(solvers.size());
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < solvers.size(); ++t)
-      pool.emplace_back([&, t] {
-        try {
-          for (std::size_t b = next++; b < b1; b = next++) results[b - b0] = w.block(*solvers[t], b);
-        } catch (...) {
-          errors[t] = std::current_exception();
-        }
-      });
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-    for (const auto& r : results) {
-      emit(r);
-      done += r.size();
-    }
-    if (!quiet) std::cerr << fmt::format("\rfactstudio: workspace: {} of {} samples", done, total) << std::flush;
-  }
-  if (!quiet) std::cerr << "\n";
-}
-
 int run(const Options& o) {
   const Scene scene = o.scene.load();
   const fact::Analysis a = fact::analyze(scene.mechanism);
@@ -124,7 +87,7 @@ int run(const Options& o) {
       throw UnitError("workspace --shard: give the part's file with -o FILE (merge joins the parts into a workspace folder)");
     const auto [first, last] = shard.range(w.blocks());
     std::string body;
-    solveBlocks(w, first, last, o.threads, o.quiet, [&](const std::vector<WorkspaceSample>& rows) {
+    solveWorkspaceBlocks(w, first, last, o.threads, o.quiet, [&](const std::vector<WorkspaceSample>& rows) {
       for (const WorkspaceSample& s : rows) body += workspaceRow(run, scene.units, s);
     });
     const PartHeader h{"workspace", shard, digestOf(modelJson(scene) + run.dump() + std::to_string(o.alpha)), Json{{"run", run}, {"alpha", o.alpha}}};
@@ -140,7 +103,7 @@ int run(const Options& o) {
   };
   write(workspaceHeader(run));
   WorkspaceSummary summary(run);
-  solveBlocks(w, 0, w.blocks(), o.threads, o.quiet, [&](const std::vector<WorkspaceSample>& rows) {
+  solveWorkspaceBlocks(w, 0, w.blocks(), o.threads, o.quiet, [&](const std::vector<WorkspaceSample>& rows) {
     for (const WorkspaceSample& s : rows) {
       const std::string row = workspaceRow(run, scene.units, s);
       write(row);

@@ -3,9 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <iostream>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "app/output/figures.h"
 #include "render/gltf.h"
@@ -354,6 +359,42 @@ void drawWorkspaceView(geometry::DrawOptions& o, const Scene& scene, const fact:
   }
   const WorkspaceSummary summary = summariseWorkspace(scene, *w, workspaceRun(scene, *w, model, "csv"));
   addWorkspaceDrawing(o, scene, *w, summary, summary.finish(std::nullopt));
+}
+
+// In waves of two blocks per thread, so that memory holds a wave's rows, not the run's.
+void solveWorkspaceBlocks(const Workspace& w, std::size_t first, std::size_t last, int threads, bool quiet,
+                 const std::function<void(const std::vector<WorkspaceSample>&)>& emit) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t n = static_cast<std::size_t>(threads > 0 ? threads : static_cast<int>(cores));
+  std::vector<std::unique_ptr<Workspace::Solver>> solvers;
+  for (std::size_t t = 0; t < std::min(n, std::max<std::size_t>(1, last - first)); ++t) solvers.push_back(w.solver());
+  const std::size_t wave = 2 * solvers.size();
+  std::size_t done = 0;
+  const std::size_t total = std::min(w.size(), last * kWorkspaceBlock) - first * kWorkspaceBlock;
+  for (std::size_t b0 = first; b0 < last; b0 += wave) {
+    const std::size_t b1 = std::min(last, b0 + wave);
+    std::vector<std::vector<WorkspaceSample>> results(b1 - b0);
+    std::atomic<std::size_t> next{b0};
+    std::vector<std::exception_ptr> errors(solvers.size());
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < solvers.size(); ++t)
+      pool.emplace_back([&, t] {
+        try {
+          for (std::size_t b = next++; b < b1; b = next++) results[b - b0] = w.block(*solvers[t], b);
+        } catch (...) {
+          errors[t] = std::current_exception();
+        }
+      });
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (const auto& r : results) {
+      emit(r);
+      done += r.size();
+    }
+    if (!quiet) std::cerr << fmt::format("\rfactstudio: workspace: {} of {} samples", done, total) << std::flush;
+  }
+  if (!quiet) std::cerr << "\n";
 }
 
 WorkspaceSummary summariseWorkspace(const Scene& scene, const Workspace& w, const Json& run) {

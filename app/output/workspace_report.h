@@ -6,6 +6,7 @@
 // so that parts of a sharded run merge into exactly the whole run's output.
 
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,11 @@ void drawWorkspaceView(geometry::DrawOptions& o, const Scene& scene, const fact:
 void addWorkspaceDrawing(geometry::DrawOptions& o, const Scene& scene, const Workspace& w, const WorkspaceSummary& summary, const Json& result);
 /// After drawFigure: the stage at rest made a sheet, so that the workspace shows through it.
 void showWorkspace(geometry::Figure& fig);
+
+/// Blocks [first, last) of `w` solved on `threads` threads (0: every core), handed to `emit`
+/// in block order, with progress on stderr unless `quiet`.
+void solveWorkspaceBlocks(const Workspace& w, std::size_t first, std::size_t last, int threads, bool quiet,
+                          const std::function<void(const std::vector<WorkspaceSample>&)>& emit);
 
 /// Every block of `w` solved on this thread, its rows (as workspaceRow writes them) added to
 /// a summary of `run`: what a view or a study's design needs of a workspace.

@@ -38,7 +38,7 @@ if not _os.environ.get("FACTSTUDIO_MODULE_DIR"):
 from . import _core
 from ._core import SceneError
 
-__all__ = ["load", "loads", "tolerance", "Tolerance", "sweep", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
+__all__ = ["load", "loads", "tolerance", "Tolerance", "sweep", "Workspace", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
 
 
 def _sets(set_):
@@ -289,6 +289,19 @@ class Image(_np.ndarray):
         _core._write_png(_np.ascontiguousarray(self, dtype=_np.uint8), path)
 
 
+class Workspace:
+    """A workspace (Scene.workspace): `summary`, the dict `factstudio workspace` writes as
+    workspace.json (ranges, hull and alpha-shape volumes, the worst-conditioned place), and
+    `records`, one dict a sample as its JSON lines hold them."""
+
+    def __init__(self, summary, records):
+        self.summary = summary
+        self.records = records
+
+    def __repr__(self):
+        return f"Workspace({len(self.records)} samples)"
+
+
 _MODELS = ("linear", "large")
 
 
@@ -399,6 +412,33 @@ class Scene:
         as `factstudio points-twist --json` reports it."""
         b, a = _points(before, "before"), _points(after, "after")
         return _json.loads(self._core._points_twist(b, a))
+
+    def workspace(self, actuate=None, samples=None, grid=None, corners=True, point=None, alpha=None, model=None, threads=0, quiet=True):
+        """The stage's reach over a box of actuation, as `factstudio workspace SCENE --format
+        jsonl` computes it (docs/workspace.md): `actuate` ['leg1=0 psi:9.3 psi', ...] (default:
+        every chamber over its calibration), `samples` (default 4,096) or a `grid` of levels per
+        axis, the stage `point` followed (default: the reference point), `alpha` for the alpha
+        shape (default: the smallest that keeps it whole). A Workspace: `summary` (the command's
+        workspace.json) and `records`, one dict a sample."""
+        if actuate is None:
+            actuate = []
+        if isinstance(actuate, str):
+            actuate = [actuate]
+        if not isinstance(actuate, (list, tuple)) or not all(isinstance(a, str) for a in actuate):
+            raise TypeError("actuate: expected a list of 'NAME=a:b' strings")
+        for name, v in (("samples", samples), ("grid", grid)):
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
+                raise ValueError(f"{name}: expected a whole number >= 1, not {v!r}")
+        if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
+            raise ValueError(f"threads: expected a whole number >= 0, not {threads!r}")
+        if model is not None and model not in _MODELS:
+            raise ValueError(f"model: expected 'linear' or 'large', not {model!r}")
+        p = None if point is None else [float(x) for x in _np.asarray(point, dtype=float).reshape(3)]
+        if alpha is not None and (isinstance(alpha, bool) or not isinstance(alpha, _numbers.Real) or not alpha > 0):
+            raise ValueError(f"alpha: expected a positive length, not {alpha!r}")
+        summary, rows = self._core._workspace(list(actuate), samples or 0, grid or 0, bool(corners), p, float(alpha or 0.0), _str("model", model), threads,
+                                              bool(quiet))
+        return Workspace(_json.loads(summary), [_json.loads(r) for r in rows])
 
     def export_gltf(self, path, view=None):
         """Writes the view's 3D figure as glTF (.glb or .gltf), as `factstudio export` does."""

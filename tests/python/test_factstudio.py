@@ -238,3 +238,15 @@ def test_save_never_writes_through_a_link(tmp_path):
     assert not (tmp_path / "link.png").is_symlink()
     with pytest.raises(ValueError, match=".png"):
         image.save(tmp_path / "x.jpg")
+
+
+def test_workspace_is_the_command_lines(tmp_path):
+    path = scene_path("fig10-tca-robot")
+    args = ["--actuate", "leg1=0 psi:9.3 psi", "--actuate", "leg2.chamber1=0 psi:5 psi", "--samples", "40"]
+    subprocess.run([BIN, "workspace", path, *args, "--format", "jsonl", "--no-figure", "-o", str(tmp_path / "w"), "-q"], check=True)
+    ours = factstudio.load(path).workspace(actuate=["leg1=0 psi:9.3 psi", "leg2.chamber1=0 psi:5 psi"], samples=40, threads=2)
+    close(ours.summary, json.load(open(tmp_path / "w" / "workspace.json")))
+    close(ours.records, [json.loads(l) for l in open(tmp_path / "w" / "samples.jsonl") if l.strip()])
+    assert len(ours.records) == 40
+    with pytest.raises(ValueError, match="leg9"):
+        factstudio.load(path).workspace(actuate=["leg9=0 psi:1 psi"], samples=4)
