@@ -22,6 +22,7 @@
 #include "app/output/report.h"
 #include "app/output/workspace_report.h"
 #include "app/scene/scene.h"
+#include "app/studies/fit.h"
 #include "app/studies/study.h"
 #include "app/studies/sweep.h"
 #include "app/studies/tolerance.h"
@@ -294,6 +295,23 @@ PYBIND11_MODULE(_core, m) {
         render::writePng(png, path);  // whole or not at all, never through a link
       },
       py::arg("rgb"), py::arg("path"));
+  m.def(
+      "_fit",
+      [](const std::string& path, const std::vector<std::string>& sets, const std::string& model, const std::string& activeLegs, int segments,
+         const std::string& pastLimitPoints, const std::vector<std::string>& free, const std::vector<std::string>& measured, double noise, int threads,
+         bool quiet) {
+        py::gil_scoped_release release;
+        app::FitOptions o;
+        o.free = free, o.measured = measured, o.threads = threads, o.quiet = quiet;
+        if (noise > 0) o.noise = noise;
+        const app::Study study(path, overridesOf(sets), app::ModelOverride{model, activeLegs, segments, pastLimitPoints}, free);
+        const app::SceneFit fit(study, o);
+        std::string scene;
+        const std::string report = app::jsonText(fit.run(&scene));
+        return std::make_pair(report, scene);
+      },
+      py::arg("path"), py::arg("sets"), py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"), py::arg("free"),
+      py::arg("measured"), py::arg("noise"), py::arg("threads"), py::arg("quiet"));
   m.def(
       "_sweep",
       [](const std::string& path, const std::vector<std::string>& sets, const std::string& model, const std::string& activeLegs, int segments,

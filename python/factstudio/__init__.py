@@ -38,7 +38,7 @@ if not _os.environ.get("FACTSTUDIO_MODULE_DIR"):
 from . import _core
 from ._core import SceneError
 
-__all__ = ["load", "loads", "tolerance", "Tolerance", "sweep", "Workspace", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
+__all__ = ["load", "loads", "tolerance", "Tolerance", "sweep", "fit", "Fit", "Workspace", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
 
 
 def _sets(set_):
@@ -511,3 +511,38 @@ def sweep(path, set, random=0, seed=1, threads=0, model=None, active_legs=None, 
     rows = _core._sweep(os.fspath(path), _sets(set), _str("model", model), _str("active_legs", active_legs), segments or 0,
                         _str("past_limit_points", past_limit_points), random, seed, threads, bool(quiet))
     return [_json.loads(line) for line in rows.splitlines() if line]
+
+
+class Fit:
+    """A fit (factstudio.fit): `report`, the dict `factstudio fit --json` prints (each fitted
+    value with its standard error, what the data cannot identify, every point's residual),
+    `values` {path: fitted value}, and `scene_text`, the scene file with the fitted values
+    written in place (what --write-scene writes)."""
+
+    def __init__(self, report, scene_text):
+        self.report = _json.loads(report)
+        self.scene_text = scene_text
+        self.values = {p["path"]: p["fitted"] for p in self.report["parameters"]}
+
+    def __repr__(self):
+        return f"Fit({len(self.values)} parameters)"
+
+
+def fit(path, free, measured, noise=None, threads=0, set=None, model=None, active_legs=None, segments=None, past_limit_points=None, quiet=True):
+    """`factstudio fit PATH --free P ... --measured M ...` from Python: the `free` scene values
+    (paths, wildcards allowed; 'calibration' for every calibration's scale) adjusted until the
+    model moves the stage points as the `measured` motions (their names) did; `noise` the
+    points' measurement noise in the scene's length unit (default: estimated)."""
+    import os
+    free = [free] if isinstance(free, str) else free
+    measured = [measured] if isinstance(measured, str) else measured
+    for name, v in (("free", free), ("measured", measured)):
+        if not isinstance(v, (list, tuple)) or not all(isinstance(x, str) for x in v):
+            raise TypeError(f"{name}: expected a list of strings")
+    if noise is not None and (isinstance(noise, bool) or not isinstance(noise, _numbers.Real) or not noise > 0):
+        raise ValueError(f"noise: expected a positive length, not {noise!r}")
+    if model is not None and model not in _MODELS:
+        raise ValueError(f"model: expected 'linear' or 'large', not {model!r}")
+    report, text = _core._fit(os.fspath(path), _sets(set), _str("model", model), _str("active_legs", active_legs), segments or 0,
+                              _str("past_limit_points", past_limit_points), list(free), list(measured), float(noise or 0.0), threads, bool(quiet))
+    return Fit(report, text)

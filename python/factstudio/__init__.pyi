@@ -130,3 +130,12 @@ def sweep(path: str | PathLike[str], set: _Set, random: int = ..., seed: int = .
 class Workspace:
     summary: dict[str, Any]
     records: list[dict[str, Any]]
+
+class Fit:
+    report: dict[str, Any]
+    values: dict[str, float]
+    scene_text: str
+
+def fit(path: str | PathLike[str], free: Sequence[str] | str, measured: Sequence[str] | str, noise: float | None = ..., threads: int = ...,
+        set: _Set = ..., model: str | None = ..., active_legs: str | None = ..., segments: int | None = ..., past_limit_points: str | None = ...,
+        quiet: bool = ...) -> Fit: ...

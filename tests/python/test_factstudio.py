@@ -250,3 +250,16 @@ def test_workspace_is_the_command_lines(tmp_path):
     assert len(ours.records) == 40
     with pytest.raises(ValueError, match="leg9"):
         factstudio.load(path).workspace(actuate=["leg9=0 psi:1 psi"], samples=4)
+
+
+def test_fit_is_the_command_lines(tmp_path):
+    path = scene_path("fig10-tca-robot")
+    args = ["--model", "linear", "--measured", "FEA 5 psi (Table 3)", "--free", "constraints[0].from[0]"]
+    r = subprocess.run([BIN, "fit", path, *args, "--json", "-q", "--write-scene", str(tmp_path / "fitted.yaml")], capture_output=True, text=True)
+    assert r.returncode in (0, 1), r.stderr
+    ours = factstudio.fit(path, ["constraints[0].from[0]"], measured=["FEA 5 psi (Table 3)"], model="linear")
+    close(ours.report, json.loads(r.stdout))
+    assert ours.scene_text == (tmp_path / "fitted.yaml").read_text()
+    assert ours.values["constraints[0].from[0]"] == ours.report["parameters"][0]["fitted"]
+    with pytest.raises(ValueError, match="nope"):
+        factstudio.fit(path, ["nope"], ["FEA 5 psi (Table 3)"], model="linear")
