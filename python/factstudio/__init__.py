@@ -38,7 +38,7 @@ if not _os.environ.get("FACTSTUDIO_MODULE_DIR"):
 from . import _core
 from ._core import SceneError
 
-__all__ = ["load", "loads", "tolerance", "Tolerance", "sweep", "fit", "Fit", "Workspace", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
+__all__ = ["Robot", "load", "loads", "tolerance", "Tolerance", "sweep", "fit", "Fit", "Workspace", "Scene", "SceneError", "Analysis", "Space", "Motion", "LargeMotion", "Leg", "Actuator", "Solution", "Image"]
 
 
 def _sets(set_):
@@ -546,3 +546,77 @@ def fit(path, free, measured, noise=None, threads=0, set=None, model=None, activ
     report, text = _core._fit(os.fspath(path), _sets(set), _str("model", model), _str("active_legs", active_legs), segments or 0,
                               _str("past_limit_points", past_limit_points), list(free), list(measured), float(noise or 0.0), threads, bool(quiet))
     return Fit(report, text)
+
+
+def _plain(x):
+    """Numbers, strings and arrays as the scene format writes them."""
+    if isinstance(x, _np.ndarray):
+        return x.tolist()
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, _np.generic):
+        return x.item()
+    return x
+
+
+class Robot:
+    """A robot built in code, without a scene file: materials, legs, a stage, calibrations and
+    actuation entries, each with the keys a scene file gives them (docs/scene-files.md), in the
+    units named here (a number), or with their own (a string, '316 kPa'). Each method returns
+    the robot, so calls chain; scene() reads it as the command line reads a scene file.
+
+        r = factstudio.Robot("three wires", length="mm", force="N")
+        r.material("wire", E="68 GPa", G="25 GPa").stage(reference_point=[0, 0, 50])
+        for k in range(3):
+            a = 2 * np.pi * k / 3
+            r.leg(f"wire{k + 1}", [25 * np.cos(a), 25 * np.sin(a), 0], [25 * np.cos(a), 25 * np.sin(a), 50], diameter=1, material="wire")
+        result = r.scene().analyze()
+    """
+
+    def __init__(self, name, length="m", force="N", pressure=None, model=None):
+        units = {"length": length, "force": force}
+        if pressure is not None:
+            units["pressure"] = pressure
+        self._s = {"name": _str("name", name, False), "units": units, "materials": {}, "constraints": [], "actuation": []}
+        if model is not None:
+            if model not in _MODELS:
+                raise ValueError(f"model: expected 'linear' or 'large', not {model!r}")
+            self._s["model"] = model
+
+    def material(self, name, **props):
+        """A material: E, G (moduli), density..."""
+        self._s["materials"][_str("name", name, False)] = _plain(props)
+        return self
+
+    def leg(self, name, start, end, kind="wire", **props):
+        """A leg from its ground end `start` to its stage end `end`: kind 'wire' or 'tca', and
+        diameter, material, active, chambers, calibration..."""
+        self._s["constraints"].append({"name": _str("name", name, False), "kind": kind, "from": _plain(start), "to": _plain(end), **_plain(props)})
+        return self
+
+    def stage(self, **props):
+        """The stage: reference_point (X'Y'Z'), mass, centre_of_mass..."""
+        self._s["stage"] = _plain(props)
+        return self
+
+    def calibration(self, name, points, **props):
+        """A pressure-to-force table: points [{'pressure': '5 psi', 'force': 0.01}, ...]."""
+        self._s.setdefault("calibrations", {})[_str("name", name, False)] = {"points": _plain(points), **_plain(props)}
+        return self
+
+    def actuate(self, name, constraint, **props):
+        """An actuation entry: force=..., pressures=[...], match_rotation=..., load=..."""
+        self._s["actuation"].append({"name": _str("name", name, False), "constraint": constraint, **_plain(props)})
+        return self
+
+    def text(self):
+        """The robot as a scene file (JSON, which is YAML), one key a line."""
+        s = {k: v for k, v in self._s.items() if v not in ({}, [])}
+        return _json.dumps(s, indent=1) + "\n"
+
+    def scene(self, set=None):
+        """The Scene, as load() reads a file; a mistake raises SceneError naming the field (its
+        line is text()'s)."""
+        return loads(self.text(), name=f"<robot {self._s['name']}>", set=set)

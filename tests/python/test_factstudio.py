@@ -263,3 +263,24 @@ def test_fit_is_the_command_lines(tmp_path):
     assert ours.values["constraints[0].from[0]"] == ours.report["parameters"][0]["fitted"]
     with pytest.raises(ValueError, match="nope"):
         factstudio.fit(path, ["nope"], ["FEA 5 psi (Table 3)"], model="linear")
+
+
+def test_a_robot_built_in_code_is_the_scene_file():
+    # Fig. 3's three wires, placed 120 deg apart by a loop instead of written out.
+    r = factstudio.Robot("Three parallel wires (Figs. 3-5)", length="mm", force="N", pressure="GPa")
+    r.material("wire", E="68 GPa", G="25 GPa").stage(reference_point=[0, 0, 50])
+    for k, a in enumerate(np.radians([0, 120, 240])):
+        x, y = 25 * math.cos(a), 25 * math.sin(a)
+        r.leg(f"wire{k + 1}", [x, y, 0], [x, y, 50], diameter=1, material="wire")
+    r.actuate("wire1 pulls with 1 N (Fig. 5a)", "wire1", force="1 N")
+    ours = r.scene().analyze()
+    theirs = factstudio.load(scene_path("fig3-three-wires")).analyze()
+    assert ours.freedom_space.type == theirs.freedom_space.type and ours.afs.type == theirs.afs.type
+    # The file rounds the coordinates to 1e-6 mm: the stiffness agrees to that.
+    np.testing.assert_allclose(ours.stiffness, theirs.stiffness, rtol=1e-6, atol=1e-9 * np.abs(theirs.stiffness).max())
+    np.testing.assert_allclose(ours.motions[0].twist, theirs.motions[0].twist, rtol=1e-6, atol=1e-12)
+    # A mistake names its field.
+    r.leg("bad", [0, 0, 0], [0, 0, 50], diameter="abc", material="wire")
+    with pytest.raises(factstudio.SceneError) as e:
+        r.scene()
+    assert e.value.field == "constraints[3].diameter"
