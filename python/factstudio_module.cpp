@@ -329,18 +329,24 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("path"), py::arg("sets"), py::arg("model"), py::arg("active_legs"), py::arg("segments"), py::arg("past_limit_points"), py::arg("random"),
       py::arg("seed"), py::arg("threads"), py::arg("quiet"));
+  // The library holds SI; a scene's units are only how it reads and reports numbers, so SI
+  // results are the scene with SI as its units.
+  const auto inUnits = [](app::Scene scene, bool si) {
+    if (si) scene.units = app::UnitSystem::make("m", "N", "Pa");
+    return std::make_shared<PyScene>(std::move(scene));
+  };
   m.def(
       "load",
-      [](const std::string& path, const std::vector<std::string>& sets) {
+      [inUnits](const std::string& path, const std::vector<std::string>& sets, bool si) {
         py::gil_scoped_release release;
-        return std::make_shared<PyScene>(app::loadScene(path, overridesOf(sets)));
+        return inUnits(app::loadScene(path, overridesOf(sets)), si);
       },
-      py::arg("path"), py::arg("sets"));
+      py::arg("path"), py::arg("sets"), py::arg("si"));
   m.def(
       "loads",
-      [](const std::string& text, const std::string& name, const std::vector<std::string>& sets) {
+      [inUnits](const std::string& text, const std::string& name, const std::vector<std::string>& sets, bool si) {
         py::gil_scoped_release release;
-        return std::make_shared<PyScene>(app::parseScene(text, name, overridesOf(sets)));
+        return inUnits(app::parseScene(text, name, overridesOf(sets)), si);
       },
-      py::arg("text"), py::arg("name"), py::arg("sets"));
+      py::arg("text"), py::arg("name"), py::arg("sets"), py::arg("si"));
 }

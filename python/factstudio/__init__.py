@@ -6,9 +6,11 @@
     result.stiffness            # 6x6 numpy array, K_TW in the scene's units
     result.motion("leg1 at 9.3 psi").large.legs[0].centre_line   # (25, 3) array
 
-Units, the one rule: every number given to this module or returned by it is in the scene's
-own units, those its `units:` line declares and the command line reports in (scene.units
-names them: length, force, pressure, moment...); angles are radians. The results are the
+Units, the one rule: every number given to a Scene or returned by it is in the units it was
+loaded with: the scene's own (the default), those its `units:` line declares and the command
+line reports in, or SI (m, N, Pa) with load(..., units="si"); scene.units names them. Angles
+are radians. The studies that take a file (tolerance, sweep, fit) speak its own units, as
+their commands do. The results are the
 command line's reports: each result's `.report` is the dict `factstudio analyze --json`
 prints for the same scene and options, and every array is built from it.
 
@@ -70,19 +72,27 @@ def _str(name, value, allow_none=True):
     return value
 
 
-def load(path, set=None):
+def _si(units):
+    if units not in ("scene", "si"):
+        raise ValueError(f"units: expected 'scene' (the scene's own) or 'si', not {units!r}")
+    return units == "si"
+
+
+def load(path, set=None, units="scene"):
     """Reads the scene file at `path` as `factstudio analyze PATH` does; `set` replaces values
-    before it is read, as --set does: {"constraints[0].diameter": 0.6} or ["materials.x.E=70 kPa"]."""
+    before it is read, as --set does: {"constraints[0].diameter": 0.6} or ["materials.x.E=70 kPa"]
+    (in the file's units). `units`: 'scene' (its own) or 'si', for every number the Scene
+    takes and returns."""
     import os
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path: expected a file name, not {type(path).__name__}")
-    return Scene(_core.load(os.fspath(path), _sets(set)))
+    return Scene(_core.load(os.fspath(path), _sets(set), _si(units)))
 
 
-def loads(text, name="<string>", set=None):
+def loads(text, name="<string>", set=None, units="scene"):
     """A scene from YAML text; `name` stands for its file in error messages, and meshes are
-    found relative to the current directory."""
-    return Scene(_core.loads(_str("text", text, False), _str("name", name, False), _sets(set)))
+    found relative to the current directory. `units` as load()'s."""
+    return Scene(_core.loads(_str("text", text, False), _str("name", name, False), _sets(set), _si(units)))
 
 
 def _twist(t):
@@ -616,7 +626,7 @@ class Robot:
         s = {k: v for k, v in self._s.items() if v not in ({}, [])}
         return _json.dumps(s, indent=1) + "\n"
 
-    def scene(self, set=None):
+    def scene(self, set=None, units="scene"):
         """The Scene, as load() reads a file; a mistake raises SceneError naming the field (its
         line is text()'s)."""
-        return loads(self.text(), name=f"<robot {self._s['name']}>", set=set)
+        return loads(self.text(), name=f"<robot {self._s['name']}>", set=set, units=units)

@@ -284,3 +284,18 @@ def test_a_robot_built_in_code_is_the_scene_file():
     with pytest.raises(factstudio.SceneError) as e:
         r.scene()
     assert e.value.field == "constraints[3].diameter"
+
+
+def test_si_is_the_scene_in_si():
+    inches = factstudio.load(scene_path("fig10-tca-robot"))
+    si = factstudio.load(scene_path("fig10-tca-robot"), units="si")
+    assert si.units["length"] == "m" and si.units["pressure"] == "Pa"
+    a, b = inches.analyze().motion("leg1 at 9.3 psi"), si.analyze().motion("leg1 at 9.3 psi")
+    assert b.dtheta == pytest.approx(a.dtheta, rel=1e-12)
+    np.testing.assert_allclose(b.translation, a.translation * 0.0254, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(b.c, a.c * 0.0254, rtol=1e-12, atol=1e-15)
+    # Pressures in, too: 9.3 psi is 64,121.24 Pa.
+    s = si.solve(pressures={"leg1": 9.3 * 6894.757293168361})
+    assert s.dtheta == pytest.approx(inches.solve(pressures={"leg1": 9.3}).dtheta, rel=1e-9)
+    with pytest.raises(ValueError, match="units"):
+        factstudio.load(scene_path("fig10-tca-robot"), units="imperial")
