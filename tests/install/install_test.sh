@@ -43,6 +43,18 @@ bash -c "source '$prefix/share/bash-completion/completions/factstudio'; COMP_WOR
 man -l "$prefix/share/man/man1/factstudio.1.gz" >/dev/null 2>"$work/man.err" || fail "man cannot format the man page"
 [ ! -s "$work/man.err" ] || fail "man warns about the man page: $(cat "$work/man.err")"
 echo "man page and completions: ok"
+
+# The Python package, where the build made one: as setup.sh puts it on python3's path (a .pth
+# file in a site folder), it imports in a fresh interpreter, finds its modules under the
+# prefix, and renders.
+if [ -d "$build/python/factstudio" ]; then
+  [ -f "$prefix/lib/python3/dist-packages/factstudio/__init__.py" ] || fail "the installation has no Python package"
+  mkdir -p "$work/site" && echo "$prefix/lib/python3/dist-packages" > "$work/site/factstudio.pth"
+  (cd "$prefix/share/factstudio/examples" && /usr/bin/python3 -c "import site; site.addsitedir('$work/site'); import factstudio; \
+    s = factstudio.load('scenes/fig10-tca-robot.yaml'); assert s.render(size=(32, 24), spp=1).shape == (24, 32, 3)") ||
+    fail "the installed Python package does not import and render"
+  echo "Python package: ok"
+fi
 fi
 
 if [ "$part" = consumers ]; then
