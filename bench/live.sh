@@ -3,7 +3,7 @@
 # solved natively, in the WebAssembly module on node, and in the page in headless Chromium,
 # in one run: ms per step, the WASM/native ratio, and in the page the time from the input to
 # the frame after the one it was drawn into. For benchmarks only: no test times anything.
-#   bench/live.sh
+#   [OPEN_OTHERS=N] bench/live.sh   (N: other 3D views of the page opened first, each with its panel)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/app/factstudio live=build/share/factstudio/factstudio-live.js native=build/bench/live_bench
@@ -60,7 +60,7 @@ for step in plan: step["set"] = {names[int(i)]: x for i, x in step["set"].items(
 json.dump(plan, open(sys.argv[1], "w"))
 PY
   view=$(grep -o "data-id=\"$robot-[^\"]*\.glb\"" "$out/page/index.html" | head -1 | sed 's/data-id="\(.*\)"/\1/')
-  page=$(node tests/web/actuation-check.mjs "$out/page/index.html" "$view" "$out/$robot.steps.plan" | python3 -c '
+  page=$(OPEN_OTHERS=${OPEN_OTHERS:-0} node tests/web/actuation-check.mjs "$out/page/index.html" "$view" "$out/$robot.steps.plan" | python3 -c '
 import json, statistics, sys
 j = json.load(sys.stdin)
 s = j["steps"][1:]

@@ -3,7 +3,7 @@
 // a plan, the panel's state and readouts (full precision), the drawn stage's pose, the solve
 // time; between the first and last step, which canvas pixels changed and whether the key
 // did; every URL the page asked for and any page error.
-//   node actuation-check.mjs PAGE.html MODEL.glb PLAN.json [WIDTH]
+//   [OPEN_OTHERS=N] node actuation-check.mjs PAGE.html MODEL.glb PLAN.json [WIDTH]
 // A plan is [{"model": "large", "set": {"leg1": 5, "leg2.chamber1": 3}}, ...]: a key is an
 // actuator's name (a chamber's slider) or a TCA's name (its all-chambers slider).
 import { readFileSync } from 'node:fs';
@@ -22,6 +22,16 @@ try {
   tab.on('pageerror', (e) => result.errors.push(String(e)));
   tab.on('console', (m) => { if (m.type() === 'error') result.errors.push(m.text()); });
   await tab.goto('file://' + page);
+  // With OPEN_OTHERS=N, N other 3D views are opened first, their panels solving too: a page
+  // with several live views.
+  const others = await tab.locator(`.viewer3d:not([data-id="${model}"])`).all();
+  const opening = others.slice(0, Number(process.env.OPEN_OTHERS || 0));
+  for (const other of opening) {
+    await other.scrollIntoViewIfNeeded();
+    await other.locator('button').first().click();
+    await tab.waitForFunction((el) => el.dataset.actuation && el.dataset.actuation !== 'loading', await other.elementHandle(), { timeout: 60000 });
+  }
+  result.opened = opening.length;
   const sel = `.viewer3d[data-id="${model}"]`;
   const box = tab.locator(sel);
   await box.scrollIntoViewIfNeeded();
