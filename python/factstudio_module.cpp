@@ -84,7 +84,10 @@ class PyScene {
     return app::jsonText(app::analysisJson(asRun, analysis_, motions));
   }
 
-  std::string actuatorsJson() { return live().describe().dump(); }
+  std::string actuatorsJson() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return live().describe().dump();
+  }
 
   nlohmann::json solve(const std::vector<double>& values, const std::string& model) {
     const std::lock_guard<std::mutex> lock(mutex_);
