@@ -21,7 +21,9 @@ enum class Outcome { Report, UserError, InternalError };
 Outcome analyzeLikeMain(const std::string& text, std::string& why, bool large) {
   try {
     app::Scene scene = app::parseScene(text, "mutant.yaml");
-    if (large) scene.model.model = app::MotionModel::Large;
+    // The scene's own `model: large` (Fig. 10's) counts as a large one too: the large model
+    // only every 40th, as it is many times slower.
+    scene.model.model = large ? app::MotionModel::Large : app::MotionModel::Linear;
     const fact::Analysis a = fact::analyze(scene.mechanism);
     const app::Json report = app::analysisJson(scene, a);
     app::analysisText(report);
@@ -100,9 +102,12 @@ std::string mutate(const std::string& text, std::mt19937& rng) {
 }  // namespace
 
 TEST_CASE("Mutated scenes give a report or a located error, never an internal error", "[robust][mutation]") {
+  // The scenes as shipped, meshes named relative to scenes/: the mutants are the same in any
+  // checkout (a mutation lands at a position in the text, whose length must not depend on where
+  // the checkout is). Their mesh paths are made absolute after the mutation.
   std::vector<std::string> scenes;
   for (const auto& e : std::filesystem::directory_iterator(testing::source("scenes")))
-    if (e.path().extension() == ".yaml") scenes.push_back(testing::shippedScene("scenes/" + e.path().filename().string()));
+    if (e.path().extension() == ".yaml") scenes.push_back(testing::slurp(e.path().string()));
   std::sort(scenes.begin(), scenes.end());
   REQUIRE(scenes.size() >= 5);
   std::mt19937 rng(11);
@@ -111,6 +116,9 @@ TEST_CASE("Mutated scenes give a report or a located error, never an internal er
     std::string text = scenes[static_cast<std::size_t>(k) % scenes.size()];
     const int edits = 1 + k % 3;
     for (int e = 0; e < edits; ++e) text = mutate(text, rng);
+    const std::string assets = testing::source("assets/");
+    for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/", at + assets.size()))
+      text.replace(at, 10, assets);
     std::string why;
     // Every 40th also through the large-deflection model (slower, so fewer).
     const Outcome o = analyzeLikeMain(text, why, k % 40 == 0);
