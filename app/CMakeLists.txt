@@ -23,7 +23,7 @@ endforeach()
 configure_file(commands/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/commands/build_info.h @ONLY)
 
 add_library(factstudio_app
-  scene/scene.cpp scene/scene_paths.cpp scene/points_file.cpp scene/desired_motions.cpp
+  scene/scene.cpp scene/scene_paths.cpp scene/scene_expand.cpp scene/expression.cpp scene/points_file.cpp scene/desired_motions.cpp
   output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp output/workspace_report.cpp
   studies/design_outcome.cpp studies/study.cpp studies/shards.cpp studies/sweep.cpp studies/tolerance.cpp studies/tolerance_figures.cpp studies/fit.cpp
   watch/watch.cpp web/live_robot.cpp)
@@ -35,7 +35,7 @@ add_library(factstudio_commands STATIC
   commands/common.cpp commands/table.cpp commands/help.cpp commands/version.cpp
   commands/analyze.cpp commands/loads.cpp commands/points_twist.cpp commands/render.cpp commands/turntable.cpp
   commands/animate.cpp commands/export.cpp commands/figures.cpp commands/watch.cpp commands/synthesize.cpp commands/diff.cpp
-  commands/sweep.cpp commands/workspace.cpp commands/tolerance.cpp commands/fit.cpp commands/merge.cpp)
+  commands/sweep.cpp commands/workspace.cpp commands/tolerance.cpp commands/fit.cpp commands/merge.cpp commands/expand.cpp)
 target_include_directories(factstudio_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(factstudio_commands PUBLIC factstudio_app CLI11::CLI11 PRIVATE fmt::fmt factstudio_warnings)
 

@@ -67,7 +67,8 @@ fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/study_test.cpp
   app/untrusted_scene_test.cpp
   app/model_json_test.cpp
-  app/workspace_test.cpp app/live_robot_test.cpp app/actuation_panel_test.cpp)
+  app/workspace_test.cpp app/live_robot_test.cpp app/actuation_panel_test.cpp
+  app/expression_test.cpp app/parametric_scene_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -8,7 +8,7 @@ namespace app::commands {
 const std::vector<Command>& table() {
   static const std::vector<Command> commands = {
       analyzeCommand(), loadsCommand(),  pointsTwistCommand(), renderCommand(),     turntableCommand(), animateCommand(), exportCommand(),
-      figuresCommand(), watchCommand(),  synthesizeCommand(),  workspaceCommand(), sweepCommand(), toleranceCommand(), fitCommand(), mergeCommand(), diffCommand(),       helpCommand(),      versionCommand(),
+      figuresCommand(), watchCommand(),  synthesizeCommand(),  workspaceCommand(), sweepCommand(), toleranceCommand(), fitCommand(), mergeCommand(), expandCommand(), diffCommand(),       helpCommand(),      versionCommand(),
   };
   return commands;
 }

@@ -28,6 +28,7 @@ Command sweepCommand();
 Command toleranceCommand();
 Command fitCommand();
 Command mergeCommand();
+Command expandCommand();
 Command workspaceCommand();
 Command helpCommand();
 Command versionCommand();

@@ -1,5 +1,6 @@
 #include "app/scene/scene.h"
 #include "app/scene/scene_paths.h"
+#include "app/scene/scene_expand.h"
 
 #include <fmt/format.h>
 
@@ -151,10 +152,9 @@ namespace {
 // name them, and the views and outputs that name those.
 class SceneReader {
  public:
-  // The overrides change `tree` itself (yaml-cpp's copies lose the lines errors name).
-  SceneReader(YAML::Node tree, const std::string& file, const std::vector<SceneOverride>& overrides) : rd(file), path(file), root(tree) {
-    for (const SceneOverride& o : overrides) detail::applyOverride(root, o, file);
-  }
+  // `sources`: where the values of an expanded scene's tree were written (scene_expand.h).
+  SceneReader(YAML::Node tree, const std::string& file, std::shared_ptr<const detail::SourceMap> sources)
+      : rd(file, std::move(sources)), path(file), root(tree) {}
 
   Scene read() {
     rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions",
@@ -773,7 +773,12 @@ Scene parseScene(const std::string& text, const std::string& path, const std::ve
 
 Scene parseScene(YAML::Node tree, const std::string& path, const std::vector<SceneOverride>& overrides) {
   try {
-    return SceneReader(tree, path, overrides).read();
+    // The overrides change `tree` itself (yaml-cpp's copies lose the lines errors name), and
+    // come first: `--set parameters.R=1.6in` changes what the expansion computes.
+    for (const SceneOverride& o : overrides) detail::applyOverride(tree, o, path);
+    const ExpandedScene literal = expandScene(tree, path);
+    if (!literal.expanded) return SceneReader(tree, path, nullptr).read();
+    return SceneReader(detail::parseYaml(literal.text, path, "expanded scene"), path, literal.sources).read();
   } catch (const YAML::Exception& e) {
     // Whatever yaml-cpp still objects to is the file's, at its line: never an internal error.
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);

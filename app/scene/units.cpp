@@ -198,4 +198,13 @@ bool unitScale(const std::string& name, Dimension& dim, double& si) {
   return true;
 }
 
+const std::vector<std::string>& unitNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const UnitDef& u : kUnits) out.emplace_back(u.name);
+    return out;
+  }();
+  return names;
+}
+
 }  // namespace app

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace app {
 
@@ -51,5 +52,8 @@ std::string dimensionName(Dimension dim);
 /// What a unit name measures and its size in SI ("in": a length of 0.0254 m); false for a
 /// name that is not a unit.
 bool unitScale(const std::string& name, Dimension& dim, double& si);
+
+/// Every unit name a quantity may carry, in the order errors list them.
+const std::vector<std::string>& unitNames();
 
 }  // namespace app

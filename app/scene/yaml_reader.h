@@ -8,10 +8,13 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "app/scene/scene.h"
 #include "geometry/file_access.h"
@@ -24,14 +27,31 @@ namespace app::detail {
 /// path the scene does not have.
 void applyOverride(YAML::Node& root, const SceneOverride& o, const std::string& file);
 
+/// Where each value of an expanded scene's text came from (app/scene/scene_expand.h): by
+/// line, column (1-based) and node type, since a block mapping and its first key share a
+/// position.
+struct SourceMap {
+  std::map<std::tuple<int, int, int>, SceneLocation> at;
+  void add(int line, int column, YAML::NodeType::value type, const SceneLocation& where) { at[{line, column, static_cast<int>(type)}] = where; }
+  const SceneLocation* find(int line, int column, YAML::NodeType::value type) const {
+    const auto it = at.find({line, column, static_cast<int>(type)});
+    return it == at.end() ? nullptr : &it->second;
+  }
+};
+
 // Walks the YAML tree with the file name and a field path, so every error can say where.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file, std::shared_ptr<const SourceMap> sources = nullptr) : file_(std::move(file)), sources_(std::move(sources)) {}
 
   SceneLocation at(const YAML::Node& n) const {
     const YAML::Mark m = n.Mark();
     if (m.is_null()) return {file_, 0, 0};
+    if (sources_) {
+      // A value of an expanded scene: the line of the file that made it.
+      if (const SceneLocation* w = sources_->find(m.line + 1, m.column + 1, n.Type())) return *w;
+      return {file_, 0, 0};
+    }
     return {file_, m.line + 1, m.column + 1};
   }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
@@ -131,6 +151,7 @@ class Reader {
 
  private:
   std::string file_;
+  std::shared_ptr<const SourceMap> sources_;
 };
 
 /// The text of `path`, by the rules of geometry/file_access.h (a regular file, inside the

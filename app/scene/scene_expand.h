@@ -1,0 +1,33 @@
+#pragma once
+// Parametric scene files (docs/scene-files.md, "Parameters, patterns, defaults, includes"):
+// `include:` merges other YAML files, `parameters:` names values with units, expressions
+// use them, `pattern:` repeats a list entry (a leg, a point) by a rotation or a translation,
+// and `defaults:` fills in what each kind of constraint leaves out. Expanding a scene turns
+// all of that into the literal scene the analysis reads, as YAML text (`factstudio expand`
+// prints it), with a map from every value of that text back to the line that made it.
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+
+#include "app/scene/yaml_reader.h"
+
+namespace app {
+
+struct ExpandedScene {
+  /// False when the scene uses none of the above: the file is its own literal scene, and
+  /// `text` is empty.
+  bool expanded = false;
+  std::string text;                            ///< the literal scene, YAML
+  std::shared_ptr<const detail::SourceMap> sources;  ///< where each value of `text` came from
+};
+
+/// Expands `root`, the tree of the scene file `path` (with any --set already applied).
+/// Includes are found relative to the file that names them and read by the rules of
+/// geometry/file_access.h. Throws SceneError at the line of the include, parameter,
+/// pattern or expression at fault.
+/// With `always`, a scene that uses none of it is written out too (`factstudio expand --set`).
+ExpandedScene expandScene(const YAML::Node& root, const std::string& path, bool always = false);
+
+}  // namespace app

@@ -1,0 +1,311 @@
+// Parametric scenes (app/scene/scene_expand.h): parameters, expressions, patterns, defaults
+// and includes, against the literal scenes they stand for, and their errors at the line of
+// the expression, pattern or include that made them.
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "app/scene/scene.h"
+#include "app/scene/scene_expand.h"
+#include "app/scene/scene_paths.h"
+#include "geometry/file_access.h"
+#include "support/cli_runner.h"
+#include "support/report_json.h"
+
+namespace {
+
+using testing::factstudio;
+using testing::rejected;
+using testing::source;
+using testing::TempDir;
+
+// A scene's JSON report with the field that names its file taken out.
+std::string reportOf(const std::string& args) {
+  const testing::Run r = factstudio("analyze " + args + " --json -q");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  auto j = nlohmann::json::parse(r.out);
+  j.erase("scene");
+  j.erase("name");
+  return j.dump();
+}
+
+std::string expanded(const std::string& text, const std::string& path) {
+  const app::ExpandedScene e = app::expandScene(app::sceneTree(text, path), path);
+  REQUIRE(e.expanded);
+  return e.text;
+}
+
+app::SceneError errorOf(const std::string& text, const std::string& path) {
+  try {
+    (void)app::parseScene(text, path);
+  } catch (const app::SceneError& e) {
+    return e;
+  }
+  FAIL("the scene was read without an error");
+  throw;
+}
+
+// The diameter of a steel wire (E = 200 GPa) from its axial stiffness, EA = E pi d^2 / 4.
+double steelDiameter(const fact::Constraint& c) { return std::sqrt(4 * c.section.EA / (M_PI * 200e9)); }
+
+const char* kWires = R"(name: wires
+units: {length: mm, force: N}
+materials: {steel: {E: 200 GPa, G: 80 GPa}}
+)";
+
+}  // namespace
+
+TEST_CASE("Parametric scenes: parameters, defaults and an include that change no number give a byte-identical report") {
+  // The shipped Fig. 10, with its material in an included part, its sections and chambers
+  // as defaults, and leg 1 and the stage's height written through parameters: no number changes.
+  TempDir tmp;
+  std::string text = testing::shippedScene("scenes/fig10-tca-robot.yaml");
+  const auto cut = [&](const std::string& what, const std::string& with) {
+    const auto at = text.find(what);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, what.size(), with);
+  };
+  cut("materials:\n  silicone: {E: 316 kPa, G: 117.55 kPa}      # Mold Star 16 FAST, measured in Sec. 5.3\n",
+      "include: parts/silicone.yaml\nparameters: {R: 1.5574 in, L: \"4 in + 0.75 in\", d: 0.5298}\n"
+      "defaults:\n  tca: {diameter: d, material: silicone, chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}}\n");
+  cut("reference_point: [0, 0, 4.88]", "reference_point: [0, 0, \"L + 0.13 in\"]");
+  cut("from: [1.5574, 0, 0], to: [1.5574, 0, 4.75], diameter: 0.5298, material: silicone,\n     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4},",
+      "from: [R, 0, 0], to: [R, 0, L],");
+  for (int k = 0; k < 2; ++k)
+    cut("diameter: 0.5298, material: silicone,\n     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration", "calibration");
+  tmp.write("parts/silicone.yaml", "materials:\n  silicone: {E: 316 kPa, G: 117.55 kPa}\n");
+  const std::string scene = tmp.write("fig10.yaml", text);
+  INFO(expanded(text, scene));
+  CHECK(reportOf(scene + " --model linear") == reportOf(source("scenes/fig10-tca-robot.yaml") + " --model linear"));
+}
+
+TEST_CASE("Parametric scenes: the parametric Fig. 10 analyses as the literal one, to the rounding of its coordinates") {
+  // examples/scenes/fig10-parametric.yaml puts legs 2 and 3 at R (cos 120 deg, sin 120 deg);
+  // scenes/fig10-tca-robot.yaml wrote them rounded to 1e-6 in (1.348748 for 1.34874796...).
+  const auto a = nlohmann::json::parse(factstudio("analyze " + source("examples/scenes/fig10-parametric.yaml") + " --json -q --model linear").out);
+  const auto b = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --json -q --model linear").out);
+  const auto& ka = a.at("stiffness").at("K_TW");
+  const auto& kb = b.at("stiffness").at("K_TW");
+  double scale = 0, worst = 0;
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j) scale = std::max(scale, std::abs(kb[i][j].get<double>()));
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(ka[i][j].get<double>() - kb[i][j].get<double>()) / scale);
+  CHECK(worst > 0);      // the rounding shows
+  CHECK(worst < 1e-6);   // and is no more than the rounding: 4e-8 of 1.35 in
+  REQUIRE(a.at("motions").size() == b.at("motions").size());
+  for (std::size_t m = 0; m < b.at("motions").size(); ++m) {
+    const auto &ta = a["motions"][m]["twist"], &tb = b["motions"][m]["twist"];
+    double size = 0;
+    for (std::size_t k = 0; k < 6; ++k) size = std::max(size, std::abs(tb[k].get<double>()));
+    for (std::size_t k = 0; k < 6; ++k) CHECK(std::abs(ta[k].get<double>() - tb[k].get<double>()) <= 1e-6 * size);
+  }
+  CHECK(a.at("constraint_space").at("description") == b.at("constraint_space").at("description"));
+  CHECK(a.at("freedom_space").at("dimension") == b.at("freedom_space").at("dimension"));
+}
+
+TEST_CASE("Parametric scenes: expand prints the literal scene, which analyses as the parametric one") {
+  TempDir tmp;
+  const std::string scene = source("examples/scenes/fig10-parametric.yaml");
+  const testing::Run e = factstudio("expand " + scene);
+  INFO(e.err);
+  REQUIRE(e.exitCode == 0);
+  CHECK_THAT(e.out, Catch::Matchers::Contains("name: \"leg3\""));
+  CHECK_THAT(e.out, !Catch::Matchers::Contains("parameters:"));
+  CHECK_THAT(e.out, !Catch::Matchers::Contains("pattern:"));
+  // Written beside the scene, its mesh paths hold.
+  const std::string literal = (std::filesystem::path(scene).parent_path() / ("expanded-" + std::to_string(::getpid()) + ".yaml")).string();
+  const testing::Run w = factstudio("expand " + scene + " --set parameters.R=1.7in -o " + literal);
+  REQUIRE(w.exitCode == 0);
+  CHECK(reportOf(literal + " --model linear") == reportOf(scene + " --set parameters.R=1.7in --model linear"));
+  std::filesystem::remove(literal);
+  // A literal scene is printed as it is.
+  CHECK(factstudio("expand " + source("scenes/fig3-three-wires.yaml")).out == testing::slurp(source("scenes/fig3-three-wires.yaml")));
+  // A broken scene prints nothing but its error.
+  const std::string bad = tmp.write("bad.yaml", std::string(kWires) + "parameters: {a: \"1 in + 1 deg\"}\nconstraints: []\n");
+  rejected(factstudio("expand " + bad), "bad.yaml:4:17: parameters.a: in \"1 in + 1 deg\": cannot add 1 in (a length) and 1 deg (an angle)");
+}
+
+TEST_CASE("Parametric scenes: a polar pattern places each leg as the rotation it names, about any axis and centre") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Eigen::Vector3d centre(10 * u(rng), 10 * u(rng), 10 * u(rng)), from(30 + 5 * u(rng), 5 * u(rng), 5 * u(rng));
+    const int count = 2 + trial % 5;
+    const double start = 0.3 * u(rng);
+    const std::string text = std::string(kWires) + fmt::format(
+        "parameters: {{x: {} mm, y: {} mm, z: {} mm}}\n"
+        "constraints:\n"
+        "  - {{name: \"w{{i}}\", from: [x, y, z], to: [\"x\", y, \"z + 40 mm\"], diameter: 0.5, material: steel,\n"
+        "     pattern: {{polar: {{count: {}, axis: [{}, {}, {}], centre: [{}, {}, {}], start: {} rad}}}}}}\n",
+        from.x(), from.y(), from.z(), count, axis.x(), axis.y(), axis.z(), centre.x(), centre.y(), centre.z(), start);
+    const app::Scene s = app::parseScene(text, "polar.yaml");
+    REQUIRE(s.mechanism.constraints.size() == static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      const auto& c = s.mechanism.constraints[static_cast<std::size_t>(k)];
+      CHECK(c.name == "w" + std::to_string(k + 1));
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(start + 2 * M_PI * k / count, axis).toRotationMatrix();
+      const Eigen::Vector3d want = 1e-3 * (centre + R * (from - centre));
+      CHECK((c.groundEnd - want).norm() < 1e-14);
+      CHECK((c.stageEnd - c.groundEnd - R * Eigen::Vector3d(0, 0, 0.04)).norm() < 1e-14);
+    }
+  }
+}
+
+TEST_CASE("Parametric scenes: linear patterns, {i} and i, overrides, point patterns and turned loads") {
+  const std::string text = std::string(kWires) +
+                           "parameters: {pitch: 12 mm, l: 50 mm}\n"
+                           "constraints:\n"
+                           "  - {name: \"row{i}\", from: [0, 0, 0], to: [0, 0, l], diameter: \"0.4 mm + i * 0.1 mm\", material: steel,\n"
+                           "     pattern: {linear: {count: 3, step: [pitch, 0, 0]}, overrides: {2: {diameter: 0.9}}}}\n"
+                           "  - {name: \"turned{i}\", from: [20, 0, 0], to: [20, 0, l], diameter: 0.5, material: steel, active: true,\n"
+                           "     loads: [{force: [1, 0, 0], q: 10}], pattern: {polar: {count: 4, step: 90 deg}}}\n"
+                           "views:\n"
+                           "  - {name: v, markers: [{pattern: {polar: {count: 2, start: 90 deg}}, point: [7, 0, 1]}, [1, 2, 3]]}\n";
+  const app::Scene s = app::parseScene(text, "linear.yaml");
+  REQUIRE(s.mechanism.constraints.size() == 7);
+  const auto& c = s.mechanism.constraints;
+  CHECK(c[0].name == "row1");
+  CHECK(c[2].groundEnd.x() == Approx(0.024).epsilon(1e-15));
+  CHECK(steelDiameter(c[0]) == Approx(0.5e-3).epsilon(1e-12));
+  CHECK(steelDiameter(c[1]) == Approx(0.9e-3).epsilon(1e-12));  // the override
+  CHECK(steelDiameter(c[2]) == Approx(0.7e-3).epsilon(1e-12));
+  // The fourth turned leg is at 270 deg, and its load's direction turned with it.
+  CHECK((c[6].groundEnd - Eigen::Vector3d(0, -0.02, 0)).norm() < 1e-15);
+  CHECK((c[6].loads.at(0).direction - Eigen::Vector3d(0, -1, 0)).norm() < 1e-15);
+  REQUIRE(s.views.at(0).markers.size() == 3);
+  CHECK((s.views[0].markers[0] - Eigen::Vector3d(0, 0.007, 0.001)).norm() < 1e-15);
+  CHECK((s.views[0].markers[1] - Eigen::Vector3d(0, -0.007, 0.001)).norm() < 1e-15);
+  CHECK((s.views[0].markers[2] - Eigen::Vector3d(0.001, 0.002, 0.003)).norm() < 1e-15);
+}
+
+TEST_CASE("Parametric scenes: includes are found beside the file that names them, and their errors are theirs") {
+  TempDir tmp;
+  tmp.write("parts/legs/wire.yaml", "kind: wire\nmaterial: steel\ndiameter: \"2 * r\"\n");
+  tmp.write("parts/steel.yaml", "include: legs/wire.yaml\n");  // nested, relative to parts/
+  tmp.write("parts/materials.yaml", "materials: {steel: {E: 200 GPa, G: 80 GPa}}\n");
+  const std::string head = "name: inc\nunits: {length: mm, force: N}\nmaterials: {steel: {E: 200 GPa, G: 80 GPa}}\nparameters: {r: 0.25 mm}\n";
+  const std::string scene = tmp.write("robot.yaml", "name: inc\nunits: {length: mm, force: N}\ninclude: parts/materials.yaml\nparameters: {r: 0.25 mm}\n" + std::string("constraints:\n  - {include: parts/steel.yaml, name: a, from: [0, 0, 0], to: [0, 0, 30]}\n"));
+  const app::Scene s = app::loadScene(scene);
+  REQUIRE(s.mechanism.constraints.size() == 1);
+  CHECK(steelDiameter(s.mechanism.constraints[0]) == Approx(0.5e-3).epsilon(1e-12));
+
+  // An error in an included value names the included file and its line.
+  tmp.write("parts/legs/wire.yaml", "kind: wire\nmaterial: steel\ndiameter: \"2 * r + 1 deg\"\n");
+  auto e = errorOf(testing::slurp(scene), scene);
+  CHECK(e.where().file == tmp.file("parts/legs/wire.yaml"));
+  CHECK(e.where().line == 3);
+  CHECK_THAT(e.message(), Catch::Matchers::Contains("cannot add 2 * r (a length) and 1 deg (an angle)"));
+
+  // A missing file, a cycle and a file that is not YAML are errors at the include.
+  const std::string missing = tmp.write("missing.yaml", head + "constraints:\n  - {include: parts/nothing.yaml, name: a}\n");
+  e = errorOf(testing::slurp(missing), missing);
+  CHECK(e.where().line == 6);
+  CHECK(e.field() == "constraints[0].include");
+  CHECK_THAT(e.message(), Catch::Matchers::Contains("cannot include"));
+  tmp.write("parts/loop-a.yaml", "include: loop-b.yaml\n");
+  tmp.write("parts/loop-b.yaml", "include: loop-a.yaml\n");
+  const std::string cyclic = tmp.write("cyclic.yaml", head + "include: parts/loop-a.yaml\nconstraints: []\n");
+  CHECK_THAT(errorOf(testing::slurp(cyclic), cyclic).message(), Catch::Matchers::Contains("an include cycle: loop-a.yaml -> loop-b.yaml -> loop-a.yaml"));
+  const std::string notYaml = tmp.write("not-yaml.yaml", head + "include: /etc/passwd\nconstraints: []\n");
+  CHECK_THAT(errorOf(testing::slurp(notYaml), notYaml).message(), Catch::Matchers::Contains("an include names a .yaml or .yml file"));
+  const std::string self = tmp.write("self.yaml", head + "include: self.yaml\nconstraints: []\n");
+  CHECK_THAT(errorOf(testing::slurp(self), self).message(), Catch::Matchers::Contains("an include cycle: self.yaml -> self.yaml"));
+
+  // Under a confinement an include outside it is refused, as a mesh would be.
+  TempDir outside;
+  outside.write("m.yaml", "materials: {steel: {E: 200 GPa, G: 80 GPa}}\n");
+  const std::string escaping = tmp.write("escaping.yaml", "name: x\ninclude: " + outside.file("m.yaml") + "\nconstraints: []\n");
+  rejected(factstudio("analyze " + escaping + " --confine " + tmp.file("")), "it lies outside");
+}
+
+TEST_CASE("Parametric scenes: located errors for parameters, patterns and defaults") {
+  const auto message = [](const std::string& body) {
+    const app::SceneError e = errorOf(std::string(kWires) + body, "e.yaml");
+    return std::to_string(e.where().line) + ": " + e.field() + ": " + e.message();
+  };
+  CHECK_THAT(message("parameters: {a: \"b + 1\", b: \"a * 2\"}\nconstraints: []\n"), Catch::Matchers::Contains("refer to one another in a circle"));
+  CHECK_THAT(message("parameters: {pi: 3}\nconstraints: []\n"), Catch::Matchers::Contains("parameters.pi: 'pi' is a function, a constant"));
+  CHECK_THAT(message("parameters: {mm: 3}\nconstraints: []\n"), Catch::Matchers::Contains("'mm' is a function, a constant, a unit"));
+  CHECK_THAT(message("parameters: {p: [1, 2]}\nconstraints: []\n"), Catch::Matchers::Contains("a parameter is one number"));
+  CHECK_THAT(message("parameters: {n: 3.5}\nconstraints:\n  - {name: a, from: [0,0,0], to: [0,0,1], diameter: 1, material: steel,\n"
+                     "     pattern: {polar: {count: n}}}\n"),
+             Catch::Matchers::Contains("7: constraints[0].pattern.polar.count: a pattern's count is a whole number"));
+  CHECK_THAT(message("constraints:\n  - {name: a, pattern: {polar: {count: 1000000}}}\n"), Catch::Matchers::Contains("a pattern's count is a whole number from 1 to 20000"));
+  CHECK_THAT(message("constraints:\n  - {name: a, pattern: {spiral: {count: 2}}}\n"), Catch::Matchers::Contains("unknown field (expected one of: linear, overrides, polar)"));
+  CHECK_THAT(message("constraints:\n  - {name: a, from: [\"1 deg\", 0, 0], pattern: {polar: {count: 2}}}\n"),
+             Catch::Matchers::Contains("a pattern moves this point, so it must be a length, not angle"));
+  CHECK_THAT(message("constraints:\n  - {name: a, pattern: {polar: {count: 2}, overrides: {3: {diameter: 1}}}}\n"),
+             Catch::Matchers::Contains("an override is keyed by an instance number from 1 to 2"));
+  // An expression's error inside a pattern is at the template's line, naming the instance.
+  CHECK_THAT(message("constraints:\n  - {name: \"a{i}\", from: [0,0,0], to: [0,0,1], material: steel,\n     diameter: \"1 / (i - 2)\", pattern: {linear: {count: 3, step: [1, 0, 0]}}}\n"),
+             Catch::Matchers::Contains("6: constraints[0](i=2).diameter: in \"1 / (i - 2)\": division by zero"));
+  CHECK_THAT(message("defaults: {hose: {diameter: 1}}\nconstraints: []\n"), Catch::Matchers::Contains("defaults.hose: unknown kind (expected wire or tca)"));
+  CHECK_THAT(message("defaults: {wire: {from: [0, 0, 0]}}\nconstraints: []\n"), Catch::Matchers::Contains("a default cannot give a constraint's from"));
+  // A value the reader refuses after expansion is at the line of the expression that made it.
+  CHECK_THAT(message("parameters: {d: -1}\nconstraints:\n  - {name: a, from: [0,0,0], to: [0,0,1], material: steel,\n\n     diameter: \"d * 2\"}\n"),
+             Catch::Matchers::Contains("8: constraints[0].diameter: the diameter must be at least 1 nm"));
+  // A pattern that would expand past the bound on values is refused before it is made.
+  std::string many = "constraints:\n  - {name: \"a{i}\", from: [0,0,0], to: [0,0,1], diameter: 1, material: steel, loads: [";
+  for (int k = 0; k < 200; ++k) many += "{force: [1, 0, 0]}, ";
+  many += "axial], pattern: {linear: {count: 20000, step: [1, 0, 0]}}}\n";
+  CHECK_THAT(message(many), Catch::Matchers::Contains("expands to more than 1000000 values"));
+}
+
+TEST_CASE("Parametric scenes: text is never evaluated, whatever the parameters are called") {
+  const std::string text = std::string(kWires) +
+                           "parameters: {steel: 2, large: 3, a: 1 mm}\n"
+                           "model: large\n"
+                           "constraints:\n"
+                           "  - {name: steel, from: [0, 0, 0], to: [0, 0, \"30 * a\"], diameter: a, material: steel}\n"
+                           "views:\n  - {name: v, labels: [{text: \"(1 + 1)\", at: [0, 0, a]}]}\n";
+  const app::Scene s = app::parseScene(text, "t.yaml");
+  CHECK(s.mechanism.constraints.at(0).name == "steel");
+  CHECK(s.model.model == app::MotionModel::Large);
+  CHECK(s.views.at(0).labels.at(0).first == "(1 + 1)");
+  CHECK(s.mechanism.constraints[0].stageEnd.z() == Approx(0.03).epsilon(1e-15));
+}
+
+TEST_CASE("Parametric scenes: --set, sweep, tolerance and fit address a parameter") {
+  TempDir tmp;
+  const std::string scene = source("examples/scenes/fig10-parametric.yaml");
+  // --set a parameter moves every leg it places.
+  const app::Scene s = app::loadScene(scene, {app::parseSceneOverride("parameters.R=40 mm")});
+  for (const auto& c : s.mechanism.constraints) CHECK(c.groundEnd.head<2>().norm() == Approx(0.04).epsilon(1e-14));
+
+  // A sweep over a parameter is the sweep over what it expands to: the diameter every TCA takes
+  // from its defaults, against the literal scene's diameters.
+  const std::string literal = (std::filesystem::path(scene).parent_path() / ("swept-" + std::to_string(::getpid()) + ".yaml")).string();
+  REQUIRE(factstudio("expand " + scene + " -o " + literal).exitCode == 0);
+  const testing::Run a = factstudio("sweep " + scene + " --model linear --set 'parameters.d=0.45in:0.6in:4' --format jsonl -q");
+  const testing::Run b = factstudio("sweep " + literal + " --model linear --set 'constraints[*].diameter=0.45in:0.6in:4' --format jsonl -q");
+  std::filesystem::remove(literal);
+  INFO(a.err << b.err);
+  REQUIRE(a.exitCode == 0);
+  REQUIRE(b.exitCode == 0);
+  const auto rows = [](const std::string& out) {
+    std::vector<nlohmann::json> r;
+    std::stringstream ss(out);
+    std::string line;
+    while (std::getline(ss, line)) {
+      auto j = nlohmann::json::parse(line);
+      j.erase("inputs");
+      r.push_back(j);
+    }
+    return r;
+  };
+  const auto ra = rows(a.out), rb = rows(b.out);
+  REQUIRE(ra.size() == 4);
+  REQUIRE(rb.size() == 4);
+  for (std::size_t k = 0; k < 4; ++k) CHECK(ra[k].dump() == rb[k].dump());
+}
