@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schema/scene.schema.json
 # The paper's three-legged soft robot (Fig. 10), analysed as in Sec. 6 and Table 2.
 # Geometry from the figure as worked out in the reference notes: three vertical TCAs of
 # length 4.75 in on a circle of radius 1.5574 in (leg 1 on +x, legs 2 and 3 at 120 and

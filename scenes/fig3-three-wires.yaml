@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schema/scene.schema.json
 # Three parallel wire flexures (Figs. 3, 4 and 5): the paper's planar-motion stage.
 # The paper gives E = 68 GPa and G = 25 GPa; its dimensions are only in Fig. 4, so this
 # scene chooses its own: wires 50 mm long and 1 mm in diameter, standing vertically on a

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schema/scene.schema.json
 # Example 1 of Sec. 4 (Fig. 6): two parallel active wires synthesised for a rotation and
 # a perpendicular translation. E = 68 GPa and G = 25 GPa as in the paper; the wires are
 # 40 mm long, 0.8 mm in diameter and 30 mm apart (dimensions chosen here).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schema/scene.schema.json
 # A Stewart platform of six active wires (Example 2 of Sec. 4, Fig. 7(d)): 0 passive DOF,
 # and an AFS of every twist. E = 68 GPa and G = 25 GPa as in the paper; the geometry is
 # chosen here: base joints on a 40 mm circle in pairs 30 deg apart around 0, 120, 240 deg,

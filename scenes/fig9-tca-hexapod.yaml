@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schema/scene.schema.json
 # The six-TCA hexapod of Figs. 2 and 9: the Stewart topology of Fig. 7(d) with TCAs for
 # wires. Its dimensions are not given in the paper; this scene chooses them: base joints on
 # a 2.5 in circle in pairs 30 deg apart around 0, 120, 240 deg, stage joints on a 1.6 in

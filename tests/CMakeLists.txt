@@ -121,6 +121,10 @@ add_test(NAME "layers: a planted back-edge is reported" COMMAND /usr/bin/python3
 if(NOT FACT_SANITIZED)
   add_test(NAME "reports: JSON of every paper scene validates against docs/schema"
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_reports.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)
+  # The scene format's schema: every shipped and documented scene accepted, a list of bad ones
+  # rejected by it and by the reader alike.
+  add_test(NAME "scenes: every shipped and documented scene validates against docs/schema/scene.schema.json"
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_scenes.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:factstudio>)
 endif()
 
 # The Python package (python/) against the command line, with Debian's pytest.

@@ -48,8 +48,8 @@ int expand(const ExpandOptions& o) {
 Command expandCommand() {
   return {"expand",
           "print the literal scene a parametric one stands for: parameters, expressions, patterns, defaults and includes written out",
-          {{"factstudio expand examples/scenes/fig10-parametric.yaml", "the three legs of the Fig. 10 robot as the analysis reads them"},
-           {"factstudio expand examples/scenes/fig10-parametric.yaml --set parameters.R=1.6in", "the same with the legs on a circle of radius 1.6 in"}},
+          {{"factstudio expand scenes/parametric/fig10-parametric.yaml", "the three legs of the Fig. 10 robot as the analysis reads them"},
+           {"factstudio expand scenes/parametric/fig10-parametric.yaml --set parameters.R=1.6in", "the same with the legs on a circle of radius 1.6 in"}},
           "",
           [](CLI::App& cli) {
             auto o = std::make_shared<ExpandOptions>();

@@ -778,7 +778,9 @@ Scene parseScene(YAML::Node tree, const std::string& path, const std::vector<Sce
     for (const SceneOverride& o : overrides) detail::applyOverride(tree, o, path);
     const ExpandedScene literal = expandScene(tree, path);
     if (!literal.expanded) return SceneReader(tree, path, nullptr).read();
-    return SceneReader(detail::parseYaml(literal.text, path, "expanded scene"), path, literal.sources).read();
+    Scene scene = SceneReader(detail::parseYaml(literal.text, path, "expanded scene"), path, literal.sources).read();
+    scene.includes = literal.included;
+    return scene;
   } catch (const YAML::Exception& e) {
     // Whatever yaml-cpp still objects to is the file's, at its line: never an internal error.
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);

@@ -227,6 +227,7 @@ struct Scene {
   std::vector<CalibrationSpec> calibrations;
   std::vector<TcaSpec> tcas;  ///< one per constraint
   ModelOptions model;         ///< the scene's own choice of model
+  std::vector<std::string> includes;  ///< the files its `include:`s read (docs/scene-files.md)
 };
 
 /// A scene value given on the command line, `--set constraints[0].diameter=0.6`: the value

@@ -134,6 +134,7 @@ struct Includes {
   const std::string& top;
   Budget& budget;
   std::vector<std::string> stack;  // real paths of the files being read, outermost first
+  std::vector<std::string> read_;  // every file read, as named
 
   // A mesh path written in an included file is relative to that file: rewritten relative to
   // the scene's folder, where the reader looks.
@@ -187,9 +188,13 @@ struct Includes {
     const std::string path = p.is_relative() ? (fs::path(from).parent_path() / p).string() : p.string();
     if (stack.size() >= 16) fail(name, field, "includes nest deeper than 16 files");
     std::string text, real;
+    // A scene's parts lie in its own folder's tree: a stranger's scene reads nothing else
+    // through an include, links resolved (and only inside --confine, when given).
+    const fs::path topDir = fs::path(top).parent_path();
+    const std::string within = topDir.empty() ? "." : topDir.string();
     try {
-      real = geometry::checkedReadPath(path, "included file", geometry::kMaxTextFileBytes);
-      text = geometry::readFileChecked(path, "included file");
+      real = geometry::checkedReadPath(path, "included file", geometry::kMaxTextFileBytes, within);
+      text = geometry::readFileChecked(path, "included file", geometry::kMaxTextFileBytes, within);
     } catch (const geometry::ReadRefused& e) {
       fail(name, field, "cannot include '" + path + "': " + e.reason());
     }
@@ -199,6 +204,7 @@ struct Includes {
         for (std::size_t j = k; j < stack.size(); ++j) cycle += fs::path(stack[j]).filename().string() + " -> ";
         fail(name, field, "an include cycle: " + cycle + fs::path(real).filename().string());
       }
+    read_.push_back(path);
     const YAML::Node tree = detail::parseYaml(text, path, "included file");
     Item inc = fromYaml(tree, path, budget);
     if (inc.kind != Item::Kind::Map) fail(inc, "", "an included file holds a mapping of keys, to merge into the one that includes it");
@@ -677,12 +683,14 @@ ExpandedScene expandScene(const YAML::Node& tree, const std::string& path, bool 
   if (root.kind != Item::Kind::Map) return {};  // the reader says what a scene is
   bool expanded = false;
 
+  std::vector<std::string> included;
   if (hasKey(root, "include")) {
-    Includes inc{path, budget, {}};
+    Includes inc{path, budget, {}, {}};
     std::error_code ec;
     const fs::path real = fs::weakly_canonical(path, ec);
     if (!ec) inc.stack.push_back(real.string());
     inc.resolve(root, path, "");
+    included = inc.read_;
     expanded = true;
   }
 
@@ -738,7 +746,7 @@ ExpandedScene expandScene(const YAML::Node& tree, const std::string& path, bool 
   if (!expanded && !always) return {};
   Writer w;
   w.document(root);
-  return {true, w.text, w.map};
+  return {true, w.text, w.map, included};
 }
 
 }  // namespace app

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/scene/yaml_reader.h"
 
@@ -21,10 +22,12 @@ struct ExpandedScene {
   bool expanded = false;
   std::string text;                            ///< the literal scene, YAML
   std::shared_ptr<const detail::SourceMap> sources;  ///< where each value of `text` came from
+  std::vector<std::string> included;           ///< the files read by `include:`, in the order read
 };
 
 /// Expands `root`, the tree of the scene file `path` (with any --set already applied).
-/// Includes are found relative to the file that names them and read by the rules of
+/// Includes are found relative to the file that names them, must lie in the folder tree of
+/// the scene's own folder (links resolved), and are read by the rules of
 /// geometry/file_access.h. Throws SceneError at the line of the include, parameter,
 /// pattern or expression at fault.
 /// With `always`, a scene that uses none of it is written out too (`factstudio expand --set`).

@@ -315,6 +315,8 @@ std::vector<std::string> watchedFiles(const std::string& scenePath, const Scene*
     const std::string file = m.spec.substr(0, m.spec.rfind('#') == std::string::npos ? m.spec.size() : m.spec.rfind('#'));
     if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
   };
+  for (const std::string& f : scene->includes)  // an edited part redraws the scene that includes it
+    if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
   add(scene->stageMesh);
   add(scene->groundMesh);
   for (const MeshRef& m : scene->constraintMeshes) add(m);

@@ -4,7 +4,6 @@
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <Eigen/Geometry>
 
@@ -42,6 +41,14 @@ std::string expanded(const std::string& text, const std::string& path) {
   const app::ExpandedScene e = app::expandScene(app::sceneTree(text, path), path);
   REQUIRE(e.expanded);
   return e.text;
+}
+
+// The literal scene of scenes/parametric/, written elsewhere: its mesh paths, relative to
+// scenes/parametric/, made absolute.
+std::string meshesFromSource(std::string text) {
+  const std::string from = "../../assets/", to = source("assets/");
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
 }
 
 app::SceneError errorOf(const std::string& text, const std::string& path) {
@@ -89,9 +96,9 @@ TEST_CASE("Parametric scenes: parameters, defaults and an include that change no
 }
 
 TEST_CASE("Parametric scenes: the parametric Fig. 10 analyses as the literal one, to the rounding of its coordinates") {
-  // examples/scenes/fig10-parametric.yaml puts legs 2 and 3 at R (cos 120 deg, sin 120 deg);
+  // scenes/parametric/fig10-parametric.yaml puts legs 2 and 3 at R (cos 120 deg, sin 120 deg);
   // scenes/fig10-tca-robot.yaml wrote them rounded to 1e-6 in (1.348748 for 1.34874796...).
-  const auto a = nlohmann::json::parse(factstudio("analyze " + source("examples/scenes/fig10-parametric.yaml") + " --json -q --model linear").out);
+  const auto a = nlohmann::json::parse(factstudio("analyze " + source("scenes/parametric/fig10-parametric.yaml") + " --json -q --model linear").out);
   const auto b = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --json -q --model linear").out);
   const auto& ka = a.at("stiffness").at("K_TW");
   const auto& kb = b.at("stiffness").at("K_TW");
@@ -110,24 +117,23 @@ TEST_CASE("Parametric scenes: the parametric Fig. 10 analyses as the literal one
     for (std::size_t k = 0; k < 6; ++k) CHECK(std::abs(ta[k].get<double>() - tb[k].get<double>()) <= 1e-6 * size);
   }
   CHECK(a.at("constraint_space").at("description") == b.at("constraint_space").at("description"));
-  CHECK(a.at("freedom_space").at("dimension") == b.at("freedom_space").at("dimension"));
+  CHECK(a.at("freedom_space").at("type") == b.at("freedom_space").at("type"));
 }
 
 TEST_CASE("Parametric scenes: expand prints the literal scene, which analyses as the parametric one") {
   TempDir tmp;
-  const std::string scene = source("examples/scenes/fig10-parametric.yaml");
+  const std::string scene = source("scenes/parametric/fig10-parametric.yaml");
   const testing::Run e = factstudio("expand " + scene);
   INFO(e.err);
   REQUIRE(e.exitCode == 0);
   CHECK_THAT(e.out, Catch::Matchers::Contains("name: \"leg3\""));
   CHECK_THAT(e.out, !Catch::Matchers::Contains("parameters:"));
   CHECK_THAT(e.out, !Catch::Matchers::Contains("pattern:"));
-  // Written beside the scene, its mesh paths hold.
-  const std::string literal = (std::filesystem::path(scene).parent_path() / ("expanded-" + std::to_string(::getpid()) + ".yaml")).string();
-  const testing::Run w = factstudio("expand " + scene + " --set parameters.R=1.7in -o " + literal);
+  // Its mesh paths are relative to the scene's folder.
+  const testing::Run w = factstudio("expand " + scene + " --set parameters.R=1.7in -o " + tmp.file("written.yaml"));
   REQUIRE(w.exitCode == 0);
+  const std::string literal = tmp.write("literal.yaml", meshesFromSource(testing::slurp(tmp.file("written.yaml"))));
   CHECK(reportOf(literal + " --model linear") == reportOf(scene + " --set parameters.R=1.7in --model linear"));
-  std::filesystem::remove(literal);
   // A literal scene is printed as it is.
   CHECK(factstudio("expand " + source("scenes/fig3-three-wires.yaml")).out == testing::slurp(source("scenes/fig3-three-wires.yaml")));
   // A broken scene prints nothing but its error.
@@ -222,11 +228,18 @@ TEST_CASE("Parametric scenes: includes are found beside the file that names them
   const std::string self = tmp.write("self.yaml", head + "include: self.yaml\nconstraints: []\n");
   CHECK_THAT(errorOf(testing::slurp(self), self).message(), Catch::Matchers::Contains("an include cycle: self.yaml -> self.yaml"));
 
-  // Under a confinement an include outside it is refused, as a mesh would be.
+  // An include outside the scene's folder tree is refused, named directly or through a link,
+  // and so is one outside --confine.
   TempDir outside;
   outside.write("m.yaml", "materials: {steel: {E: 200 GPa, G: 80 GPa}}\n");
   const std::string escaping = tmp.write("escaping.yaml", "name: x\ninclude: " + outside.file("m.yaml") + "\nconstraints: []\n");
-  rejected(factstudio("analyze " + escaping + " --confine " + tmp.file("")), "it lies outside");
+  CHECK_THAT(errorOf(testing::slurp(escaping), escaping).message(), Catch::Matchers::Contains("a file it names must lie inside"));
+  std::filesystem::create_symlink(outside.file("m.yaml"), tmp.file("parts/linked.yaml"));
+  const std::string linked = tmp.write("linked.yaml", "name: x\ninclude: parts/linked.yaml\nconstraints: []\n");
+  CHECK_THAT(errorOf(testing::slurp(linked), linked).message(), Catch::Matchers::Contains("a file it names must lie inside"));
+  rejected(factstudio("analyze " + scene + " --confine " + tmp.file("parts")), "lies outside");
+  // Editing an included part is editing the scene: `watch` watches it.
+  CHECK(s.includes == std::vector<std::string>{tmp.file("parts/steel.yaml"), tmp.file("parts/legs/wire.yaml"), tmp.file("parts/materials.yaml")});
 }
 
 TEST_CASE("Parametric scenes: located errors for parameters, patterns and defaults") {
@@ -278,18 +291,16 @@ TEST_CASE("Parametric scenes: text is never evaluated, whatever the parameters a
 
 TEST_CASE("Parametric scenes: --set, sweep, tolerance and fit address a parameter") {
   TempDir tmp;
-  const std::string scene = source("examples/scenes/fig10-parametric.yaml");
+  const std::string scene = source("scenes/parametric/fig10-parametric.yaml");
   // --set a parameter moves every leg it places.
   const app::Scene s = app::loadScene(scene, {app::parseSceneOverride("parameters.R=40 mm")});
   for (const auto& c : s.mechanism.constraints) CHECK(c.groundEnd.head<2>().norm() == Approx(0.04).epsilon(1e-14));
 
   // A sweep over a parameter is the sweep over what it expands to: the diameter every TCA takes
   // from its defaults, against the literal scene's diameters.
-  const std::string literal = (std::filesystem::path(scene).parent_path() / ("swept-" + std::to_string(::getpid()) + ".yaml")).string();
-  REQUIRE(factstudio("expand " + scene + " -o " + literal).exitCode == 0);
+  const std::string literal = tmp.write("literal.yaml", meshesFromSource(factstudio("expand " + scene).out));
   const testing::Run a = factstudio("sweep " + scene + " --model linear --set 'parameters.d=0.45in:0.6in:4' --format jsonl -q");
   const testing::Run b = factstudio("sweep " + literal + " --model linear --set 'constraints[*].diameter=0.45in:0.6in:4' --format jsonl -q");
-  std::filesystem::remove(literal);
   INFO(a.err << b.err);
   REQUIRE(a.exitCode == 0);
   REQUIRE(b.exitCode == 0);

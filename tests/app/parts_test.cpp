@@ -170,7 +170,7 @@ TEST_CASE("Bad meshes are errors at the scene's mesh line, and nothing is writte
     fs::remove(tmp.file("out.png"));
     const testing::Run r = testing::factstudio("render " + scene + " --size 48x36 --spp 1 -q -o " + tmp.file("out.png"));
     CHECK(r.exitCode == 2);
-    CHECK_THAT(r.err, Contains("bad.yaml:9:") && Contains(c.expected));
+    CHECK_THAT(r.err, Contains("bad.yaml:10:") && Contains(c.expected));
     CHECK_FALSE(fs::exists(tmp.file("out.png")));
   }
 }

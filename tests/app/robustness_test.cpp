@@ -39,14 +39,14 @@ TEST_CASE("Numbers that are not finite or not physical are refused where they ar
   rejected(factstudio("loads " + source("scenes/fig3-three-wires.yaml") + " --twist \"nan 0 0 0 0 1\""), "--twist: \"nan\" is not a finite number");
   rejected(factstudio("loads " + source("scenes/fig3-three-wires.yaml") + " --twist \"0 0 inf 0 0 1\""), "not a finite number");
   // A modulus of 1e-300 Pa once gave NaN and infinite twists with exit 0.
-  rejected(factstudio("analyze " + tmp.write("soft.yaml", fig3With("E: 68 GPa", "E: 1e-300 Pa"))), "soft.yaml:8:13: materials.wire.E: Young's modulus must be at least 1 Pa");
+  rejected(factstudio("analyze " + tmp.write("soft.yaml", fig3With("E: 68 GPa", "E: 1e-300 Pa"))), "soft.yaml:9:13: materials.wire.E: Young's modulus must be at least 1 Pa");
   // A leg end at 1e200 was accepted, and the robot silently lost a DOF.
-  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("from: [25, 0, 0]", "from: [1e200, 0, 0]"))), "far.yaml:14:26: constraints[0].from[0]");
+  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("from: [25, 0, 0]", "from: [1e200, 0, 0]"))), "far.yaml:15:26: constraints[0].from[0]");
   // A ten-million-digit number: a short message, not a 10 MB one.
   const Run huge = factstudio("analyze " + tmp.write("digits.yaml", fig3With("diameter: 1,", "diameter: " + std::string(10'000'000, '9') + ",")));
   CHECK(huge.exitCode == 2);
   CHECK(huge.err.size() < 1000);
-  CHECK_THAT(huge.err, Contains("digits.yaml:14:") && Contains("constraints[0].diameter"));
+  CHECK_THAT(huge.err, Contains("digits.yaml:15:") && Contains("constraints[0].diameter"));
 }
 
 TEST_CASE("User mistakes in the YAML are exit 2 with file:line, never an internal error", "[robust]") {
@@ -56,7 +56,7 @@ TEST_CASE("User mistakes in the YAML are exit 2 with file:line, never an interna
            "complex.yaml:1:3: a key must be plain text");
   // Latin-1 bytes in a name once killed the JSON writer (exit 3) and watch.
   rejected(factstudio("analyze " + tmp.write("latin1.yaml", fig3With("name: Three parallel wires", "name: Caf\xe9 wires")) + " --json"),
-           "latin1.yaml:5:10: the scene file is not UTF-8 text");
+           "latin1.yaml:6:10: the scene file is not UTF-8 text");
   // Keys are unique: a second `name:` is a typo to point at, not a value to drop.
   rejected(factstudio("analyze " + tmp.write("twice.yaml", "name: first\n" + testing::shippedScene("scenes/fig3-three-wires.yaml"))), "twice.yaml:");
   CHECK_THAT(factstudio("analyze " + tmp.file("twice.yaml")).err, Contains("name: this key appears twice"));

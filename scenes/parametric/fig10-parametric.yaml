@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/schema/scene.schema.json
 # The three-legged TCA robot of Fig. 10 written once: its radius and leg length as
 # parameters, one leg repeated round the z axis by a polar pattern, and the TCA itself (its
 # material, section, chambers and mesh) a part included from parts/. `factstudio expand` on
