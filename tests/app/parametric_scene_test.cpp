@@ -176,6 +176,9 @@ TEST_CASE("Parametric scenes: linear patterns, {i} and i, overrides, point patte
                            "     pattern: {linear: {count: 3, step: [pitch, 0, 0]}, overrides: {2: {diameter: 0.9}}}}\n"
                            "  - {name: \"turned{i}\", from: [20, 0, 0], to: [20, 0, l], diameter: 0.5, material: steel, active: true,\n"
                            "     loads: [{force: [1, 0, 0], q: 10}], pattern: {polar: {count: 4, step: 90 deg}}}\n"
+                           "measured_motions:\n"
+                           "  - {name: posts, before: [{pattern: {polar: {count: 3, start: 30 deg}}, point: [15, 0, 60]}],\n"
+                           "     after: [[13, 7.5, 60], [-13, 7.5, 60], [0, -15, 60]]}\n"
                            "views:\n"
                            "  - {name: v, markers: [{pattern: {polar: {count: 2, start: 90 deg}}, point: [7, 0, 1]}, [1, 2, 3]]}\n";
   const app::Scene s = app::parseScene(text, "linear.yaml");
@@ -189,6 +192,12 @@ TEST_CASE("Parametric scenes: linear patterns, {i} and i, overrides, point patte
   // The fourth turned leg is at 270 deg, and its load's direction turned with it.
   CHECK((c[6].groundEnd - Eigen::Vector3d(0, -0.02, 0)).norm() < 1e-15);
   CHECK((c[6].loads.at(0).direction - Eigen::Vector3d(0, -1, 0)).norm() < 1e-15);
+  // Measured posts 120 deg apart from 30 deg.
+  REQUIRE(s.measured.size() == 1);
+  for (int k = 0; k < 3; ++k) {
+    const double a = (30 + 120 * k) * M_PI / 180;
+    CHECK((s.measured[0].before[static_cast<std::size_t>(k)] - 1e-3 * Eigen::Vector3d(15 * std::cos(a), 15 * std::sin(a), 60)).norm() < 1e-15);
+  }
   REQUIRE(s.views.at(0).markers.size() == 3);
   CHECK((s.views[0].markers[0] - Eigen::Vector3d(0, 0.007, 0.001)).norm() < 1e-15);
   CHECK((s.views[0].markers[1] - Eigen::Vector3d(0, -0.007, 0.001)).norm() < 1e-15);
@@ -319,4 +328,24 @@ TEST_CASE("Parametric scenes: --set, sweep, tolerance and fit address a paramete
   REQUIRE(ra.size() == 4);
   REQUIRE(rb.size() == 4);
   for (std::size_t k = 0; k < 4; ++k) CHECK(ra[k].dump() == rb[k].dump());
+
+  // A tolerance study varies the parameter, and a fit writes the fitted parameter into the file,
+  // in place of the old value, with the rest of the file as it was.
+  const testing::Run t = factstudio("tolerance " + scene + " --model linear --tolerance 'parameters.R=±0.01 in' --samples 20 --seed 1 --json -q");
+  REQUIRE(t.exitCode == 0);
+  CHECK_THAT(t.out, Catch::Matchers::Contains("\"parameters.R\""));
+  const std::string copy = tmp.write("fit/fig10-parametric.yaml", meshesFromSource(testing::slurp(scene)));
+  std::string part = testing::slurp(source("scenes/parametric/parts/fig10-tca.yaml"));
+  part.replace(part.find("../../../assets/"), 16, source("assets/"));
+  tmp.write("fit/parts/fig10-tca.yaml", part);
+  const std::string fitted = tmp.file("fit/fitted.yaml");
+  const testing::Run f = factstudio("fit " + copy + " --model linear --measured 'FEA 9.3 psi (Table 3)' --free parameters.R --write-scene " + fitted + " -q");
+  INFO(f.err);
+  REQUIRE(f.exitCode == 0);
+  const std::string before = testing::slurp(copy), after = testing::slurp(fitted);
+  const auto line = [](const std::string& text, const std::string& start) { return text.substr(text.find(start), text.find('\n', text.find(start)) - text.find(start)); };
+  CHECK(line(before, "  R: ") == "  R: 1.5574 in                  # the circle the TCAs stand on");
+  CHECK(line(after, "  R: ") != line(before, "  R: "));
+  CHECK_THAT(line(after, "  R: "), Catch::Matchers::EndsWith(" in                  # the circle the TCAs stand on"));
+  CHECK(after.substr(after.find("  L: ")) == before.substr(before.find("  L: ")));
 }
