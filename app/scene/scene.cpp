@@ -790,7 +790,8 @@ Scene parseScene(YAML::Node tree, const std::string& path, const std::vector<Sce
 bool looksLikeScene(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
-    return !root.IsMap() || root["constraints"];
+    // A parametric scene may take its constraints from an include; a part has no name.
+    return !root.IsMap() || root["constraints"] || (root["include"] && root["name"]);
   } catch (const YAML::Exception&) {
     return true;
   }

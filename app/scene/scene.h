@@ -244,7 +244,8 @@ SceneOverride parseSceneOverride(const std::string& text);
 /// SceneError (file, line, field) for any problem, including mechanisms the analysis cannot
 /// accept (zero-length legs, bad stiffness), and for a folder given as a scene.
 Scene loadScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
-/// Whether the file is meant as a scene: a YAML mapping with `constraints`. A motions file
+/// Whether the file is meant as a scene: a YAML mapping with `constraints` (or with a `name`
+/// and an `include:` that may give them). A motions file
 /// is not; a file that is not YAML at all is taken as a broken scene (true), so that its
 /// error is reported.
 bool looksLikeScene(const std::string& path);

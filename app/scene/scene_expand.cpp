@@ -675,9 +675,41 @@ bool hasKey(const Item& it, const std::string& key) {
   return false;
 }
 
+// Whether `n` could need expanding: a key of the parametric syntax, or a value outside the
+// text fields that is not a plain number. A quick look, so that a literal scene (and every
+// design of a study of one) is read as it is without being copied.
+bool mayNeedExpansion(const YAML::Node& n, bool top) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar: {
+      // Without parameters (their key returns first), only an expression of numbers, units,
+      // functions and pi is evaluated, as Evaluator::evaluateScalar decides.
+      const std::string& s = n.Scalar();
+      if (s.empty() || isPlainQuantity(s)) return false;
+      const auto names = expressionNames(s);
+      return names && names->empty() && (s.find_first_of("+-*/^(") != std::string::npos || s == "pi");
+    }
+    case YAML::NodeType::Sequence:
+      for (const auto& e : n)
+        if (mayNeedExpansion(e, false)) return true;
+      return false;
+    case YAML::NodeType::Map:
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar()) continue;
+        const std::string& k = kv.first.Scalar();
+        if (k == "include" || k == "pattern" || (top && (k == "parameters" || k == "defaults"))) return true;
+        if (textKeys().count(k) || (top && k == "units")) continue;
+        if (mayNeedExpansion(kv.second, false)) return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
 }  // namespace
 
 ExpandedScene expandScene(const YAML::Node& tree, const std::string& path, bool always) {
+  if (!always && !mayNeedExpansion(tree, true)) return {};
   Budget budget;
   Item root = fromYaml(tree, path, budget);
   if (root.kind != Item::Kind::Map) return {};  // the reader says what a scene is

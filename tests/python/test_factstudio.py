@@ -127,6 +127,21 @@ def test_a_scene_error_says_where():
     assert e.value.message in r.stderr
 
 
+def test_a_parametric_scene_is_read_as_its_expansion():
+    # A parameter set from Python moves every leg its pattern places, as --set does, and an
+    # error in an expression names the expression's line.
+    path = os.path.join(SOURCE, "scenes", "parametric", "fig10-parametric.yaml")
+    wide = factstudio.load(path, set={"parameters.R": "1.8 in"}).analyze(model="linear")
+    cli = json.loads(subprocess.run([BIN, "analyze", path, "--set", "parameters.R=1.8 in", "--model", "linear", "--json", "-q"],
+                                    capture_output=True, text=True, check=True).stdout)
+    assert np.array_equal(wide.stiffness, np.array(cli["stiffness"]["K_TW"]))
+    text = open(path).read().replace('top: "L + 0.13 in"', 'top: "L + 0.13 deg"')
+    with pytest.raises(factstudio.SceneError) as e:
+        factstudio.loads(text, name=os.path.join(os.path.dirname(path), "edited.yaml"))  # its includes found beside it
+    assert e.value.line == 1 + text[: text.index("L + 0.13 deg")].count("\n") and e.value.field == "parameters.top"
+    assert "cannot add L (a length) and 0.13 deg (an angle)" in e.value.message
+
+
 @pytest.mark.parametrize(
     "call, error, words",
     [
