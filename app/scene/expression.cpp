@@ -424,11 +424,14 @@ std::optional<std::vector<std::string>> expressionNames(const std::string& text)
 }
 
 bool reservedName(const std::string& name) {
-  static const std::set<std::string> yamlWords{"true", "false", "yes", "no", "on", "off", "null", "inf", "nan", "i", "angle", "pi", "e"};
-  if (yamlWords.count(name) || functionNames().count(name)) return true;
+  // Words YAML or strtod read as values, in any case ("True", "NULL", "INF"), and the
+  // expression language's own names.
+  static const std::set<std::string> valueWords{"true", "false", "yes", "no", "on", "off", "null", "inf", "infinity", "nan"};
+  static const std::set<std::string> ownNames{"i", "angle", "pi", "e"};
+  if (ownNames.count(name) || functionNames().count(name)) return true;
   std::string lower;
   for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (yamlWords.count(lower)) return true;
+  if (valueWords.count(lower)) return true;
   Quantity q;
   return unitInScene(name, UnitSystem{}, q);
 }

@@ -133,7 +133,8 @@ TEST_CASE("Expressions: plain quantities are kept as written, names a parameter 
   CHECK_FALSE(app::isPlainQuantity("R"));
   CHECK_FALSE(app::isPlainQuantity("leg1 at 5 psi"));
   for (const char* n : {"pi", "sin", "in", "deg", "mm", "true", "No", "null", "i", "angle"}) CHECK(app::reservedName(n));
-  for (const char* n : {"R", "leg_length", "n", "tilt2"}) CHECK_FALSE(app::reservedName(n));
+  for (const char* n : {"INF", "NaN", "True"}) CHECK(app::reservedName(n));
+  for (const char* n : {"R", "leg_length", "n", "tilt2", "E", "G"}) CHECK_FALSE(app::reservedName(n));
 }
 
 // Python builds random trees whose units agree and evaluates them as it builds them, in the
