@@ -6,6 +6,10 @@
 # (0.5298 in, the silicone of Sec. 5.3, chambers 0.13 in off the axis).
 name: Six-TCA hexapod (Figs. 2 and 9)
 units: {length: in, force: lbf, pressure: psi}
+parameters:
+  base: 2.5 in                                 # radius of the base joints' circle
+  top: 1.6 in                                  # radius of the stage joints' circle
+  height: 4.75 in
 materials:
   silicone: {E: 316 kPa, G: 117.55 kPa}
 calibrations:
@@ -25,23 +29,19 @@ calibrations:
 # and every motion below is reached in both directions, with pressures from 6.3 to 7.6 psi.
 operating_point: {pressure: 7 psi}
 stage:
-  reference_point: [0, 0, 4.75]
+  reference_point: [0, 0, height]
   mesh: ../assets/hexapod/stage.glb             # built from its OpenSCAD source beside it (assets/build.sh)
   mesh_units: mm
 ground: {mesh: ../assets/hexapod/base.obj, mesh_units: mm}
+defaults:
+  tca: {diameter: 0.5298, material: silicone, chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
 constraints:
-  - {name: leg1, kind: tca, from: [2.4148, -0.6470, 0.0000], to: [1.1314, -1.1314, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg2, kind: tca, from: [2.4148, 0.6470, 0.0000], to: [1.1314, 1.1314, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg3, kind: tca, from: [-0.6470, 2.4148, 0.0000], to: [0.4141, 1.5455, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg4, kind: tca, from: [-1.7678, 1.7678, 0.0000], to: [-1.5455, 0.4141, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg5, kind: tca, from: [-1.7678, -1.7678, 0.0000], to: [-1.5455, -0.4141, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg6, kind: tca, from: [-0.6470, -2.4148, 0.0000], to: [0.4141, -1.5455, 4.7500], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg}, calibration: tca, mesh: ../assets/tca/leg.stl, mesh_units: mm}
+  # legs 1 and 2 15 deg either side of +x at the base and 45 deg at the stage; legs 3-4 and
+  # 5-6 the same pair turned by 120 and 240 deg.
+  - pattern: {polar: {count: 3, axis: z}}
+    entries:
+      - {name: "leg{2 * i - 1}", kind: tca, from: ["base * cos(-15 deg)", "base * sin(-15 deg)", 0], to: ["top * cos(-45 deg)", "top * sin(-45 deg)", height]}
+      - {name: "leg{2 * i}", kind: tca, from: ["base * cos(15 deg)", "base * sin(15 deg)", 0], to: ["top * cos(45 deg)", "top * sin(45 deg)", height]}
 actuation:
   # Fig. 9: three rotations about axes through the stage centre and three translations,
   # each driven by the chamber pressures that Eq. (16) finds, as changes from the

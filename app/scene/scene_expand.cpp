@@ -400,13 +400,38 @@ struct Patterns {
     }
   }
 
-  static void substituteIndex(Item& it, const std::string& i) {
-    if (it.isScalar()) {
-      for (std::size_t at = it.scalar.find("{i}"); at != std::string::npos; at = it.scalar.find("{i}", at + i.size())) it.scalar.replace(at, 3, i);
-      return;
+  // `{i}` in a copy's text becomes its number, and `{EXPR}` the value of an expression of i,
+  // angle and the parameters (`wire{2 * i - 1}`); other braces are left as they are.
+  void substitute(Item& it, const std::string& field, const Evaluator::Scope& scope) {
+    for (auto& e : it.seq) substitute(e, field, scope);
+    for (auto& kv : it.map) substitute(kv.second, join(field, kv.first.scalar), scope);
+    if (!it.isScalar()) return;
+    std::string& s = it.scalar;
+    for (std::size_t open = s.find('{'); open != std::string::npos; open = s.find('{', open + 1)) {
+      const std::size_t close = s.find('}', open);
+      if (close == std::string::npos) return;
+      const std::string inside = s.substr(open + 1, close - open - 1);
+      const auto names = expressionNames(inside);
+      bool ours = false;
+      for (const std::string& n : names ? *names : std::vector<std::string>{}) ours = ours || scope.count(n) || ev.isParameter(n);
+      if (!ours) continue;
+      Item expr = it;
+      expr.scalar = inside;
+      const Quantity q = ev.evaluate(expr, field, scope);
+      if (!q.dims.none()) fail(it, field, "{" + inside + "} in a name must be a plain number, not " + q.dims.name());
+      const std::string text = fmt::format("{}", q.value);
+      s.replace(open, close - open + 1, text);
+      open += text.empty() ? 0 : text.size() - 1;
     }
-    for (auto& e : it.seq) substituteIndex(e, i);
-    for (auto& kv : it.map) substituteIndex(kv.second, i);
+  }
+
+  // One copy of `body` (an entry without its pattern): numbered, evaluated and moved.
+  Item copyOf(const Item& body, const Item* override, const std::string& field, const Evaluator::Scope& scope, const Placement& p) {
+    Item inst = override ? merged(body, *override) : body;
+    substitute(inst, field, scope);
+    ev.evaluateTree(inst, field, scope);
+    placeEntry(inst, field, p);
+    return inst;
   }
 
   // The instances of a list entry that holds `pattern:`.
@@ -476,6 +501,15 @@ struct Patterns {
     body.erase("pattern");
     const Item* point = body.find("point");
     const bool points = point && body.map.size() == 1;  // {pattern: ..., point: [x, y, z]}
+    // {pattern: ..., entries: [A, B]}: a group repeated, A1, B1, A2, B2...
+    const Item* group = body.find("entries");
+    if (group) {
+      if (body.map.size() != 1) fail(*group, join(field, "entries"), "a pattern of entries holds only pattern: and entries:");
+      if (group->kind != Item::Kind::Seq || group->seq.empty()) fail(*group, join(field, "entries"), "expected a list of the entries each copy holds");
+      if (!overrides.empty()) fail(spec, join(pf, "overrides"), "a pattern of entries takes no overrides: give each entry its own fields");
+      for (std::size_t k = 0; k < group->seq.size(); ++k)
+        if (group->seq[k].kind != Item::Kind::Map) fail(group->seq[k], index(join(field, "entries"), k), "expected a mapping");
+    }
     budget.take(entry, count * size(body));
     std::vector<Item> out;
     for (std::size_t i = 1; i <= count; ++i) {
@@ -499,17 +533,20 @@ struct Patterns {
         p.shift = static_cast<double>(i - 1) * step3;
       }
       const std::string instField = field + "(i=" + std::to_string(i) + ")";
-      Item inst = points ? *point : body;
-      if (!points) {
-        if (const auto o = overrides.find(i); o != overrides.end()) inst = merged(inst, *o->second);
-        substituteIndex(inst, std::to_string(i));
-      }
       Evaluator::Scope scope{{"i", {static_cast<double>(i), {}}}};
       if (polar) scope["angle"] = {angle, Dims::of(Dimension::Angle)};
-      ev.evaluateTree(inst, instField, scope);
-      if (points) place(inst, instField, p, true);
-      else placeEntry(inst, instField, p);
-      out.push_back(std::move(inst));
+      if (points) {
+        Item inst = *point;
+        ev.evaluateTree(inst, instField, scope);
+        place(inst, instField, p, true);
+        out.push_back(std::move(inst));
+      } else if (group) {
+        for (std::size_t k = 0; k < group->seq.size(); ++k)
+          out.push_back(copyOf(group->seq[k], nullptr, index(join(instField, "entries"), k), scope, p));
+      } else {
+        const auto o = overrides.find(i);
+        out.push_back(copyOf(body, o == overrides.end() ? nullptr : o->second, instField, scope, p));
+      }
     }
     return out;
   }

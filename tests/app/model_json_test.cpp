@@ -49,7 +49,7 @@ TEST_CASE("An operating point, gravity and force scales survive the model descri
   text = edited(text, "operating_point: {pressure: 7 psi}\n", "operating_point: {pressure: 6 psi}\ngravity: [0, 0, -9.81]\n");
   testing::TempDir tmp;
   const app::Scene original =
-      app::loadScene(tmp.write("hexapod.yaml", text), {app::parseSceneOverride("constraints[0].chambers.force_scale=[1, 0.9, 1.1]"),
+      app::loadScene(tmp.write("hexapod.yaml", text), {app::parseSceneOverride("defaults.tca.chambers.force_scale=[1, 0.9, 1.1]"),
                                                          app::parseSceneOverride("materials.silicone.density=1100 kg/m^3")});
   REQUIRE(original.mechanism.gravity.norm() > 0);
   const app::Scene back = app::sceneFromModelJson(app::modelJson(original), "robot.json");

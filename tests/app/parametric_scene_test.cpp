@@ -17,6 +17,7 @@
 #include "app/scene/scene_paths.h"
 #include "geometry/file_access.h"
 #include "support/cli_runner.h"
+#include "support/paper_mechanisms.h"
 #include "support/report_json.h"
 
 namespace {
@@ -118,6 +119,60 @@ TEST_CASE("Parametric scenes: the parametric Fig. 10 analyses as the literal one
   }
   CHECK(a.at("constraint_space").at("description") == b.at("constraint_space").at("description"));
   CHECK(a.at("freedom_space").at("type") == b.at("freedom_space").at("type"));
+}
+
+TEST_CASE("Parametric scenes: the Stewart platform as a pattern of a pair analyses as its literal six wires") {
+  // scenes/fig7-stewart-platform.yaml writes one pair of wires turned three times; before, it
+  // listed the six wires with coordinates rounded to 1e-4 mm.
+  std::string literal = testing::shippedScene("scenes/fig7-stewart-platform.yaml");
+  const std::string wire = "diameter: 1, material: wire}\n";
+  const auto begin = literal.find("  - pattern:"), end = literal.find("actuation:");
+  REQUIRE(begin != std::string::npos);
+  literal.replace(begin, end - begin,
+                  "  - {name: wire1, from: [38.6370, -10.3528, 0.0000], to: [17.6777, -17.6777, 45.0000], " + wire +
+                  "  - {name: wire2, from: [38.6370, 10.3528, 0.0000], to: [17.6777, 17.6777, 45.0000], " + wire +
+                  "  - {name: wire3, from: [-10.3528, 38.6370, 0.0000], to: [6.4705, 24.1481, 45.0000], " + wire +
+                  "  - {name: wire4, from: [-28.2843, 28.2843, 0.0000], to: [-24.1481, 6.4705, 45.0000], " + wire +
+                  "  - {name: wire5, from: [-28.2843, -28.2843, 0.0000], to: [-24.1481, -6.4705, 45.0000], " + wire +
+                  "  - {name: wire6, from: [-10.3528, -38.6370, 0.0000], to: [6.4705, -24.1481, 45.0000], " + wire);
+  literal.replace(literal.find("defaults:"), literal.find("constraints:") - literal.find("defaults:"), "");
+  TempDir tmp;
+  const app::Scene a = app::loadScene(source("scenes/fig7-stewart-platform.yaml")), b = app::loadScene(tmp.write("fig7.yaml", literal));
+  REQUIRE(a.mechanism.constraints.size() == 6);
+  for (std::size_t k = 0; k < 6; ++k) {
+    CHECK(a.mechanism.constraints[k].name == b.mechanism.constraints[k].name);
+    CHECK((a.mechanism.constraints[k].groundEnd - b.mechanism.constraints[k].groundEnd).norm() < 1e-7);  // 0.1 um: the rounding
+    CHECK((a.mechanism.constraints[k].stageEnd - b.mechanism.constraints[k].stageEnd).norm() < 1e-7);
+  }
+  const auto ja = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig7-stewart-platform.yaml") + " --json -q").out);
+  const auto jb = nlohmann::json::parse(factstudio("analyze " + tmp.file("fig7.yaml") + " --json -q").out);
+  CHECK(ja.at("freedom_space").at("type") == jb.at("freedom_space").at("type"));
+  CHECK(ja.at("afs").at("type") == jb.at("afs").at("type"));
+  const auto& ka = ja.at("stiffness").at("K_TW");
+  const auto& kb = jb.at("stiffness").at("K_TW");
+  double scale = 0, worst = 0;
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j) scale = std::max(scale, std::abs(kb[i][j].get<double>()));
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(ka[i][j].get<double>() - kb[i][j].get<double>()) / scale);
+  CHECK(worst < 1e-5);
+}
+
+TEST_CASE("Parametric scenes: the hexapod as a pattern of a pair has the legs its literal table rounded") {
+  // scenes/fig9-tca-hexapod.yaml writes one pair of TCAs turned three times; the paper's
+  // hexapod of tests/support/paper_mechanisms.h lists the six legs to 1e-4 in.
+  const app::Scene s = app::loadScene(source("scenes/fig9-tca-hexapod.yaml"));
+  const fact::Mechanism table = testing::hexapod();
+  REQUIRE(s.mechanism.constraints.size() == 6);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const auto &a = s.mechanism.constraints[k], &b = table.constraints[k];
+    CHECK(a.name == b.name);
+    CHECK(a.kind == fact::ConstraintKind::Tca);
+    CHECK((a.groundEnd - b.groundEnd).norm() < 0.00008 * 0.0254);  // within the table's rounding, on each of two coordinates
+    CHECK((a.stageEnd - b.stageEnd).norm() < 0.00008 * 0.0254);
+    CHECK(s.tcas[k].hasChambers);
+  }
+  CHECK(s.mechanism.referencePoint.z() == Approx(4.75 * 0.0254).epsilon(1e-15));
 }
 
 TEST_CASE("Parametric scenes: expand prints the literal scene, which analyses as the parametric one") {
@@ -272,6 +327,12 @@ TEST_CASE("Parametric scenes: located errors for parameters, patterns and defaul
   // An expression's error inside a pattern is at the template's line, naming the instance.
   CHECK_THAT(message("constraints:\n  - {name: \"a{i}\", from: [0,0,0], to: [0,0,1], material: steel,\n     diameter: \"1 / (i - 2)\", pattern: {linear: {count: 3, step: [1, 0, 0]}}}\n"),
              Catch::Matchers::Contains("6: constraints[0](i=2).diameter: in \"1 / (i - 2)\": division by zero"));
+  CHECK_THAT(message("constraints:\n  - {pattern: {polar: {count: 2}, overrides: {1: {diameter: 1}}}, entries: [{name: a}]}\n"),
+             Catch::Matchers::Contains("a pattern of entries takes no overrides"));
+  CHECK_THAT(message("constraints:\n  - {pattern: {polar: {count: 2}}, entries: [{name: a}], name: b}\n"),
+             Catch::Matchers::Contains("a pattern of entries holds only pattern: and entries:"));
+  CHECK_THAT(message("constraints:\n  - {name: \"a{i * 1 mm}\", pattern: {polar: {count: 2}}}\n"),
+             Catch::Matchers::Contains("5: constraints[0](i=1).name: {i * 1 mm} in a name must be a plain number, not length"));
   CHECK_THAT(message("defaults: {hose: {diameter: 1}}\nconstraints: []\n"), Catch::Matchers::Contains("defaults.hose: unknown kind (expected wire or tca)"));
   CHECK_THAT(message("defaults: {wire: {from: [0, 0, 0]}}\nconstraints: []\n"), Catch::Matchers::Contains("a default cannot give a constraint's from"));
   // A value the reader refuses after expansion is at the line of the expression that made it.

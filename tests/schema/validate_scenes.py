@@ -48,6 +48,7 @@ BAD = [
     ("a polar pattern without a count", BASE + "constraints:\n  - {name: a, from: [0, 0, 0], to: [0, 0, 30], diameter: 0.5, material: steel, pattern: {polar: {axis: z}}}\n"),
     ("an override keyed by a name", BASE + "constraints:\n  - {name: a, from: [0, 0, 0], to: [0, 0, 30], diameter: 0.5, material: steel,\n"
                                            "     pattern: {polar: {count: 2}, overrides: {first: {diameter: 1}}}}\n"),
+    ("a group of entries without a pattern", BASE + "constraints:\n  - {name: g, entries: [{name: a}]}\n"),
     ("defaults for an unknown kind", BASE + "defaults: {hose: {diameter: 1}}\nconstraints:\n" + LEG),
     ("a default for a constraint's end", BASE + "defaults: {wire: {from: [0, 0, 0]}}\nconstraints:\n" + LEG),
     ("an include that is not YAML", BASE + "include: parts/steel.json\nconstraints:\n" + LEG),
