@@ -255,7 +255,6 @@ class Evaluator {
   }
 
   bool isParameter(const std::string& n) const { return params_.count(n) > 0; }
-  bool any() const { return !params_.empty(); }
 
   using Scope = std::map<std::string, Quantity>;
 

@@ -163,7 +163,8 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report, a broken va
     CHECK_THAT(html, Contains("robot.yaml:" + std::to_string(wireLine) + ":") && Contains("constraints[0].diameter"));
     CHECK_THAT(html, Contains("from the last good version"));
     CHECK_THAT(testing::slurp(log), Contains("constraints[0].diameter"));
-    CHECK_THAT(testing::slurp(status), Contains("ok: false"));
+    // status.js follows the page, as above: wait for it rather than race it.
+    CHECK(waitFor([&] { return testing::slurp(status).find("ok: false") != std::string::npos; }));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     CHECK(watch.alive());
     CHECK(std::filesystem::exists(preview));
