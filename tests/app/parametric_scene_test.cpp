@@ -44,6 +44,17 @@ std::string expanded(const std::string& text, const std::string& path) {
   return e.text;
 }
 
+// The largest difference between two reports' K_TW entries, as a fraction of b's largest entry.
+double stiffnessDifference(const nlohmann::json& a, const nlohmann::json& b) {
+  const auto &ka = a.at("stiffness").at("K_TW"), &kb = b.at("stiffness").at("K_TW");
+  double scale = 0, worst = 0;
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j) scale = std::max(scale, std::abs(kb[i][j].get<double>()));
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(ka[i][j].get<double>() - kb[i][j].get<double>()) / scale);
+  return worst;
+}
+
 // The literal scene of scenes/parametric/, written elsewhere: its mesh paths, relative to
 // scenes/parametric/, made absolute.
 std::string meshesFromSource(std::string text) {
@@ -101,13 +112,7 @@ TEST_CASE("Parametric scenes: the parametric Fig. 10 analyses as the literal one
   // scenes/fig10-tca-robot.yaml wrote them rounded to 1e-6 in (1.348748 for 1.34874796...).
   const auto a = nlohmann::json::parse(factstudio("analyze " + source("scenes/parametric/fig10-parametric.yaml") + " --json -q --model linear").out);
   const auto b = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --json -q --model linear").out);
-  const auto& ka = a.at("stiffness").at("K_TW");
-  const auto& kb = b.at("stiffness").at("K_TW");
-  double scale = 0, worst = 0;
-  for (std::size_t i = 0; i < 6; ++i)
-    for (std::size_t j = 0; j < 6; ++j) scale = std::max(scale, std::abs(kb[i][j].get<double>()));
-  for (std::size_t i = 0; i < 6; ++i)
-    for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(ka[i][j].get<double>() - kb[i][j].get<double>()) / scale);
+  const double worst = stiffnessDifference(a, b);
   CHECK(worst > 0);      // the rounding shows
   CHECK(worst < 1e-6);   // and is no more than the rounding: 4e-8 of 1.35 in
   REQUIRE(a.at("motions").size() == b.at("motions").size());
@@ -148,14 +153,7 @@ TEST_CASE("Parametric scenes: the Stewart platform as a pattern of a pair analys
   const auto jb = nlohmann::json::parse(factstudio("analyze " + tmp.file("fig7.yaml") + " --json -q").out);
   CHECK(ja.at("freedom_space").at("type") == jb.at("freedom_space").at("type"));
   CHECK(ja.at("afs").at("type") == jb.at("afs").at("type"));
-  const auto& ka = ja.at("stiffness").at("K_TW");
-  const auto& kb = jb.at("stiffness").at("K_TW");
-  double scale = 0, worst = 0;
-  for (std::size_t i = 0; i < 6; ++i)
-    for (std::size_t j = 0; j < 6; ++j) scale = std::max(scale, std::abs(kb[i][j].get<double>()));
-  for (std::size_t i = 0; i < 6; ++i)
-    for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(ka[i][j].get<double>() - kb[i][j].get<double>()) / scale);
-  CHECK(worst < 1e-5);
+  CHECK(stiffnessDifference(ja, jb) < 1e-5);
 }
 
 TEST_CASE("Parametric scenes: the hexapod as a pattern of a pair has the legs its literal table rounded") {
