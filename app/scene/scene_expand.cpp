@@ -208,10 +208,11 @@ struct Includes {
     const YAML::Node tree = detail::parseYaml(text, path, "included file");
     Item inc = fromYaml(tree, path, budget);
     if (inc.kind != Item::Kind::Map) fail(inc, "", "an included file holds a mapping of keys, to merge into the one that includes it");
+    // Its own meshes first: what its includes bring is rebased when they are read.
+    rebaseMeshes(inc, path);
     stack.push_back(real);
     resolve(inc, path, "");
     stack.pop_back();
-    rebaseMeshes(inc, path);
     return inc;
   }
 };

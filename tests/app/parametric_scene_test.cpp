@@ -259,7 +259,9 @@ TEST_CASE("Parametric scenes: linear patterns, {i} and i, overrides, point patte
 
 TEST_CASE("Parametric scenes: includes are found beside the file that names them, and their errors are theirs") {
   TempDir tmp;
-  tmp.write("parts/legs/wire.yaml", "kind: wire\nmaterial: steel\ndiameter: \"2 * r\"\n");
+  tmp.write("parts/legs/wire.yaml", "kind: wire\nmaterial: steel\ndiameter: \"2 * r\"\nmesh: ../../meshes/wire.obj\n");
+  std::filesystem::create_directories(tmp.file("meshes"));
+  std::filesystem::copy_file(source("assets/wire-flexure/wire.obj"), tmp.file("meshes/wire.obj"));
   tmp.write("parts/steel.yaml", "include: legs/wire.yaml\n");  // nested, relative to parts/
   tmp.write("parts/materials.yaml", "materials: {steel: {E: 200 GPa, G: 80 GPa}}\n");
   const std::string head = "name: inc\nunits: {length: mm, force: N}\nmaterials: {steel: {E: 200 GPa, G: 80 GPa}}\nparameters: {r: 0.25 mm}\n";
@@ -267,6 +269,8 @@ TEST_CASE("Parametric scenes: includes are found beside the file that names them
   const app::Scene s = app::loadScene(scene);
   REQUIRE(s.mechanism.constraints.size() == 1);
   CHECK(steelDiameter(s.mechanism.constraints[0]) == Approx(0.5e-3).epsilon(1e-12));
+  // A mesh named in a file two includes down is found beside that file.
+  CHECK(std::filesystem::path(s.constraintMeshes.at(0).spec).lexically_normal() == std::filesystem::path(tmp.file("meshes/wire.obj")));
 
   // An error in an included value names the included file and its line.
   tmp.write("parts/legs/wire.yaml", "kind: wire\nmaterial: steel\ndiameter: \"2 * r + 1 deg\"\n");
