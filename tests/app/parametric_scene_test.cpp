@@ -392,6 +392,30 @@ TEST_CASE("Parametric scenes: --set, sweep, tolerance and fit address a paramete
   REQUIRE(rb.size() == 4);
   for (std::size_t k = 0; k < 4; ++k) CHECK(ra[k].dump() == rb[k].dump());
 
+  // A sweep over the radius R is, design by design, the sweep of the literal scene it expands
+  // to (a one-value factor, so that each is one design): the six leg coordinates R places.
+  const testing::Run r = factstudio("sweep " + scene + " --model linear --set 'parameters.R=1.4in:1.8in:3' --format jsonl -q");
+  REQUIRE(r.exitCode == 0);
+  std::stringstream lines(r.out);
+  std::string text;
+  int designs = 0;
+  while (std::getline(lines, text)) {
+    auto row = nlohmann::json::parse(text);
+    const std::string R = row.at("inputs").at("parameters.R").get<std::string>();
+    const std::string at = tmp.write("at-R.yaml", meshesFromSource(factstudio("expand " + scene + " --set 'parameters.R=" + R + "'").out));
+    const testing::Run one = factstudio("sweep " + at + " --model linear --set 'constraints[0].diameter=0.5298in:0.5298in:1' --format jsonl -q");
+    REQUIRE(one.exitCode == 0);
+    auto literalRow = nlohmann::json::parse(one.out);
+    for (auto* j : {&row, &literalRow}) {
+      j->erase("inputs");
+      j->erase("design");
+    }
+    INFO("R = " << R);
+    CHECK(row.dump() == literalRow.dump());
+    ++designs;
+  }
+  CHECK(designs == 3);
+
   // A tolerance study varies the parameter, and a fit writes the fitted parameter into the file,
   // in place of the old value, with the rest of the file as it was.
   const testing::Run t = factstudio("tolerance " + scene + " --model linear --tolerance 'parameters.R=±0.01 in' --samples 20 --seed 1 --json -q");
