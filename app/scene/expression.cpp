@@ -277,7 +277,10 @@ class Parser {
     }
     if (name == "pi") return {{M_PI, {}}, begin, at_};
     const std::optional<Quantity> q = lookup_(name);
-    if (!q) fail("unknown name '" + name.substr(0, 40) + "' (not a parameter, a function or pi)");
+    if (!q) {
+      const std::string shown = s_.size() > 80 ? s_.substr(0, 80) + "..." : s_;
+      throw ExpressionError("in \"" + shown + "\": unknown name '" + name.substr(0, 40) + "' (not a parameter, a function or pi)", name);
+    }
     return {*q, begin, at_};
   }
 

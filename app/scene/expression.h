@@ -43,7 +43,8 @@ struct Quantity {
 /// A problem in an expression; what() names the expression and the offending term.
 class ExpressionError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ExpressionError(const std::string& what, std::string unknownName = "") : std::runtime_error(what), unknown(std::move(unknownName)) {}
+  std::string unknown;  ///< the name that is not defined, when that is the error
 };
 
 /// The deepest an expression may nest (parentheses, operators, calls): deeper text is an

@@ -19,6 +19,7 @@
 
 #include "app/scene/expression.h"
 #include "app/scene/scene_paths.h"
+#include "app/scene/spelling.h"
 
 namespace app {
 
@@ -263,7 +264,11 @@ class Evaluator {
     try {
       return evaluateExpression(it.scalar, units_, lookup(scope));
     } catch (const ExpressionError& e) {
-      fail(it, field, e.what());
+      if (e.unknown.empty()) fail(it, field, e.what());
+      std::vector<std::string> names = order_;
+      for (const auto& kv : scope) names.push_back(kv.first);
+      const std::string near = closestName(e.unknown, names);
+      fail(it, field, std::string(e.what()) + (near.empty() ? "" : "; did you mean " + near + "?"));
     }
   }
 

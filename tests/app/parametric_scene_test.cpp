@@ -314,6 +314,8 @@ TEST_CASE("Parametric scenes: located errors for parameters, patterns and defaul
     return std::to_string(e.where().line) + ": " + e.field() + ": " + e.message();
   };
   CHECK_THAT(message("parameters: {a: \"b + 1\", b: \"a * 2\"}\nconstraints: []\n"), Catch::Matchers::Contains("refer to one another in a circle"));
+  CHECK_THAT(message("parameters: {radius: 3 mm, r2: \"2 * raduis\"}\nconstraints: []\n"),
+             Catch::Matchers::Contains("unknown name 'raduis' (not a parameter, a function or pi); did you mean radius?"));
   CHECK_THAT(message("parameters: {pi: 3}\nconstraints: []\n"), Catch::Matchers::Contains("parameters.pi: 'pi' is a function, a constant"));
   CHECK_THAT(message("parameters: {mm: 3}\nconstraints: []\n"), Catch::Matchers::Contains("'mm' is a function, a constant, a unit"));
   CHECK_THAT(message("parameters: {p: [1, 2]}\nconstraints: []\n"), Catch::Matchers::Contains("a parameter is one number"));
@@ -397,10 +399,10 @@ TEST_CASE("Parametric scenes: --set, sweep, tolerance and fit address a paramete
   const testing::Run r = factstudio("sweep " + scene + " --model linear --set 'parameters.R=1.4in:1.8in:3' --format jsonl -q");
   REQUIRE(r.exitCode == 0);
   std::stringstream lines(r.out);
-  std::string text;
+  std::string jsonLine;
   int designs = 0;
-  while (std::getline(lines, text)) {
-    auto row = nlohmann::json::parse(text);
+  while (std::getline(lines, jsonLine)) {
+    auto row = nlohmann::json::parse(jsonLine);
     const std::string R = row.at("inputs").at("parameters.R").get<std::string>();
     const std::string at = tmp.write("at-R.yaml", meshesFromSource(factstudio("expand " + scene + " --set 'parameters.R=" + R + "'").out));
     const testing::Run one = factstudio("sweep " + at + " --model linear --set 'constraints[0].diameter=0.5298in:0.5298in:1' --format jsonl -q");
