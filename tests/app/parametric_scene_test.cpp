@@ -316,6 +316,9 @@ TEST_CASE("Parametric scenes: located errors for parameters, patterns and defaul
   CHECK_THAT(message("parameters: {a: \"b + 1\", b: \"a * 2\"}\nconstraints: []\n"), Catch::Matchers::Contains("refer to one another in a circle"));
   CHECK_THAT(message("parameters: {radius: 3 mm, r2: \"2 * raduis\"}\nconstraints: []\n"),
              Catch::Matchers::Contains("unknown name 'raduis' (not a parameter, a function or pi); did you mean radius?"));
+  CHECK_THAT(message("parameters: {deep: \"" + std::string(1000, '(') + "1" + std::string(1000, ')') + "\"}\nconstraints: []\n"),
+             Catch::Matchers::Contains("4: parameters.deep: in \"") && Catch::Matchers::Contains("nests deeper than 64 levels"));
+  CHECK_THAT(message("parameters: {z: \"1 / (2 - 2)\"}\nconstraints: []\n"), Catch::Matchers::Contains("division by zero"));
   CHECK_THAT(message("parameters: {pi: 3}\nconstraints: []\n"), Catch::Matchers::Contains("parameters.pi: 'pi' is a function, a constant"));
   CHECK_THAT(message("parameters: {mm: 3}\nconstraints: []\n"), Catch::Matchers::Contains("'mm' is a function, a constant, a unit"));
   CHECK_THAT(message("parameters: {p: [1, 2]}\nconstraints: []\n"), Catch::Matchers::Contains("a parameter is one number"));
