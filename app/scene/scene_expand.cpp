@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -228,6 +229,20 @@ const std::set<std::string>& textKeys() {
   return keys;
 }
 
+// Whether a scalar is an expression to evaluate, `defined` saying which names are
+// parameters (or a pattern's i and angle). Text such as `large` or `leg1 at 5 psi` names
+// nothing defined; "2 * pi / 3" names nothing at all but is arithmetic. A plain quantity
+// ("316 kPa") stays as written.
+bool readsAsExpression(const std::string& s, const std::function<bool(const std::string&)>& defined) {
+  if (s.empty() || isPlainQuantity(s)) return false;
+  const auto names = expressionNames(s);
+  if (!names) return false;  // not an expression's characters: text
+  bool refers = false, unknown = false;
+  for (const std::string& n : *names) (defined(n) ? refers : unknown) = true;
+  if (refers) return true;
+  return !unknown && (s.find_first_of("+-*/^(") != std::string::npos || s == "pi");
+}
+
 class Evaluator {
  public:
   Evaluator(const UnitSystem& units) : units_(units) {}
@@ -274,18 +289,7 @@ class Evaluator {
 
   // Replaces `it` by the literal text of its value when it is an expression; true when it was.
   bool evaluateScalar(Item& it, const std::string& field, const Scope& scope) {
-    if (it.scalar.empty() || isPlainQuantity(it.scalar)) return false;
-    const auto names = expressionNames(it.scalar);
-    if (!names) return false;  // not an expression's characters: text
-    bool refers = false, unknown = false;
-    for (const std::string& n : *names) {
-      if (params_.count(n) || scope.count(n)) refers = true;
-      else unknown = true;
-    }
-    // Text such as `large` or `leg1 at 5 psi` uses no parameter; "2 * pi / 3" uses none either
-    // but holds nothing else.
-    if (!refers && unknown) return false;
-    if (!refers && it.scalar.find_first_of("+-*/^(") == std::string::npos && it.scalar != "pi") return false;
+    if (!readsAsExpression(it.scalar, [&](const std::string& n) { return params_.count(n) || scope.count(n); })) return false;
     const Quantity q = evaluate(it, field, scope);
     try {
       it.scalar = quantityText(q, units_);
@@ -723,12 +727,8 @@ bool hasKey(const Item& it, const std::string& key) {
 bool mayNeedExpansion(const YAML::Node& n, bool top) {
   switch (n.Type()) {
     case YAML::NodeType::Scalar: {
-      // Without parameters (their key returns first), only an expression of numbers, units,
-      // functions and pi is evaluated, as Evaluator::evaluateScalar decides.
-      const std::string& s = n.Scalar();
-      if (s.empty() || isPlainQuantity(s)) return false;
-      const auto names = expressionNames(s);
-      return names && names->empty() && (s.find_first_of("+-*/^(") != std::string::npos || s == "pi");
+      // Without parameters (their key returns first), no name is defined.
+      return readsAsExpression(n.Scalar(), [](const std::string&) { return false; });
     }
     case YAML::NodeType::Sequence:
       for (const auto& e : n)
