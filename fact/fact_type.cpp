@@ -246,6 +246,9 @@ FactType classify(const FreedomSpace& space) {
       rhs.segment(at, 3) = G * e - p * Pperp * e;
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svdM(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    // Where the axes leave P free (lines filling a plane or a line of points), the smallest
+    // P: the foot of the perpendicular from the origin, not a rounding-noise point.
+    svdM.setThreshold(kTol);
     const Vec3 P = svdM.solve(rhs);
     if ((M * P - rhs).norm() < kTol * std::max(1.0, P.norm())) ft.geometry.point = P * s;
   }

@@ -1,13 +1,18 @@
 # yaml-language-server: $schema=../docs/schema/scene.schema.json
 # The paper's three-legged soft robot (Fig. 10), analysed as in Sec. 6 and Table 2.
 # Geometry from the figure as worked out in the reference notes: three vertical TCAs of
-# length 4.75 in on a circle of radius 1.5574 in (leg 1 on +x, legs 2 and 3 at 120 and
-# 240 deg), each modelled as a solid cylinder of diameter 0.5298 in (Sec. 5.3).
+# length L = 4.75 in on a circle of radius R = 1.5574 in (leg 1 on +x, legs 2 and 3 at 120
+# and 240 deg), each modelled as a solid cylinder of diameter 0.5298 in (Sec. 5.3). One leg
+# is written and repeated round z (docs/scene-files.md, Patterns); `factstudio expand`
+# prints the three.
 name: Three-legged TCA robot (Fig. 10)
 description: >
   Three trichamber actuators in parallel between a fixed base and a rigid stage. With all
   three chambers of a TCA pressurised alike, each TCA imparts a pure axial force.
 units: {length: in, force: lbf, pressure: psi}
+parameters:
+  R: 1.5574 in                               # the circle the TCAs stand on
+  L: 4.75 in                                 # a TCA's length
 # Motions by both models side by side: the linear FACT model of the paper, and beside it the
 # large-deflection model (every leg a rod; the TCAs driven from inside by their chambers).
 model: large
@@ -30,13 +35,14 @@ stage:
 ground: {mesh: ../assets/fig10/base.obj, mesh_units: mm}
 report:
   axis_plane: y=0                            # Table 2 reports c where the axis crosses y = 0
+defaults:
+  # Every TCA: a solid cylinder of silicone (Sec. 5.3) with three chambers, driven through
+  # the FEA calibration.
+  tca: {diameter: 0.5298, material: silicone, chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4},
+        calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
 constraints:
-  - {name: leg1, kind: tca, from: [1.5574, 0, 0], to: [1.5574, 0, 4.75], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg2, kind: tca, from: [-0.7787, 1.348748, 0], to: [-0.7787, 1.348748, 4.75], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
-  - {name: leg3, kind: tca, from: [-0.7787, -1.348748, 0], to: [-0.7787, -1.348748, 4.75], diameter: 0.5298, material: silicone,
-     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: ../assets/tca/leg.stl, mesh_units: mm}
+  # Leg 1 on +x, legs 2 and 3 turned by 120 and 240 deg about z: leg1, leg2, leg3.
+  - {name: "leg{i}", kind: tca, from: [R, 0, 0], to: [R, 0, L], pattern: {polar: {count: 3, axis: z}}}
 measured_motions:
   # Table 3: FEA positions of the tops of posts 1-3 for pressures in all chambers of leg 1.
   - name: FEA 5 psi (Table 3)
@@ -69,7 +75,7 @@ views:
     show: [mechanism]
     motions: [leg1 axial force matching FEA 5 psi, FEA 5 psi (Table 3), FEA 9.3 psi (Table 3)]
     markers: [[1.1549, -0.4784, 5.1300], [-0.9917, -0.7610, 5.1300], [-0.1632, 1.2393, 5.1300]]   # the posts at rest
-    labels: [{text: "(1)", at: [1.5574, 0, 2.0]}, {text: "X'Y'Z'", at: [0, 0, 4.88]}]
+    labels: [{text: "(1)", at: [R, 0, 2.0]}, {text: "X'Y'Z'", at: [0, 0, 4.88]}]
   # The 9.3 psi case solved at large deflection: stage and legs at the solved pose and
   # shapes, and the solved motion's finite-screw axis beside the FEA motion's.
   - name: fig10-large-9.3psi

@@ -5,16 +5,20 @@
 # circle of radius 25 mm at 0, 120 and 240 deg (an equilateral layout, as drawn).
 name: Three parallel wires (Figs. 3-5)
 units: {length: mm, force: N, pressure: GPa}   # moduli of metal wires read best in GPa
+parameters:
+  r: 25 mm                                     # the circle the wires stand on
+  h: 50 mm                                     # their length, base to stage
 materials:
   wire: {E: 68 GPa, G: 25 GPa}
 stage:
-  reference_point: [0, 0, 50]
+  reference_point: [0, 0, h]
   mesh: ../assets/wire-flexure/fig3-stage.stl             # built from its OpenSCAD source beside it (assets/build.sh)
 ground: {mesh: ../assets/wire-flexure/fig3-base.stl}
+defaults:
+  wire: {diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
 constraints:
-  - {name: wire1, from: [25, 0, 0], to: [25, 0, 50], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
-  - {name: wire2, from: [-12.5, 21.650635, 0], to: [-12.5, 21.650635, 50], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
-  - {name: wire3, from: [-12.5, -21.650635, 0], to: [-12.5, -21.650635, 50], diameter: 1, material: wire, mesh: ../assets/wire-flexure/wire.obj}
+  # wire1 on +x, wire2 and wire3 turned by 120 and 240 deg about z.
+  - {name: "wire{i}", from: [r, 0, 0], to: [r, 0, h], pattern: {polar: {count: 3, axis: z}}}
 actuation:
   - {name: wire1 pulls with 1 N (Fig. 5a), constraint: wire1, force: 1 N}
 views:

@@ -30,10 +30,19 @@ int expand(const ExpandOptions& o) {
   for (const std::string& s : o.sets) overrides.push_back(parseSceneOverride(s));
   // The whole scene is read first: a scene with an error prints nothing but the error.
   (void)parseScene(sceneTree(text, path), path, overrides);
-  YAML::Node tree = sceneTree(text, path);
-  for (const SceneOverride& s : overrides) detail::applyOverride(tree, s, path);
-  const ExpandedScene literal = expandScene(tree, path, !overrides.empty());
-  const std::string out = literal.expanded ? "# The literal scene FACT Studio reads from " + path + " (factstudio expand).\n" + literal.text : text;
+  const LiteralScene literal = literalScene(sceneTree(text, path), path, overrides, !overrides.empty());
+  std::string out = text;
+  if (literal.expansion.expanded) {
+    out = "# The literal scene FACT Studio reads from " + path + " (factstudio expand).\n";
+    if (literal.changedAfterExpansion) {
+      // Values set on the expanded scene: the tree the analysis reads, written out again.
+      YAML::Emitter e;
+      e << literal.tree;
+      out += std::string(e.c_str()) + "\n";
+    } else {
+      out += literal.expansion.text;
+    }
+  }
   if (o.output.empty()) {
     std::cout << out << std::flush;
     if (!std::cout) throw std::runtime_error("could not write the scene to standard output");
@@ -54,7 +63,7 @@ Command expandCommand() {
           [](CLI::App& cli) {
             auto o = std::make_shared<ExpandOptions>();
             cli.add_option("scene", o->scene, "scene file (YAML); - reads it from standard input")->required();
-            cli.add_option("--set", o->sets, "PATH=VALUE: replace a scene value before it is expanded, e.g. --set parameters.R=1.6in (repeatable)");
+            cli.add_option("--set", o->sets, "PATH=VALUE: replace a scene value, e.g. --set parameters.R=1.6in (before the expansion) or --set constraints[1].diameter=0.6 (the expanded scene's second leg) (repeatable)");
             cli.add_option("-o,--output", o->output, "write the literal scene here instead of standard output (mesh paths stay relative to the scene's folder)");
             return [o]() { return expand(*o); };
           }};

@@ -771,16 +771,24 @@ Scene parseScene(const std::string& text, const std::string& path, const std::ve
   return parseScene(detail::parseYaml(text, path, "scene file"), path, overrides);
 }
 
+Scene readLiteralScene(const YAML::Node& tree, const std::string& path, const ExpandedScene& expansion) {
+  try {
+    if (!expansion.expanded) return SceneReader(tree, path, nullptr).read();
+    Scene scene = SceneReader(tree, path, expansion.sources).read();
+    scene.includes = expansion.included;
+    return scene;
+  } catch (const YAML::Exception& e) {
+    throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);
+  }
+}
+
 Scene parseScene(YAML::Node tree, const std::string& path, const std::vector<SceneOverride>& overrides) {
   try {
     // The overrides change `tree` itself (yaml-cpp's copies lose the lines errors name), and
-    // come first: `--set parameters.R=1.6in` changes what the expansion computes.
-    for (const SceneOverride& o : overrides) detail::applyOverride(tree, o, path);
-    const ExpandedScene literal = expandScene(tree, path);
-    if (!literal.expanded) return SceneReader(tree, path, nullptr).read();
-    Scene scene = SceneReader(detail::parseYaml(literal.text, path, "expanded scene"), path, literal.sources).read();
-    scene.includes = literal.included;
-    return scene;
+    // come first: `--set parameters.R=1.6in` changes what the expansion computes, and
+    // `--set constraints[1].diameter=0.6` the second leg of the expanded scene.
+    const LiteralScene literal = literalScene(tree, path, overrides);
+    return readLiteralScene(literal.tree, path, literal.expansion);
   } catch (const YAML::Exception& e) {
     // Whatever yaml-cpp still objects to is the file's, at its line: never an internal error.
     throw SceneError({path, e.mark.line + 1, e.mark.column + 1}, "", "cannot read this YAML: " + e.msg);

@@ -824,3 +824,45 @@ ExpandedScene expandScene(const YAML::Node& tree, const std::string& path, bool 
 }
 
 }  // namespace app
+
+namespace app {
+
+namespace {
+// A value given to the expanded scene must be literal: no parameter is in scope there.
+void checkLiteral(const YAML::Node& value, const YAML::Node& parameters, const SceneOverride& o) {
+  if (value.IsScalar()) {
+    const auto isParameter = [&](const std::string& n) { return parameters.IsMap() && parameters[n]; };
+    if (readsAsExpression(value.Scalar(), isParameter))
+      throw UnitError("--set " + o.path + ": \"" + value.Scalar() +
+                      "\" is an expression, but this path names the expanded scene, whose values are literal: give a number, or set a parameter (--set parameters.NAME=...)");
+  }
+  if (value.IsSequence() || value.IsMap())
+    for (const auto& e : value) checkLiteral(value.IsMap() ? e.second : e, parameters, o);
+}
+}  // namespace
+
+LiteralScene literalScene(YAML::Node tree, const std::string& path, const std::vector<SceneOverride>& overrides, bool always) {
+  std::vector<const SceneOverride*> after;
+  for (const SceneOverride& o : overrides) {
+    if (namesWrittenScene(o.path)) detail::applyOverride(tree, o, path);
+    else after.push_back(&o);
+  }
+  LiteralScene out;
+  out.expansion = expandScene(tree, path, always);
+  out.tree = out.expansion.expanded ? detail::parseYaml(out.expansion.text, path, "expanded scene") : tree;
+  for (const SceneOverride* o : after) applyToLiteral(out.tree, tree, *o, path);
+  out.changedAfterExpansion = out.expansion.expanded && !after.empty();
+  return out;
+}
+
+void applyToLiteral(YAML::Node& literal, const YAML::Node& written, const SceneOverride& o, const std::string& path) {
+  const YAML::Node parameters = written.IsMap() ? written["parameters"] : YAML::Node();
+  try {
+    checkLiteral(YAML::Load(o.value), parameters, o);
+  } catch (const YAML::Exception&) {
+    // applyOverride says what is wrong with the value
+  }
+  detail::applyOverride(literal, o, path);
+}
+
+}  // namespace app

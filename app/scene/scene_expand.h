@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scene/scene.h"
 #include "app/scene/yaml_reader.h"
 
 namespace app {
@@ -32,5 +33,25 @@ struct ExpandedScene {
 /// pattern or expression at fault.
 /// With `always`, a scene that uses none of it is written out too (`factstudio expand --set`).
 ExpandedScene expandScene(const YAML::Node& root, const std::string& path, bool always = false);
+
+/// The literal scene of `tree` (the file `path`) with `overrides` applied, as the analysis
+/// reads it: those that name the written scene (namesWrittenScene) change `tree` before it is
+/// expanded, the others change the expanded tree, so `constraints[1].diameter` is the second
+/// leg however the file makes it. A value set on the expanded scene is literal: an
+/// expression there is a UnitError asking for a parameter instead.
+struct LiteralScene {
+  YAML::Node tree;     ///< `tree` itself when the scene needs no expansion
+  ExpandedScene expansion;
+  bool changedAfterExpansion = false;  ///< overrides were applied to the expanded tree
+};
+LiteralScene literalScene(YAML::Node tree, const std::string& path, const std::vector<SceneOverride>& overrides, bool always = false);
+
+/// Applies `o`, a path of the literal scene (not namesWrittenScene), to `literal`, a tree
+/// literalScene made from `written`; a UnitError when its value is an expression.
+void applyToLiteral(YAML::Node& literal, const YAML::Node& written, const SceneOverride& o, const std::string& path);
+
+/// Reads the scene from a literal tree that `expansion` made (or, when it expanded nothing,
+/// the file's own tree); errors name the lines of the file through `expansion.sources`.
+Scene readLiteralScene(const YAML::Node& tree, const std::string& path, const ExpandedScene& expansion);
 
 }  // namespace app

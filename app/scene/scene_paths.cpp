@@ -193,8 +193,10 @@ YAML::Node nodeAt(const YAML::Node& root, const std::vector<Step>& steps) {
   return at;
 }
 
+}  // namespace
+
 // "0.5298" -> (0.5298, ""), "316 kPa" -> (316, "kPa"); false for text that is not a number.
-bool splitNumber(const std::string& text, double& value, std::string& unit) {
+bool splitSceneNumber(const std::string& text, double& value, std::string& unit) {
   const char* begin = text.c_str();
   char* end = nullptr;
   errno = 0;
@@ -206,11 +208,21 @@ bool splitNumber(const std::string& text, double& value, std::string& unit) {
   return true;
 }
 
-}  // namespace
 
 std::string exactText(double x) { return fmt::format("{}", x); }
 
 std::string SceneNumber::textOf(double v) const { return unit.empty() ? exactText(v) : exactText(v) + " " + unit; }
+
+bool namesWrittenScene(const std::string& path) {
+  const std::vector<Step> steps = parsePath(path, "the path");
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const auto* key = std::get_if<std::string>(&steps[k]);
+    if (!key) continue;
+    if (k == 0 && (*key == "parameters" || *key == "defaults")) return true;
+    if (*key == "include" || *key == "pattern" || *key == "entries") return true;
+  }
+  return false;
+}
 
 std::vector<std::string> expandScenePath(const YAML::Node& root, const std::string& pattern, const std::string& file, bool mayAddLastKey) {
   std::vector<std::string> out;
@@ -224,8 +236,12 @@ std::vector<SceneNumber> sceneNumbers(const YAML::Node& root, const std::string&
     const YAML::Node n = nodeAt(root, steps);
     const auto add = [&](const YAML::Node& scalar, const std::string& path) {
       SceneNumber number{path, 0.0, "", std::string::npos};
-      if (!scalar.Mark().is_null()) number.offset = static_cast<std::size_t>(scalar.Mark().pos);
-      if (!scalar.IsScalar() || !splitNumber(scalar.Scalar(), number.value, number.unit))
+      if (!scalar.Mark().is_null()) {
+        number.offset = static_cast<std::size_t>(scalar.Mark().pos);
+        number.line = scalar.Mark().line + 1;
+        number.column = scalar.Mark().column + 1;
+      }
+      if (!scalar.IsScalar() || !splitSceneNumber(scalar.Scalar(), number.value, number.unit))
         throw UnitError("the path " + pattern + ": " + path + " in " + file + " is not a number" +
                         (scalar.IsScalar() ? " (it is \"" + scalar.Scalar().substr(0, 40) + "\")" : ""));
       out.push_back(number);

@@ -14,6 +14,14 @@
 
 namespace app {
 
+/// Whether `path` names the scene file as written rather than the literal scene it expands
+/// to (the one `factstudio expand` prints, which every other path names): true for the keys
+/// the expansion consumes, `parameters.R`, `defaults.tca.diameter`, and any path through an
+/// `include`, a `pattern` or a pattern's `entries`, e.g. `constraints[0].pattern.polar.count`.
+/// So `constraints[1].diameter` is the second leg whether the file lists it or a pattern
+/// makes it. Throws UnitError for a malformed path.
+bool namesWrittenScene(const std::string& path);
+
 /// The concrete paths that `pattern` names in `root` (no wildcards in them), in file order.
 /// A branch of a wildcard that lacks the rest of the path is left out; with `mayAddLastKey`
 /// the last key need not exist yet (a `--set` adds it). Throws UnitError naming `file` and
@@ -29,9 +37,14 @@ struct SceneNumber {
   /// Where its text starts in the file (bytes); npos: not in the file (a default, or a
   /// value a --set gave).
   std::size_t offset = std::string::npos;
+  /// Its line and column (from 1) in the tree it was found in; 0 when it has none.
+  int line = 0, column = 0;
   /// The YAML text of `v` in the same unit, exact to the last bit (shortest round trip).
   std::string textOf(double v) const;
 };
+
+/// "0.5298" -> (0.5298, ""), "316 kPa" -> (316, "kPa"); false for text that is not a number.
+bool splitSceneNumber(const std::string& text, double& value, std::string& unit);
 
 /// Every number that `pattern` names: a point or vector ([x, y, z]) gives one per
 /// coordinate. Throws UnitError naming the path when a value found is not a number.

@@ -37,7 +37,29 @@ struct SourceMap {
     const auto it = at.find({line, column, static_cast<int>(type)});
     return it == at.end() ? nullptr : &it->second;
   }
+  /// How many scalars of the expanded text came from the scalar at `where` (a pattern's
+  /// template makes one per copy).
+  std::size_t uses(const SceneLocation& where) const {
+    std::size_t n = 0;
+    for (const auto& [key, w] : at)
+      if (std::get<2>(key) == static_cast<int>(YAML::NodeType::Scalar) && w.line == where.line && w.column == where.column && w.file == where.file) ++n;
+    return n;
+  }
 };
+
+/// The offset in `text` of line `line`, column `column` (both from 1); npos past its end.
+inline std::size_t offsetOf(const std::string& text, int line, int column) {
+  if (line < 1 || column < 1) return std::string::npos;
+  std::size_t at = 0;
+  for (int l = 1; l < line; ++l) {
+    at = text.find('\n', at);
+    if (at == std::string::npos) return std::string::npos;
+    ++at;
+  }
+  const std::size_t eol = text.find('\n', at);
+  const std::size_t pos = at + static_cast<std::size_t>(column - 1);
+  return pos < (eol == std::string::npos ? text.size() : eol) ? pos : std::string::npos;
+}
 
 // Walks the YAML tree with the file name and a field path, so every error can say where.
 class Reader {

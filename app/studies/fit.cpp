@@ -29,7 +29,7 @@ SceneFit::SceneFit(const Study& study, FitOptions options) : study_(study), opti
   if (options_.free.empty()) throw UnitError("fit: name the parameters to fit, --free PATH (e.g. --free materials.silicone.E, --free calibration)");
   if (options_.noise && !(*options_.noise > 0)) throw UnitError("--noise must be positive");
   for (const std::string& f : options_.free)
-    for (const SceneNumber& n : studyNumbers(study_.tree(), f, study_.path())) {
+    for (const SceneNumber& n : study_.numbers(f)) {
       for (const SceneNumber& p : parameters_)
         if (p.path == n.path) throw UnitError("--free " + f + ": " + n.path + " is free already");
       parameters_.push_back(n);

@@ -18,6 +18,8 @@
 
 #include "app/studies/design_outcome.h"
 #include "app/scene/scene.h"
+#include "app/scene/scene_expand.h"
+#include "app/scene/scene_paths.h"
 
 namespace app {
 
@@ -29,8 +31,13 @@ class Study {
   Study(const std::string& path, const std::vector<SceneOverride>& fixed, const ModelOverride& model, const std::vector<std::string>& studied = {});
 
   const std::string& path() const { return path_; }
-  /// The scene's tree with the fixed overrides, for finding paths in (not for reading).
-  const YAML::Node& tree() const { return tree_; }
+  /// The tree, with the fixed overrides, in which `pattern` is found (not for reading): the
+  /// file as written for a path namesWrittenScene() says names it, else the literal scene.
+  const YAML::Node& treeFor(const std::string& pattern) const;
+  /// The numbers `pattern` names (studyNumbers), each with its offset in the file's text
+  /// where the file writes that very number, for `fit --write-scene`; npos where the
+  /// expansion computed it (an expression, a pattern's copy, an included part).
+  std::vector<SceneNumber> numbers(const std::string& pattern) const;
   const Scene& nominal() const { return nominal_; }
   const ModelOptions& model() const { return model_; }
   /// The scene file's text, as it is.
@@ -55,17 +62,26 @@ class Study {
                                          const std::function<void(std::size_t)>& progress = {}) const;
 
  private:
-  /// A tree of the text with the fixed overrides, for one reading (a parse keeps the lines
-  /// that errors name, which yaml-cpp's copies lose).
+  /// A tree of the text as written, for one reading (a parse keeps the lines that errors
+  /// name, which yaml-cpp's copies lose).
   YAML::Node freshTree() const;
-  /// The design read from `tree` (which its overrides change) and analysed.
-  DesignOutcome evaluateTree(YAML::Node tree, const std::vector<SceneOverride>& overrides) const;
-  /// The design read from a fresh parse of the text: slower than a copy, with lines.
+  /// The fixed overrides, then `overrides`.
+  std::vector<SceneOverride> withFixed(const std::vector<SceneOverride>& overrides) const;
+  /// Whether every override names the literal scene (so an expanded tree can take them).
+  static bool literalOnly(const std::vector<SceneOverride>& overrides);
+  /// The design from copies (of the file's tree and of its literal scene with the fixed
+  /// overrides, which `expansion` made), which its overrides change, analysed.
+  DesignOutcome evaluateCopy(YAML::Node written, YAML::Node literal, const ExpandedScene& expansion, const std::vector<SceneOverride>& overrides) const;
+  /// The design from a fresh parse of the text: slower than a copy, with lines.
   DesignOutcome evaluateParsed(const std::vector<SceneOverride>& overrides) const;
+  /// The design `read` gives, analysed; a reading error is its outcome.
+  DesignOutcome evaluateRead(const std::function<Scene()>& read) const;
   mutable std::mutex treeLock_;  // tree_ is copied from any thread
   std::string path_, text_, identity_;
   std::vector<SceneOverride> fixed_;
-  YAML::Node tree_;
+  YAML::Node raw_;      // the text's tree, as written
+  YAML::Node written_;  // raw_ with the fixed overrides that name the written scene
+  LiteralScene literal_;  // the literal scene with every fixed override
   Scene nominal_;
   ModelOptions model_;
   std::optional<WorkspaceRequest> workspace_;

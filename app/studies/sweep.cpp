@@ -84,7 +84,7 @@ SweepFactor parseSweepFactor(const std::string& text, bool random) {
 
 Sweep::Sweep(const Study& study, SweepOptions options) : study_(study), options_(std::move(options)), motions_(analyticalMotionNames(study.nominal())) {
   if (options_.factors.empty()) throw UnitError("sweep: give at least one range, --set PATH=a:b:n");
-  for (const SweepFactor& f : options_.factors) expandScenePath(study_.tree(), f.pattern, study_.path(), true);
+  for (const SweepFactor& f : options_.factors) expandScenePath(study_.treeFor(f.pattern), f.pattern, study_.path(), true);
   if (options_.format != "csv" && options_.format != "jsonl") throw UnitError("--format " + options_.format + ": expected csv or jsonl");
   double designs = 1;
   for (const SweepFactor& f : options_.factors) designs *= f.count;

@@ -137,7 +137,7 @@ ToleranceStudy::ToleranceStudy(const Study& study, ToleranceOptions options) : s
     throw UnitError("--distribution " + options_.distribution + ": expected uniform or normal");
   const UnitSystem& units = study_.nominal().units;
   for (const ToleranceSpec& t : options_.specs) {
-    for (const SceneNumber& n : studyNumbers(study_.tree(), t.pattern, study_.path())) {
+    for (const SceneNumber& n : study_.numbers(t.pattern)) {
       ToleranceParameter p;
       p.path = n.path;
       if (t.unit.empty() || t.relative) {

@@ -74,8 +74,9 @@ TEST_CASE("The version (--version, -V) names FACT Studio's version and the libra
 
 TEST_CASE("A value set with --set replaces a scene value as an edited file would", "[cli][set]") {
   TempDir tmp;
-  std::string text = shippedScene("scenes/fig10-tca-robot.yaml");
-  const std::string scene = tmp.write("fig10.yaml", text);
+  // The shipped Fig. 10 writes one leg as a pattern; the path names leg 1 of its literal scene.
+  const std::string scene = tmp.write("fig10.yaml", shippedScene("scenes/fig10-tca-robot.yaml"));
+  std::string text = testing::literalScene("scenes/fig10-tca-robot.yaml");
   const std::size_t at = text.find("diameter: 0.5298");
   REQUIRE(at != std::string::npos);
   text.replace(at, std::string("diameter: 0.5298").size(), "diameter: 0.6");

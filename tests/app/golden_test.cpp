@@ -60,8 +60,9 @@ TEST_CASE("figures: every view matches its golden image", "[golden]") {
 
 TEST_CASE("figures: moving one leg by 1 mm fails the comparison and writes a heat map", "[golden]") {
   testing::TempDir tmp;
-  const std::string shipped = testing::shippedScene("scenes/fig3-three-wires.yaml");
-  const std::string moved = std::regex_replace(shipped, std::regex(R"(from: \[25, 0, 0\], to: \[25, 0, 50\])"), "from: [26, 0, 0], to: [26, 0, 50]");
+  // wire1 of the scene's literal form (its pattern unrolled), moved 1 mm outwards.
+  const std::string shipped = testing::literalScene("scenes/fig3-three-wires.yaml");
+  const std::string moved = std::regex_replace(shipped, std::regex(R"(from: \[25 mm, 0, 0\]\n    to: \[25 mm, 0, 50 mm\])"), "from: [26 mm, 0, 0]\n    to: [26 mm, 0, 50 mm]");
   REQUIRE(moved != shipped);
   const std::string scene = tmp.write("fig3-three-wires.yaml", moved);
   REQUIRE(factstudio("render " + scene + " --view fig3c-constraints -o " + tmp.file("moved.png") + kSettings, tmp).exitCode == 0);

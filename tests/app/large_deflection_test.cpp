@@ -153,7 +153,8 @@ TEST_CASE("Bad model choices fail with exit 2 and name the field", "[large]") {
   huge.replace(huge.find("model: large"), std::string("model: large").size(), "model: huge");
   const Run s = factstudio("analyze " + tmp.write("bad.yaml", huge));
   CHECK(s.exitCode == 2);
-  CHECK_THAT(s.err, Contains("bad.yaml:13:8: model: expected linear or large"));
+  const auto modelLine = 1 + std::count(huge.begin(), huge.begin() + static_cast<std::ptrdiff_t>(huge.find("model: huge")), '\n');
+  CHECK_THAT(s.err, Contains("bad.yaml:" + std::to_string(modelLine) + ":8: model: expected linear or large"));
   const std::string seg1 = tmp.write("seg.yaml", "large_deflection: {segments: 1}\n" + base);
   CHECK_THAT(factstudio("analyze " + seg1).err, Contains("seg.yaml:1:") && Contains("large_deflection.segments"));
   // A TCA kept as a rod needs the chambers' blocked force: a plain force point says which point.

@@ -15,6 +15,7 @@
 #include "app/scene/scene.h"
 #include "app/scene/scene_expand.h"
 #include "app/scene/scene_paths.h"
+#include "app/studies/study.h"
 #include "geometry/file_access.h"
 #include "support/cli_runner.h"
 #include "support/paper_mechanisms.h"
@@ -63,6 +64,28 @@ std::string meshesFromSource(std::string text) {
   return text;
 }
 
+// The shipped Fig. 10 as it was written before its legs became a pattern: the three legs
+// listed, legs 2 and 3 at coordinates rounded by hand to 1e-6 in.
+std::string literalFig10() {
+  std::string text = testing::shippedScene("scenes/fig10-tca-robot.yaml");
+  const auto cut = [&](const std::string& from, const std::string& until, const std::string& with) {
+    const auto a = text.find(from), b = text.find(until, a);
+    REQUIRE(a != std::string::npos);
+    REQUIRE(b != std::string::npos);
+    text.replace(a, b - a, with);
+  };
+  cut("parameters:\n", "materials:", "");
+  const std::string leg = "diameter: 0.5298, material: silicone,\n     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: " +
+                          source("assets/tca/leg.stl") + ", mesh_units: mm}\n";
+  cut("defaults:\n", "measured_motions:",
+      "constraints:\n"
+      "  - {name: leg1, kind: tca, from: [1.5574, 0, 0], to: [1.5574, 0, 4.75], " + leg +
+      "  - {name: leg2, kind: tca, from: [-0.7787, 1.348748, 0], to: [-0.7787, 1.348748, 4.75], " + leg +
+      "  - {name: leg3, kind: tca, from: [-0.7787, -1.348748, 0], to: [-0.7787, -1.348748, 4.75], " + leg);
+  cut("at: [R, 0, 2.0]", "}", "at: [1.5574, 0, 2.0]");
+  return text;
+}
+
 app::SceneError errorOf(const std::string& text, const std::string& path) {
   try {
     (void)app::parseScene(text, path);
@@ -87,7 +110,8 @@ TEST_CASE("Parametric scenes: parameters, defaults and an include that change no
   // The shipped Fig. 10, with its material in an included part, its sections and chambers
   // as defaults, and leg 1 and the stage's height written through parameters: no number changes.
   TempDir tmp;
-  std::string text = testing::shippedScene("scenes/fig10-tca-robot.yaml");
+  const std::string literal = tmp.write("literal/fig10.yaml", literalFig10());
+  std::string text = literalFig10();
   const auto cut = [&](const std::string& what, const std::string& with) {
     const auto at = text.find(what);
     REQUIRE(at != std::string::npos);
@@ -104,14 +128,18 @@ TEST_CASE("Parametric scenes: parameters, defaults and an include that change no
   tmp.write("parts/silicone.yaml", "materials:\n  silicone: {E: 316 kPa, G: 117.55 kPa}\n");
   const std::string scene = tmp.write("fig10.yaml", text);
   INFO(expanded(text, scene));
-  CHECK(reportOf(scene + " --model linear") == reportOf(source("scenes/fig10-tca-robot.yaml") + " --model linear"));
+  CHECK(reportOf(scene + " --model linear") == reportOf(literal + " --model linear"));
 }
 
 TEST_CASE("Parametric scenes: the parametric Fig. 10 analyses as the literal one, to the rounding of its coordinates") {
-  // scenes/parametric/fig10-parametric.yaml puts legs 2 and 3 at R (cos 120 deg, sin 120 deg);
-  // scenes/fig10-tca-robot.yaml wrote them rounded to 1e-6 in (1.348748 for 1.34874796...).
-  const auto a = nlohmann::json::parse(factstudio("analyze " + source("scenes/parametric/fig10-parametric.yaml") + " --json -q --model linear").out);
-  const auto b = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --json -q --model linear").out);
+  // scenes/fig10-tca-robot.yaml puts legs 2 and 3 at R (cos 120 deg, sin 120 deg); it once
+  // wrote them rounded to 1e-6 in (1.348748 for 1.34874796...).
+  TempDir tmp;
+  const std::string literal = tmp.write("fig10.yaml", literalFig10());
+  const auto a = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig10-tca-robot.yaml") + " --json -q --model linear").out);
+  const auto b = nlohmann::json::parse(factstudio("analyze " + literal + " --json -q --model linear").out);
+  // The parametric scene of scenes/parametric/ (its TCA an included part) is the shipped one.
+  CHECK(reportOf(source("scenes/parametric/fig10-parametric.yaml") + " --model linear") == reportOf(source("scenes/fig10-tca-robot.yaml") + " --model linear"));
   const double worst = stiffnessDifference(a, b);
   CHECK(worst > 0);      // the rounding shows
   CHECK(worst < 1e-6);   // and is no more than the rounding: 4e-8 of 1.35 in
@@ -188,7 +216,8 @@ TEST_CASE("Parametric scenes: expand prints the literal scene, which analyses as
   const std::string literal = tmp.write("literal.yaml", meshesFromSource(testing::slurp(tmp.file("written.yaml"))));
   CHECK(reportOf(literal + " --model linear") == reportOf(scene + " --set parameters.R=1.7in --model linear"));
   // A literal scene is printed as it is.
-  CHECK(factstudio("expand " + source("scenes/fig3-three-wires.yaml")).out == testing::slurp(source("scenes/fig3-three-wires.yaml")));
+  const std::string fig3 = tmp.write("fig3-literal.yaml", testing::literalScene("scenes/fig3-three-wires.yaml"));
+  CHECK(factstudio("expand " + fig3).out == testing::slurp(fig3));
   // A broken scene prints nothing but its error.
   const std::string bad = tmp.write("bad.yaml", std::string(kWires) + "parameters: {a: \"1 in + 1 deg\"}\nconstraints: []\n");
   rejected(factstudio("expand " + bad), "bad.yaml:4:17: parameters.a: in \"1 in + 1 deg\": cannot add 1 in (a length) and 1 deg (an angle)");
@@ -440,4 +469,83 @@ TEST_CASE("Parametric scenes: --set, sweep, tolerance and fit address a paramete
   CHECK(line(after, "  R: ") != line(before, "  R: "));
   CHECK_THAT(line(after, "  R: "), Catch::Matchers::EndsWith(" in                  # the circle the TCAs stand on"));
   CHECK(after.substr(after.find("  L: ")) == before.substr(before.find("  L: ")));
+}
+
+TEST_CASE("Parametric scenes: a path names the expanded scene, so one leg a pattern made can be changed alone") {
+  TempDir tmp;
+  const std::string scene = source("scenes/fig7-stewart-platform.yaml");
+  // The fourth wire, made by the pattern's second copy: only it changes, and the report is
+  // that of the expanded scene with that one wire edited.
+  const app::Scene s = app::loadScene(scene, {app::parseSceneOverride("constraints[3].diameter=1.5")});
+  REQUIRE(s.mechanism.constraints.size() == 6);
+  for (std::size_t k = 0; k < 6; ++k) CHECK(steelDiameter(s.mechanism.constraints[k]) * std::sqrt(200.0 / 68.0) == Approx(k == 3 ? 1.5e-3 : 1e-3).epsilon(1e-12));
+  std::string literal = factstudio("expand " + scene).out;
+  for (std::size_t at = literal.find("../assets/"); at != std::string::npos; at = literal.find("../assets/", at + 1)) literal.replace(at, 10, source("assets/"));
+  std::size_t wire4 = literal.find("name: \"wire4\"");
+  if (wire4 == std::string::npos) wire4 = literal.find("name: wire4");
+  REQUIRE(wire4 != std::string::npos);
+  const std::size_t d = literal.find("diameter: 1\n", wire4);
+  REQUIRE(d != std::string::npos);
+  literal.replace(d, 12, "diameter: 1.5\n");
+  const std::string edited = tmp.write("edited.yaml", literal);
+  CHECK(reportOf(scene + " --set 'constraints[3].diameter=1.5'") == reportOf(edited));
+  // expand --set shows the change it makes.
+  CHECK_THAT(factstudio("expand " + scene + " --set 'constraints[3].diameter=1.5'").out, Catch::Matchers::Contains("diameter: 1.5"));
+
+  // A sweep over one copy's coordinate is the sweep over the literal scene's.
+  const std::string expandedScene = tmp.write("literal.yaml", [&] {
+    std::string t = factstudio("expand " + scene).out;
+    for (std::size_t at = t.find("../assets/"); at != std::string::npos; at = t.find("../assets/", at + 1)) t.replace(at, 10, source("assets/"));
+    return t;
+  }());
+  const auto sweepRows = [](const std::string& args) {
+    const testing::Run r = factstudio("sweep " + args + " --set 'constraints[2].from[0]=-12:-8:3' --format jsonl -q");
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    return r.out;
+  };
+  CHECK(sweepRows(scene) == sweepRows(expandedScene));
+
+  // The keys the expansion consumes are named as written: the pattern's count makes legs.
+  CHECK(app::loadScene(scene, {app::parseSceneOverride("constraints[0].pattern.polar.count=4")}).mechanism.constraints.size() == 8);
+  CHECK(app::namesWrittenScene("parameters.R"));
+  CHECK(app::namesWrittenScene("defaults.tca.diameter"));
+  CHECK(app::namesWrittenScene("constraints[0].entries[1].from"));
+  CHECK_FALSE(app::namesWrittenScene("constraints[3].diameter"));
+  CHECK_FALSE(app::namesWrittenScene("stage.reference_point"));
+
+  // A value set on the expanded scene is literal: an expression there asks for a parameter.
+  rejected(factstudio("analyze " + scene + " --set 'constraints[3].diameter=top / 20'"),
+           "--set constraints[3].diameter: \"top / 20\" is an expression, but this path names the expanded scene");
+}
+
+TEST_CASE("Parametric scenes: a fit writes back only the numbers the file itself writes") {
+  TempDir tmp;
+  // wire1 is written out; wire2 and wire3 are a pattern's copies of one template.
+  const std::string text = std::string(kWires) +
+                           "parameters: {h: 40 mm}\n"
+                           "stage: {reference_point: [0, 0, h]}\n"
+                           "constraints:\n"
+                           "  - {name: wire1, from: [10, 0, 0], to: [10, 0, h], diameter: 0.8, material: steel}\n"
+                           "  - {name: \"wire{i + 1}\", from: [0, 10, 0], to: [0, 10, h], diameter: 0.8, material: steel, pattern: {polar: {count: 2, axis: z, start: 45 deg, step: 90 deg}}}\n";
+  const std::string scene = tmp.write("wires.yaml", text);
+  const app::Study study(scene, {}, app::ModelOverride{"linear", "", 0, ""});
+  const auto d1 = study.numbers("constraints[0].diameter");
+  REQUIRE(d1.size() == 1);
+  REQUIRE(d1[0].offset != std::string::npos);
+  CHECK(text.substr(d1[0].offset, 3) == "0.8");
+  CHECK(text.compare(d1[0].offset - 10, 10, "diameter: ") == 0);
+  const auto d2 = study.numbers("constraints[1].diameter");
+  REQUIRE(d2.size() == 1);
+  CHECK(d2[0].value == 0.8);
+  CHECK(d2[0].offset == std::string::npos);  // the template makes two wires
+  const auto top = study.numbers("constraints[0].to");
+  REQUIRE(top.size() == 3);
+  CHECK(top[0].offset != std::string::npos);
+  CHECK(top[2].value == 40.0);
+  CHECK(top[2].offset == std::string::npos);  // the parameter h, not a number written there
+  // The written parameter itself is found as written.
+  const auto h = study.numbers("parameters.h");
+  REQUIRE(h.size() == 1);
+  CHECK(text.compare(h[0].offset, 5, "40 mm") == 0);
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <algorithm>
 #include <regex>
 
 #include "app/output/animate.h"
@@ -32,6 +33,13 @@ std::string withoutMeshes(std::string text) {
   text = std::regex_replace(text, std::regex(R"(, mesh_units: [a-z]+)"), "");
   text = std::regex_replace(text, std::regex(R"(\n  mesh(_units)?: [^\n]*)"), "");
   return std::regex_replace(text, std::regex(R"(\nground: \{[^\n]*)"), "");
+}
+
+// The line (from 1) of `text` on which `needle` first appears.
+int lineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  REQUIRE(at != std::string::npos);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
 const geometry::Part& part(const geometry::Figure& f, const std::string& name) {
@@ -109,7 +117,8 @@ TEST_CASE("A leg mesh that does not fit its leg is drawn with a warning naming t
   const std::string scene = tmp.write("robot.yaml", text);
   const testing::Run r = testing::factstudio("render " + scene + " --view fig3c-constraints --size 48x36 --spp 1 -q -o " + tmp.file("r.png"));
   CHECK(r.exitCode == 0);
-  CHECK_THAT(r.err, Contains("warning: " + scene + ":13:") && Contains("constraints[1].mesh") && Contains("does not fit leg 'wire2'") &&
+  // The warning names the line that gave the mesh: the wires' defaults.
+  CHECK_THAT(r.err, Contains("warning: " + scene + ":" + std::to_string(lineOf(text, "  wire: {diameter: 1")) + ":") && Contains("constraints[1].mesh") && Contains("does not fit leg 'wire2'") &&
                         Contains("its middle is 25 mm off the leg's axis"));
   CHECK(fs::exists(tmp.file("r.png")));
 }
@@ -164,13 +173,13 @@ TEST_CASE("Bad meshes are errors at the scene's mesh line, and nothing is writte
   };
   for (const auto& c : cases) {
     INFO(c.stage);
-    const std::string text = std::regex_replace(body, std::regex(R"(stage:\n  reference_point: \[0, 0, 50\])"), "stage: {reference_point: [0, 0, 50], " + c.stage + "}");
+    const std::string text = std::regex_replace(body, std::regex(R"(stage:\n  reference_point: \[0, 0, h\])"), "stage: {reference_point: [0, 0, h], " + c.stage + "}");
     REQUIRE(text != body);
     const std::string scene = tmp.write("bad.yaml", text);
     fs::remove(tmp.file("out.png"));
     const testing::Run r = testing::factstudio("render " + scene + " --size 48x36 --spp 1 -q -o " + tmp.file("out.png"));
     CHECK(r.exitCode == 2);
-    CHECK_THAT(r.err, Contains("bad.yaml:10:") && Contains(c.expected));
+    CHECK_THAT(r.err, Contains("bad.yaml:" + std::to_string(lineOf(text, "stage:")) + ":") && Contains(c.expected));
     CHECK_FALSE(fs::exists(tmp.file("out.png")));
   }
 }

@@ -3,6 +3,8 @@
 // mistake is exit 2 with where it came from; a report that cannot be written whole is exit 3.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -31,6 +33,16 @@ std::string fig3With(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
+// "FILE:LINE:COL" of the first `needle` in the shipped Fig. 3 scene (line and column from 1),
+// plus `shift` columns.
+std::string fig3At(const std::string& file, const std::string& needle, int shift = 0) {
+  const std::string s = testing::slurp(source("scenes/fig3-three-wires.yaml"));
+  const auto at = s.find(needle);
+  REQUIRE(at != std::string::npos);
+  const auto lineStart = s.rfind('\n', at) + 1;
+  const auto line = 1 + std::count(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  return file + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1 + static_cast<std::size_t>(shift)) + ":";
+}
 
 }  // namespace
 
@@ -39,14 +51,16 @@ TEST_CASE("Numbers that are not finite or not physical are refused where they ar
   rejected(factstudio("loads " + source("scenes/fig3-three-wires.yaml") + " --twist \"nan 0 0 0 0 1\""), "--twist: \"nan\" is not a finite number");
   rejected(factstudio("loads " + source("scenes/fig3-three-wires.yaml") + " --twist \"0 0 inf 0 0 1\""), "not a finite number");
   // A modulus of 1e-300 Pa once gave NaN and infinite twists with exit 0.
-  rejected(factstudio("analyze " + tmp.write("soft.yaml", fig3With("E: 68 GPa", "E: 1e-300 Pa"))), "soft.yaml:9:13: materials.wire.E: Young's modulus must be at least 1 Pa");
-  // A leg end at 1e200 was accepted, and the robot silently lost a DOF.
-  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("from: [25, 0, 0]", "from: [1e200, 0, 0]"))), "far.yaml:15:26: constraints[0].from[0]");
+  rejected(factstudio("analyze " + tmp.write("soft.yaml", fig3With("E: 68 GPa", "E: 1e-300 Pa"))),
+           fig3At("soft.yaml", "{E: 68 GPa", 4) + " materials.wire.E: Young's modulus must be at least 1 Pa");
+  // A leg end at 1e200 was accepted, and the robot silently lost a DOF. Here the wires stand
+  // on a circle of radius 1e200 mm: the error is at the `r` that places wire 1's base.
+  rejected(factstudio("analyze " + tmp.write("far.yaml", fig3With("r: 25 mm", "r: 1e200 mm"))), fig3At("far.yaml", "from: [r", 7) + " constraints[0].from[0]");
   // A ten-million-digit number: a short message, not a 10 MB one.
   const Run huge = factstudio("analyze " + tmp.write("digits.yaml", fig3With("diameter: 1,", "diameter: " + std::string(10'000'000, '9') + ",")));
   CHECK(huge.exitCode == 2);
   CHECK(huge.err.size() < 1000);
-  CHECK_THAT(huge.err, Contains("digits.yaml:15:") && Contains("constraints[0].diameter"));
+  CHECK_THAT(huge.err, Contains(fig3At("digits.yaml", "diameter: 1,", 10)) && Contains("constraints[0].diameter"));
 }
 
 TEST_CASE("User mistakes in the YAML are exit 2 with file:line, never an internal error", "[robust]") {

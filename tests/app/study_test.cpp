@@ -11,6 +11,7 @@
 
 #include "app/studies/fit.h"
 #include "app/model/motions.h"
+#include "app/scene/scene_expand.h"
 #include "app/scene/scene_paths.h"
 #include "app/studies/shards.h"
 #include "app/studies/study.h"
@@ -33,13 +34,15 @@ app::ModelOverride linear() { return app::ModelOverride{"linear", "", 0, ""}; }
 }  // namespace
 
 TEST_CASE("scene paths: [*] and * name every entry and key, in file order", "[study]") {
-  const YAML::Node tree = app::sceneTree(testing::slurp(testing::source(kFig10)), "fig10.yaml");
+  // Paths name the literal scene (the three legs the pattern makes), as `expand` prints it.
+  const YAML::Node tree = app::literalScene(app::sceneTree(testing::slurp(testing::source(kFig10)), "fig10.yaml"), "fig10.yaml", {}).tree;
   const auto froms = app::expandScenePath(tree, "constraints[*].from", "fig10.yaml");
   REQUIRE(froms == std::vector<std::string>{"constraints[0].from", "constraints[1].from", "constraints[2].from"});
   const auto numbers = app::sceneNumbers(tree, "constraints[*].from", "fig10.yaml");
   REQUIRE(numbers.size() == 9);
   CHECK(numbers[4].path == "constraints[1].from[1]");
-  CHECK(numbers[4].value == 1.348748);
+  CHECK(numbers[4].value == Approx(1.5574 * std::sqrt(3.0) / 2).epsilon(1e-15));  // R sin 120 deg
+  CHECK(numbers[4].unit == "in");
   const auto moduli = app::sceneNumbers(tree, "materials.*.E", "fig10.yaml");
   REQUIRE(moduli.size() == 1);
   CHECK(moduli[0].path == "materials.silicone.E");
@@ -56,11 +59,11 @@ TEST_CASE("scene paths: [*] and * name every entry and key, in file order", "[st
   CHECK(chambers[2].value == "[1, 1, 1]");
   CHECK(app::studyDefaults(tree, "constraints[*].diameter", "fig10.yaml").empty());
   const app::Study study(testing::source(kFig10), {}, linear(), {"calibration", "constraints[*].chambers.force_scale"});
-  const auto numbers2 = app::studyNumbers(study.tree(), "constraints[*].chambers.force_scale", "fig10.yaml");
+  const auto numbers2 = study.numbers("constraints[*].chambers.force_scale");
   REQUIRE(numbers2.size() == 9);
   CHECK(numbers2[8].path == "constraints[2].chambers.force_scale[2]");
   CHECK(numbers2[8].value == 1.0);
-  CHECK(app::studyNumbers(study.tree(), "calibration", "fig10.yaml").at(0).value == 1.0);
+  CHECK(study.numbers("calibration").at(0).value == 1.0);
 
   CHECK_THROWS_WITH(app::sceneNumbers(tree, "constraints[*].diamter", "fig10.yaml"), Catch::Contains("fig10.yaml has no constraints[0].diamter"));
   CHECK_THROWS_WITH(app::sceneNumbers(tree, "constraints[*].name", "fig10.yaml"), Catch::Contains("constraints[0].name in fig10.yaml is not a number"));
@@ -122,8 +125,8 @@ TEST_CASE("sweep: a grid's rows are the designs edited into the file, first fact
   CHECK(o.factors[0].at(2) == 1.2);
 
   // Design 3's row against the same design written into a file and analysed.
-  std::string text = testing::shippedScene(kFig3);
-  text.replace(text.find("from: [25, 0, 0]"), 16, "from: [30, 0, 0]");
+  std::string text = testing::literalScene(kFig3);
+  text.replace(text.find("from: [25 mm, 0, 0]"), 19, "from: [30 mm, 0, 0]");
   const app::Scene own = app::loadScene(tmp.write("design3.yaml", text));
   const fact::Analysis a = fact::analyze(own.mechanism);
   const app::SceneMotions sm = app::computeMotions(own, a, own.model);
@@ -458,7 +461,15 @@ TEST_CASE("fit: a parameter the measurements cannot see is reported as not ident
 
 TEST_CASE("fit: the written scene is the file with the fitted values, comments kept", "[study][fit]") {
   testing::TempDir tmp;
-  const std::string scene = tmp.write("fig10.yaml", testing::shippedScene(kFig10));  // its meshes named wherever it is written
+  // Fig. 10 with leg 1 written out and legs 2 and 3 made by a pattern, so that the value fitted
+  // is one the file writes.
+  std::string text = testing::shippedScene(kFig10);  // its meshes named wherever it is written
+  const std::string pattern = "  - {name: \"leg{i}\", kind: tca, from: [R, 0, 0], to: [R, 0, L], pattern: {polar: {count: 3, axis: z}}}\n";
+  REQUIRE(text.find(pattern) != std::string::npos);
+  text.replace(text.find(pattern), pattern.size(),
+               "  - {name: leg1, kind: tca, from: [1.5574, 0, 0], to: [1.5574, 0, 4.75]}\n"
+               "  - {name: \"leg{i + 1}\", kind: tca, from: [R, 0, 0], to: [R, 0, L], pattern: {polar: {count: 2, axis: z, start: 120 deg}}}\n");
+  const std::string scene = tmp.write("fig10.yaml", text);
   const testing::Run r = testing::factstudio("fit " + scene + " --model linear --measured 'FEA 5 psi (Table 3)' --measured 'FEA 9.3 psi (Table 3)' " +
                                              "--free 'constraints[0].from[0]' --json --write-scene " + tmp.file("fitted.yaml"));
   REQUIRE(r.exitCode == 0);
@@ -472,6 +483,16 @@ TEST_CASE("fit: the written scene is the file with the fitted values, comments k
                                                  "--free 'constraints[0].from[0]' --json");
   REQUIRE(again.exitCode == 0);
   CHECK(Json::parse(again.out)["rms_start"].get<double>() == Approx(j["rms"].get<double>()).epsilon(1e-9));
+
+  // The shipped scene makes leg 1 by its pattern: the fitted value cannot be written in the
+  // template (it would move all three legs), so it is listed as the --set that gives it.
+  const std::string shipped = tmp.write("shipped/fig10.yaml", testing::shippedScene(kFig10));
+  const testing::Run p = testing::factstudio("fit " + shipped + " --model linear --measured 'FEA 5 psi (Table 3)' --measured 'FEA 9.3 psi (Table 3)' " +
+                                             "--free 'constraints[0].from[0]' --json --write-scene " + tmp.file("shipped/fitted.yaml"));
+  REQUIRE(p.exitCode == 0);
+  const std::string listed = testing::slurp(tmp.file("shipped/fitted.yaml"));
+  CHECK_THAT(listed, Catch::Contains("#   --set 'constraints[0].from[0]=" + app::exactText(Json::parse(p.out)["parameters"][0]["fitted"].get<double>()) + " in'"));
+  CHECK(listed.substr(0, listed.find("\n# Fitted values")) == testing::slurp(shipped));
 }
 
 TEST_CASE("studies: bad input is a clear error, exit 2, and no output", "[study][cli]") {

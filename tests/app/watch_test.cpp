@@ -140,11 +140,12 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report, a broken va
     CHECK(watch.interrupt(20.0) == 0);
   }
   SECTION("edit, break, fix, stop") {
-    // Move wire 1 out by 2 mm: the report and the page show the new numbers, and the preview is redrawn.
+    // Move the wires out by 2 mm (the radius they stand on): the report and the page show
+    // the new numbers, and the preview is redrawn.
     const auto previewTime = std::filesystem::last_write_time(preview);
     REQUIRE(waitFor([&] { return statusVersion(status) == pageVersion(page); }));
     const long before = statusVersion(status);
-    replaceInFile(scene, "from: [25, 0, 0], to: [25, 0, 50]", "from: [27, 0, 0], to: [27, 0, 50]");
+    replaceInFile(scene, "r: 25 mm", "r: 27 mm");
     REQUIRE(waitFor([&] { return wire1X(analysis) == 27.0; }));
     CHECK(testing::slurp(analysis) != firstReport);
     REQUIRE(waitFor([&] { return testing::slurp(page).find("(27.0000, 0.0000, 0.0000)") != std::string::npos; }));
@@ -154,12 +155,12 @@ TEST_CASE("factstudio watch: a moved leg updates preview and report, a broken va
 
     // A broken value: the error, with file, line and field, on the page and on stderr; the
     // loop stays alive and the last good images and report stay.
-    replaceInFile(scene, "to: [27, 0, 50], diameter: 1,", "to: [27, 0, 50], diameter: abc,");
+    replaceInFile(scene, "wire: {diameter: 1,", "wire: {diameter: abc,");
     REQUIRE(waitFor([&] { return testing::slurp(page).find("class=\"error\"") != std::string::npos; }));
     const std::string html = testing::slurp(page);
-    // The line of wire 1 in the shipped scene, where the broken diameter now is.
+    // The line of the wires' defaults in the shipped scene, where the broken diameter now is.
     const std::string shipped = testing::slurp(testing::source("scenes/fig3-three-wires.yaml"));
-    const auto wireLine = 1 + std::count(shipped.begin(), shipped.begin() + static_cast<std::ptrdiff_t>(shipped.find("name: wire1")), '\n');
+    const auto wireLine = 1 + std::count(shipped.begin(), shipped.begin() + static_cast<std::ptrdiff_t>(shipped.find("wire: {diameter")), '\n');
     CHECK_THAT(html, Contains("robot.yaml:" + std::to_string(wireLine) + ":") && Contains("constraints[0].diameter"));
     CHECK_THAT(html, Contains("from the last good version"));
     CHECK_THAT(testing::slurp(log), Contains("constraints[0].diameter"));
@@ -250,7 +251,7 @@ TEST_CASE("factstudio watch: a save that truncates the file and then writes it g
   REQUIRE(waitFor([&] { return wire1X(analysis) == 25.0 && testing::slurp(page).find("Up to date") != std::string::npos; }));
   // As some editors save: the file emptied, seen empty by the loop, then written whole.
   std::string text = testing::slurp(scene);
-  text.replace(text.find("from: [25, 0, 0], to: [25, 0, 50]"), 33, "from: [26, 0, 0], to: [26, 0, 50]");
+  text.replace(text.find("r: 25 mm"), 8, "r: 26 mm");
   { std::ofstream truncate(scene, std::ios::trunc); }
   std::this_thread::sleep_for(std::chrono::milliseconds(120));
   std::ofstream(scene) << text;
@@ -273,7 +274,7 @@ TEST_CASE("factstudio watch: images older than the scene are marked stale until 
   CHECK_THAT(testing::slurp(page), Contains("<script src=\"factstudio-viewer.js") && Contains("data-model=\"view-fig3c-constraints.glb.js"));
   CHECK(std::filesystem::exists(out + "/view-fig3c-constraints.glb"));
   CHECK(std::filesystem::exists(out + "/factstudio-viewer.js"));
-  replaceInFile(scene, "from: [25, 0, 0], to: [25, 0, 50]", "from: [26, 0, 0], to: [26, 0, 50]");
+  replaceInFile(scene, "r: 25 mm", "r: 26 mm");
   // While the views are ray traced again, the last save's images carry the mark...
   REQUIRE(waitFor([&] { return testing::slurp(page).find("class=\"stale\"") != std::string::npos; }));
   const std::string during = testing::slurp(page);

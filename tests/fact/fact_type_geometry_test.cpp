@@ -58,6 +58,16 @@ TEST_CASE("Every library type, placed anywhere, reports geometry that is made of
           for (const Vec3& d : g.rotationDirections) inSpan += d.dot(t) * d.dot(t);
           if (inSpan > 1.0 - 1e-9) CHECK(isFreedom(Twist::rotation(*g.point, t, 1.0), lines, size));
         }
+        if (e.name == "3DOF plane of rotation lines") {
+          // Any point of the plane would do; the one reported is the foot of the perpendicular
+          // from the origin (not round-off in the plane), and every line through it in the
+          // plane is a rotation line.
+          REQUIRE(g.planeNormal);
+          CHECK(g.point->cross(*g.planeNormal).norm() < 1e-9 * size);
+          const Vec3 n = *g.planeNormal, a = n.unitOrthogonal(), b = n.cross(a);
+          const double turn = u(rng) * M_PI;
+          CHECK(isFreedom(Twist::rotation(*g.point, std::cos(turn) * a + std::sin(turn) * b, 1.0), lines, size));
+        }
         if (g.lineDirection && g.planeNormal) {
           // A plane of parallel lines (of the fixed pitch): lines through any point of it.
           double pitch = 0.0;
@@ -101,4 +111,33 @@ TEST_CASE("3DOF parallel lines and a cylinder: the plane of the lines is normal 
     REQUIRE(ft.geometry.lineDirection);
     CHECK(std::abs(ft.geometry.lineDirection->dot(*ft.geometry.planeNormal)) < 1e-12);
   }
+}
+
+TEST_CASE("A plane of rotation lines off by round-off reports the plane's point nearest the origin", "[fact_type]") {
+  // Fig. 10's AFS: its lines are exact only to the solve's round-off, which left the point
+  // wandering 1e-4 in within the plane from one way of writing the legs to another.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (const LibraryEntry& e : factLibrary()) {
+    if (e.name != "3DOF plane of rotation lines" || !e.buildable) continue;
+    for (int trial = 0; trial < 20; ++trial) {
+      const Mat3 R = randomRotation(rng);
+      const Vec3 p = Vec3(u(rng), u(rng), u(rng)) * 3.0;
+      std::vector<Wrench> lines;
+      for (const ConstraintLine& l : e.lines) {
+        const Vec3 jitter = 1e-9 * Vec3(u(rng), u(rng), u(rng));
+        lines.push_back(Wrench::forceAlongLine(R * l.point + p + jitter, (R * l.direction + jitter).normalized()));
+      }
+      const FactType ft = classify(reciprocal(spanOf(lines, 5.0)));
+      REQUIRE(ft.name == e.name);
+      REQUIRE(ft.geometry.point);
+      REQUIRE(ft.geometry.planeNormal);
+      const Vec3 n = *ft.geometry.planeNormal;
+      // The plane holds p + R * (the library's plane point); its nearest point to the origin is along n.
+      CHECK(ft.geometry.point->cross(n).norm() < 1e-6);
+      ++checked;
+    }
+  }
+  CHECK(checked == 20);
 }

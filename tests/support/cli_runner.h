@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <stdexcept>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -49,6 +50,18 @@ inline std::string source(const std::string& rel) { return std::string(FACT_SOUR
 /// its meshes, named relative to scenes/, named by their place in the source tree instead.
 inline std::string shippedScene(const std::string& rel) {
   std::string text = slurp(source(rel));
+  const std::string from = "../assets/", to = source("assets/");
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
+// A shipped scene as the analysis reads it (`factstudio expand`: parameters evaluated,
+// patterns unrolled), its mesh paths made absolute: the text to edit for a test that changes
+// one leg of a scene that writes its legs as a pattern.
+inline std::string literalScene(const std::string& rel) {
+  const Run r = factstudio("expand " + source(rel));
+  if (r.exitCode != 0) throw std::runtime_error("factstudio expand " + rel + ": " + r.err);
+  std::string text = r.out;
   const std::string from = "../assets/", to = source("assets/");
   for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
   return text;

@@ -3,6 +3,7 @@
 // chambers of leg 1 by the large-deflection model: what `factstudio analyze
 // scenes/fig10-tca-robot.yaml --model large` reports for "leg1 at 9.3 psi". Prints the
 // stage's rotation vector (rad) and translation (in), one number per line.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -30,7 +31,9 @@ app::Scene builtInCode() {
   scene.calibrations.push_back(fea);
 
   scene.mechanism.referencePoint = in(0, 0, 4.88);
-  const fact::Vec3 feet[3] = {in(1.5574, 0, 0), in(-0.7787, 1.348748, 0), in(-0.7787, -1.348748, 0)};
+  // Legs on a circle of radius 1.5574 in, at 0, 120 and 240 deg (the scene's polar pattern).
+  const double R = 1.5574, turn = 120.0 * M_PI / 180.0;
+  const fact::Vec3 feet[3] = {in(R, 0, 0), in(R * std::cos(turn), R * std::sin(turn), 0), in(R * std::cos(2 * turn), R * std::sin(2 * turn), 0)};
   for (int i = 0; i < 3; ++i) {
     fact::Constraint leg;
     leg.name = "leg" + std::to_string(i + 1);
