@@ -549,3 +549,43 @@ TEST_CASE("Parametric scenes: a fit writes back only the numbers the file itself
   REQUIRE(h.size() == 1);
   CHECK(text.compare(h[0].offset, 5, "40 mm") == 0);
 }
+
+TEST_CASE("Parametric scenes: Figs. 3 and 6 written with parameters analyse as their literal wires") {
+  TempDir tmp;
+  const auto literalOf = [&](const std::string& rel, const std::string& wires, const std::string& height) {
+    // The scene as it was written before: its wires listed, no parameters or defaults.
+    std::string text = testing::shippedScene(rel);
+    const auto cut = [&](const std::string& from, const std::string& until, const std::string& with) {
+      const auto a = text.find(from), b = text.find(until, a);
+      REQUIRE(a != std::string::npos);
+      REQUIRE(b != std::string::npos);
+      text.replace(a, b - a, with);
+    };
+    cut("parameters:\n", "materials:", "");
+    cut("defaults:\n", "actuation:", "constraints:\n" + wires);
+    cut("reference_point: [0, 0, h]", "\n", "reference_point: [0, 0, " + height + "]");
+    return text;
+  };
+  const std::string wire = ", material: wire, mesh: " + source("assets/wire-flexure/wire.obj") + "}\n";
+  // Fig. 6: the pattern puts the wires at +-15 mm exactly, as the literal file did: the same
+  // report to the bit.
+  const std::string fig6 = tmp.write("fig6.yaml", literalOf("scenes/fig6-two-wires.yaml",
+                                                            "  - {name: wire1, from: [15, 0, 0], to: [15, 0, 40], diameter: 0.8" + wire +
+                                                                "  - {name: wire2, from: [-15, 0, 0], to: [-15, 0, 40], diameter: 0.8" + wire,
+                                                            "40"));
+  for (const char* model : {"linear", "large"})
+    CHECK(reportOf(fig6 + " --model " + model) == reportOf(source("scenes/fig6-two-wires.yaml") + " --model " + model));
+  // Fig. 3: wires 2 and 3 were written to 1e-6 mm (21.650635 for 21.65063509...).
+  const std::string fig3 = tmp.write("fig3.yaml", literalOf("scenes/fig3-three-wires.yaml",
+                                                            "  - {name: wire1, from: [25, 0, 0], to: [25, 0, 50], diameter: 1" + wire +
+                                                                "  - {name: wire2, from: [-12.5, 21.650635, 0], to: [-12.5, 21.650635, 50], diameter: 1" + wire +
+                                                                "  - {name: wire3, from: [-12.5, -21.650635, 0], to: [-12.5, -21.650635, 50], diameter: 1" + wire,
+                                                            "50"));
+  const auto a = nlohmann::json::parse(factstudio("analyze " + source("scenes/fig3-three-wires.yaml") + " --json -q --model linear").out);
+  const auto b = nlohmann::json::parse(factstudio("analyze " + fig3 + " --json -q --model linear").out);
+  const double worst = stiffnessDifference(a, b);
+  CHECK(worst > 0);     // the rounding shows
+  CHECK(worst < 2e-8);  // and is no more than it: 9.5e-8 mm in 21.65 mm
+  CHECK(a.at("freedom_space").at("description") == b.at("freedom_space").at("description"));
+  CHECK(a.at("afs").at("description") == b.at("afs").at("description"));
+}
