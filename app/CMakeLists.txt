@@ -24,7 +24,7 @@ configure_file(commands/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ap
 
 add_library(factstudio_app
   scene/scene.cpp scene/scene_paths.cpp scene/scene_expand.cpp scene/expression.cpp scene/points_file.cpp scene/desired_motions.cpp
-  output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp output/workspace_report.cpp
+  output/report.cpp output/report_csv.cpp output/figures.cpp output/animate.cpp output/export.cpp output/render_jobs.cpp output/gallery.cpp output/synthesis_report.cpp output/workspace_report.cpp output/regression.cpp output/regression_report.cpp
   studies/design_outcome.cpp studies/study.cpp studies/shards.cpp studies/sweep.cpp studies/tolerance.cpp studies/tolerance_figures.cpp studies/fit.cpp
   watch/watch.cpp web/live_robot.cpp)
 add_library(FactStudio::app ALIAS factstudio_app)

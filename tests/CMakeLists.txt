@@ -45,7 +45,7 @@ fact_test_suite(fact_tests LIBS FactStudio::fact_static SOURCES
   fact/workspace_test.cpp)
 
 fact_test_suite(geometry_tests LIBS FactStudio::geometry SOURCES geometry/extent_test.cpp geometry/figure_test.cpp geometry/mesh_import_test.cpp geometry/isolated_import_test.cpp geometry/tca_mesh_test.cpp geometry/part_frames_test.cpp geometry/workspace_shape_test.cpp)
-fact_test_suite(render_tests LIBS FactStudio::render SOURCES render/image_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp render/plot_test.cpp render/sample_sequence_test.cpp render/video_test.cpp)
+fact_test_suite(render_tests LIBS FactStudio::render SOURCES render/image_test.cpp render/image_diff_test.cpp render/ray_tracer_test.cpp render/png_test.cpp render/rasterizer_test.cpp render/text_test.cpp render/plot_test.cpp render/sample_sequence_test.cpp render/video_test.cpp)
 
 fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/units_test.cpp
@@ -68,7 +68,7 @@ fact_test_suite(app_tests LIBS FactStudio::app SOURCES
   app/untrusted_scene_test.cpp
   app/model_json_test.cpp
   app/workspace_test.cpp app/live_robot_test.cpp app/actuation_panel_test.cpp
-  app/expression_test.cpp app/parametric_scene_test.cpp)
+  app/expression_test.cpp app/parametric_scene_test.cpp app/regression_test.cpp)
 target_compile_definitions(app_tests PRIVATE
   FACTSTUDIO_BIN="$<TARGET_FILE:factstudio>"
   FACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -41,11 +41,11 @@ Command diffCommand() {
               if (!o->heatmap.empty()) render::writePng(render::heatMap(a, b), o->heatmap);
               const bool within = d.rmse <= o->maxRmse && d.fractionDiffering <= o->maxFraction;
               const Json j{{"rmse", d.rmse}, {"psnr", std::isinf(d.psnr) ? Json("infinite") : Json(d.psnr)},
-                           {"max_abs", d.maxAbs}, {"mean_abs", d.meanAbs}, {"fraction_differing", d.fractionDiffering},
+                           {"max_abs", d.maxAbs}, {"mean_abs", d.meanAbs}, {"fraction_differing", d.fractionDiffering}, {"ssim", d.ssim},
                            {"within_tolerance", within}, {"max_rmse", o->maxRmse}, {"max_pixel_fraction", o->maxFraction}};
               std::ostringstream text;
               text << "RMSE " << d.rmse << " (max " << o->maxRmse << "), PSNR " << (std::isinf(d.psnr) ? std::string("inf") : std::to_string(d.psnr))
-                   << " dB, max abs " << d.maxAbs << ", mean abs " << d.meanAbs << ", differing pixels " << d.fractionDiffering * 100.0 << "% (max "
+                   << " dB, SSIM " << d.ssim << ", max abs " << d.maxAbs << ", mean abs " << d.meanAbs << ", differing pixels " << d.fractionDiffering * 100.0 << "% (max "
                    << o->maxFraction * 100.0 << "%): " << (within ? "within tolerance" : "OUTSIDE tolerance") << "\n";
               printReport(j, o->json, text.str());
               return within ? 0 : kExitNotReachable;

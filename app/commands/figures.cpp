@@ -17,12 +17,14 @@
 #include "app/output/figures.h"
 #include "app/output/gallery.h"
 #include "app/model/motions.h"
+#include "app/output/regression.h"
 #include "app/output/render_jobs.h"
 #include "app/output/report.h"
 #include "app/studies/shards.h"
 #include "app/scene/units.h"
 #include "app/scene/yaml_reader.h"
 #include "fact/analysis.h"
+#include "render/escape.h"
 #include "render/output_file.h"
 
 namespace app::commands {
@@ -130,13 +132,15 @@ Command figuresCommand() {
   return {"figures",
           "render every view of every scene in a folder, and the gallery page that shows them",
           {{"factstudio figures --scenes scenes -o small --size 160x120 --spp 2", "a quick gallery of small images; then open small/index.html"}},
-          "a scene failed (each is named, file:line, at the end) or a large-deflection solve stopped short; the others are drawn",
+          "a scene failed (each is named, file:line, at the end), a large-deflection solve stopped short (the others are drawn), or with --baseline, a figure or number changed",
           [](CLI::App& cli) {
             struct Options {
               std::string scenes = "scenes", out = "figures";
               ModelOverride model;
               RenderOptions ro;
               std::string shard;
+              std::string baseline;
+              bool updateBaseline = false;
             };
             auto o = std::make_shared<Options>();
             addModelOptions(cli, o->model);
@@ -146,8 +150,26 @@ Command figuresCommand() {
             addRendererOption(cli, o->ro);
             cli.add_option("--shard", o->shard,
                            "K/N: draw the K-th of N equal blocks of the folder's scenes into the output folder, as a part for `factstudio merge` (no index.html)");
+            cli.add_option("--baseline", o->baseline,
+                           "DIR: compare every image and analysis report with DIR's (thresholds in DIR/tolerances.yaml); exit 1 when any changed, "
+                           "with the changes in OUTPUT/regression/index.html");
+            cli.add_flag("--update-baseline", o->updateBaseline, "make the --baseline folder this batch's images and reports instead of comparing");
             return [o, &cli]() {
               if (!fs::is_directory(o->scenes)) throw UnitError(o->scenes + ": no such folder of scenes");
+              // The baseline is checked before anything is drawn.
+              RegressionTolerances tolerances;
+              if (o->updateBaseline && o->baseline.empty()) throw UnitError("--update-baseline: name the baseline folder with --baseline DIR");
+              if (!o->baseline.empty()) {
+                if (!o->shard.empty()) throw UnitError("--baseline: compare the merged batch (factstudio merge), not a shard");
+                std::error_code ec;
+                if (fs::exists(o->baseline, ec) && fs::exists(o->out, ec) && fs::equivalent(o->baseline, o->out, ec))
+                  throw UnitError("--baseline " + o->baseline + ": is the output folder; keep the baseline in a folder of its own");
+                if (!o->updateBaseline) {
+                  if (!fs::is_directory(fs::symlink_status(o->baseline, ec)))
+                    throw UnitError("--baseline " + o->baseline + ": no such folder (make one from this batch with --update-baseline)");
+                  tolerances = readRegressionTolerances((fs::path(o->baseline) / "tolerances.yaml").string());
+                }
+              }
               std::vector<fs::path> files;
               for (const auto& e : fs::directory_iterator(o->scenes))
                 if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
@@ -218,7 +240,20 @@ Command figuresCommand() {
                   std::cerr << "figures: " << b.count << " images and animations in " << o->out << ", gallery " << (b.outDir / "index.html").string() << "\n";
               }
               for (const std::string& f : failures) std::cerr << "factstudio: failed: " << f << "\n";
-              return failures.empty() && !b.incomplete ? 0 : kExitNotReachable;
+              bool changed = false;
+              if (!o->baseline.empty() && o->updateBaseline) {
+                const int n = updateBaseline(o->out, o->baseline);
+                if (!o->ro.quiet) std::cerr << "figures: baseline " << render::terminalText(o->baseline) << ": " << n << " images and reports\n";
+              } else if (!o->baseline.empty()) {
+                const RegressionResult r = compareWithBaseline(o->out, o->baseline, tolerances);
+                const std::string page = writeRegressionReport(r, o->out, o->baseline);
+                changed = r.changed();
+                // The changes are the command's answer: printed even with --quiet.
+                std::cerr << render::terminalText(regressionSummary(r));
+                std::cerr << fmt::format("figures: {} against the baseline {} ({} views, {} values compared): {}\n", changed ? "CHANGED" : "unchanged",
+                                         render::terminalText(o->baseline), r.images.size(), r.valuesCompared, render::terminalText(page));
+              }
+              return failures.empty() && !b.incomplete && !changed ? 0 : kExitNotReachable;
             };
           }};
 }
