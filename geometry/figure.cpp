@@ -261,6 +261,10 @@ Appearance motionLook(const ShownMotion& m, int measuredIndex, int measuredCount
   return style::kRotation;
 }
 
+// A motion too small to be anything but round-off (an animation's first frame at 0 psi,
+// solved to 1e-17 m): it has no axis, and drawing one would draw noise as an arrow.
+bool noMotion(const fact::Twist& t, double scale) { return t.angular().norm() * scale + t.linear().norm() <= 1e-12 * scale; }
+
 // The colour key: one entry per kind of part the figure shows.
 void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scale) {
   // The spaces' lines and arrows (the motions' axes are keyed by their marks below).
@@ -278,6 +282,10 @@ void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scal
   int measured = 0, count = 0;
   for (const ShownMotion& m : motions) count += m.measured;
   for (std::size_t k = 0; k < motions.size(); ++k) {
+    if (motions[k].axis && noMotion(motions[k].twist, scale)) {
+      if (motions[k].measured) ++measured;  // its colour stays its own
+      continue;
+    }
     if (!motions[k].axis) {
       Appearance ghost = style::kStage;
       ghost.opacity = 0.45f;
@@ -481,6 +489,11 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
   for (const ShownMotion& mo : o.motions) measuredCount += mo.measured ? 1 : 0;
   for (std::size_t k = 0; k < o.motions.size(); ++k) {
     const ShownMotion& mo = o.motions[k];
+    if (mo.axis && noMotion(mo.twist, scale)) {
+      // Nothing to draw; its mark T_k stays reserved, so that the other marks keep theirs.
+      measuredIndex += mo.measured ? 1 : 0;
+      continue;
+    }
     if (mo.axis) {
       const Appearance look = mo.measured ? style::measured(measuredIndex++, measuredCount) : style::kRotation;
       addTwist(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);

@@ -146,3 +146,31 @@ TEST_CASE("The sweep plot's CSV holds the data its SVG draws, and a PNG comes be
       }
   }
 }
+
+TEST_CASE("An animation's frame at 0 psi draws no motion: no arrow, no mark, no key entry", "[animate]") {
+  // Solved at large deflection, the 0 psi pose is round-off (about 1e-17 m), which was once
+  // drawn as a black translation arrow keyed "T1 predicted".
+  const app::Scene scene = app::loadScene(std::string(FACT_SOURCE_DIR) + "/scenes/fig10-tca-robot.yaml");
+  REQUIRE(scene.model.model == app::MotionModel::Large);
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  const app::PressureSweep sweep = app::sweepPressures(scene, a, "leg1", 0, 9.3 * 6894.757, 24);
+  const app::ViewSpec view = app::findView(scene, "fig11a-twists");
+  const auto has = [](const geometry::Figure& f, const std::string& part, const std::string& key) {
+    const bool p = std::any_of(f.parts.begin(), f.parts.end(), [&](const geometry::Part& x) { return x.name == part; });
+    const bool k = std::any_of(f.legend.begin(), f.legend.end(), [&](const geometry::LegendEntry& e) { return e.text == key; });
+    return std::make_pair(p, k);
+  };
+  const app::FrameState first = app::sweepFrame(scene, sweep, 0, 1.0), second = app::sweepFrame(scene, sweep, 1, 1.0);
+  CHECK(first.stageMotion.vector().norm() < 1e-12);
+  const geometry::Figure f0 = app::figureFor(scene, a, view, &first), f1 = app::figureFor(scene, a, view, &second);
+  CHECK(has(f0, "predicted axis", "predicted") == std::make_pair(false, false));
+  CHECK(has(f1, "predicted axis", "predicted") == std::make_pair(true, true));
+  // The other motions keep their marks: T2 is the second motion in both frames.
+  const auto mark = [](const geometry::Figure& f, const std::string& key) {
+    for (const auto& e : f.legend)
+      if (e.text == key) return e.mark;
+    return std::string();
+  };
+  CHECK(mark(f0, "FEA 5 psi (Table 3)") == mark(f1, "FEA 5 psi (Table 3)"));
+  CHECK_FALSE(mark(f0, "FEA 5 psi (Table 3)").empty());
+}
