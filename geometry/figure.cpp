@@ -282,7 +282,7 @@ void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scal
   int measured = 0, count = 0;
   for (const ShownMotion& m : motions) count += m.measured;
   for (std::size_t k = 0; k < motions.size(); ++k) {
-    if (motions[k].axis && noMotion(motions[k].twist, scale)) {
+    if (motions[k].axis && noMotion(motions[k].twist, scale) && !motions[k].keyedWhenStill) {
       if (motions[k].measured) ++measured;  // its colour stays its own
       continue;
     }

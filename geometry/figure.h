@@ -90,6 +90,9 @@ struct ShownMotion {
   /// Its axis and mark T_k drawn and keyed; false: only the ghost stage and legs, keyed by
   /// its name (a pose, not a motion: the extremes of a workspace).
   bool axis = true;
+  /// Keyed even while it is no motion (an animation's first frame), so that an animation's
+  /// key is the same in every frame.
+  bool keyedWhenStill = false;
 };
 
 /// A workspace (`factstudio workspace`): the reached positions' hull, translucent, and the

@@ -184,7 +184,7 @@ std::pair<int, int> keySize(const std::vector<geometry::LegendEntry>& legend, co
   return {k.width, k.height};
 }
 
-Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font, bool draw) {
+Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font, bool draw, const Annotations* previous) {
   const int W = image.width(), H = image.height();
   Annotations out;
   out.textSize = textSizeFor(W, H);
@@ -226,16 +226,55 @@ Annotations annotate(Image& image, const geometry::Figure& figure, const Camera&
         const double score = ink.fraction(corners[c]) + 0.01 * c;
         if (score < best) best = score, out.key = corners[c];
       }
+      // The frame before put a key of this size in a corner: it stays there.
+      if (previous && previous->key.x1 - previous->key.x0 == key.width && previous->key.y1 - previous->key.y0 == key.height)
+        for (const PixelBox& c : corners)
+          if (c.x0 == previous->key.x0 && c.y0 == previous->key.y0) out.key = c;
     }
     std::vector<PixelBox> taken;
     if (out.key.x1 > out.key.x0) taken.push_back(out.key);
     std::vector<geometry::LegendEntry> unplaced;
-    for (std::size_t i = 0; i < wanted.size(); ++i) {
+    // Labels the frame before placed (their anchors barely moved) go first, so that a label
+    // new in this frame finds its place around them rather than taking theirs.
+    const auto held = [&](const Wanted& w) {
+      return previous && w.visible && std::any_of(previous->labels.begin(), previous->labels.end(), [&](const PlacedLabel& p) {
+               return p.text == w.label->text && std::hypot(w.x - p.anchorX, w.y - p.anchorY) <= kLabelHold * m.size;
+             });
+    };
+    std::vector<std::size_t> order;
+    for (int pick = 0; pick < 2; ++pick)
+      for (std::size_t i = 0; i < wanted.size(); ++i)
+        if (held(wanted[i]) == (pick == 0)) order.push_back(i);
+    for (const std::size_t i : order) {
       const Wanted& w = wanted[i];
       const int tw = font.width(w.label->text, m.size) + 2 * m.halo, th = m.height();
       PixelBox chosen;
       double bestScore = std::numeric_limits<double>::infinity(), bestDistance = 0;
-      if (w.visible) {
+      // Free for a label: inside the image, near enough its anchor, clear of what is
+      // placed, and hiding no other label's anchor.
+      const auto freeFor = [&](const PixelBox& b) {
+        if (!b.inside(W, H, out.margin) || b.distanceTo(w.x, w.y) > out.maxLabelDistance) return false;
+        const PixelBox padded{b.x0 - gap, b.y0 - gap, b.x1 + gap, b.y1 + gap};
+        if (std::any_of(taken.begin(), taken.end(), [&](const PixelBox& t) { return t.overlaps(padded); })) return false;
+        for (std::size_t j = 0; j < wanted.size(); ++j)
+          if (j != i && wanted[j].visible && padded.distanceTo(wanted[j].x, wanted[j].y) < 0.5) return false;
+        return true;
+      };
+      if (w.visible && previous) {
+        // Where the frame before put it, moved with its anchor, if the anchor moved little.
+        for (const PlacedLabel& p : previous->labels) {
+          if (p.text != w.label->text || std::hypot(w.x - p.anchorX, w.y - p.anchorY) > kLabelHold * m.size) continue;
+          const int dx = int(std::lround(w.x - p.anchorX)), dy = int(std::lround(w.y - p.anchorY));
+          const PixelBox b{p.box.x0 + dx, p.box.y0 + dy, p.box.x1 + dx, p.box.y1 + dy};
+          if (b.x1 - b.x0 == tw && b.y1 - b.y0 == th && freeFor(b)) {
+            chosen = b;
+            bestScore = 0;
+            bestDistance = p.leader ? 2.0 * m.size : 0.0;
+          }
+          break;
+        }
+      }
+      if (w.visible && bestScore == std::numeric_limits<double>::infinity()) {
         for (int ring = 0; ring < 6; ++ring) {
           const double d = 0.3 * m.size + ring * 0.75 * m.size;
           const int directions = ring == 0 ? 8 : 16;
@@ -244,13 +283,7 @@ Annotations annotate(Image& image, const geometry::Figure& figure, const Camera&
             const double c = std::cos(angle), s = std::sin(angle);
             const double cx = w.x + c * (d + 0.5 * tw), cy = w.y + s * (d + 0.5 * th);
             const PixelBox b{int(std::lround(cx - 0.5 * tw)), int(std::lround(cy - 0.5 * th)), int(std::lround(cx - 0.5 * tw)) + tw, int(std::lround(cy - 0.5 * th)) + th};
-            if (!b.inside(W, H, out.margin) || b.distanceTo(w.x, w.y) > out.maxLabelDistance) continue;
-            const PixelBox padded{b.x0 - gap, b.y0 - gap, b.x1 + gap, b.y1 + gap};
-            bool free = std::none_of(taken.begin(), taken.end(), [&](const PixelBox& t) { return t.overlaps(padded); });
-            // Nor may it hide where another label points.
-            for (std::size_t j = 0; free && j < wanted.size(); ++j)
-              if (j != i && wanted[j].visible && padded.distanceTo(wanted[j].x, wanted[j].y) < 0.5) free = false;
-            if (!free) continue;
+            if (!freeFor(b)) continue;
             const double score = d / m.size + 4.0 * ink.fraction(b) + 0.02 * k;
             if (score < bestScore) bestScore = score, chosen = b, bestDistance = d;
           }

@@ -76,6 +76,30 @@ std::pair<int, int> keySize(const std::vector<geometry::LegendEntry>& legend, co
 /// them on it unless `draw` is false (a vector figure sets them as text instead). Places
 /// avoid the drawing where they can: a label's place is chosen among many around its
 /// anchor for the least ink under it, and the key takes the emptiest corner.
-Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font, bool draw = true);
+///
+/// With `previous` (the frame before, in an animation), a label whose anchor moved less than
+/// kLabelHold text sizes keeps its place beside the anchor where that place is still free,
+/// and a key of the same size keeps its corner: labels do not jump between the frames of a
+/// still camera as the ink under them changes.
+Annotations annotate(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font, bool draw = true,
+                     const Annotations* previous = nullptr);
+
+/// How far (in text sizes) an anchor may move between frames with its label kept beside it.
+constexpr double kLabelHold = 0.5;
+
+/// annotate() for the frames of an animation, in order: each frame's layout starts from the
+/// one before.
+class FrameAnnotator {
+ public:
+  Annotations operator()(Image& image, const geometry::Figure& figure, const Camera& camera, const Font& font) {
+    last_ = annotate(image, figure, camera, font, true, started_ ? &last_ : nullptr);
+    started_ = true;
+    return last_;
+  }
+
+ private:
+  Annotations last_;
+  bool started_ = false;
+};
 
 }  // namespace render

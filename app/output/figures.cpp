@@ -174,7 +174,9 @@ geometry::DrawOptions drawOptionsFor(const Scene& scene, const fact::Analysis& a
     o.exaggeration = frame->exaggeration;
     o.legShapes = frame->legShapes;
     for (auto& m : o.motions) m.ghost = false;
-    o.motions.insert(o.motions.begin(), geometry::ShownMotion{"predicted", frame->stageMotion, false, false, {}});
+    geometry::ShownMotion predicted{"predicted", frame->stageMotion, false, false, {}};
+    predicted.keyedWhenStill = true;  // the animation's key stays as it is from frame to frame
+    o.motions.insert(o.motions.begin(), predicted);
   }
   return o;
 }

@@ -103,10 +103,13 @@ SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std
   for (geometry::Part& p : figureOf(static_cast<int>(sweep.frames.size()) - 1).parts) ends.parts.push_back(std::move(p));
   const render::Camera camera = framedCamera(scene, view, ends, rs.width, rs.height);
   const render::Font font;
+  // Frames are drawn in order, each label held where the frame before put it while its
+  // anchor barely moves (the camera is still).
+  render::FrameAnnotator annotate;
   const auto frame = [&](int k) {
     const geometry::Figure figure = figureOf(k);
     render::Image img = ro.renderer == "raster" ? render::Rasterizer(figure).render(camera, rs) : render::RayTracer(figure).render(camera, rs);
-    render::annotate(img, figure, camera, font);
+    annotate(img, figure, camera, font);
     return img;
   };
   const std::string written = render::writeFrames(static_cast<int>(sweep.frames.size()), frame, outPath, ro.alpha, progressPrinter("animate " + actuation, ro.quiet),

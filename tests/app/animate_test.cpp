@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <filesystem>
 #include <map>
@@ -10,6 +11,8 @@
 #include "app/output/animate.h"
 #include "app/output/figures.h"
 #include "app/output/render_jobs.h"
+#include "render/annotation.h"
+#include "render/rasterizer.h"
 #include "support/cli_runner.h"
 
 TEST_CASE("sweepPressures: the predicted stage motion grows monotonically with pressure", "[animate][tca]") {
@@ -147,7 +150,7 @@ TEST_CASE("The sweep plot's CSV holds the data its SVG draws, and a PNG comes be
   }
 }
 
-TEST_CASE("An animation's frame at 0 psi draws no motion: no arrow, no mark, no key entry", "[animate]") {
+TEST_CASE("An animation's frame at 0 psi draws no motion: no arrow and no mark", "[animate]") {
   // Solved at large deflection, the 0 psi pose is round-off (about 1e-17 m), which was once
   // drawn as a black translation arrow keyed "T1 predicted".
   const app::Scene scene = app::loadScene(std::string(FACT_SOURCE_DIR) + "/scenes/fig10-tca-robot.yaml");
@@ -163,7 +166,9 @@ TEST_CASE("An animation's frame at 0 psi draws no motion: no arrow, no mark, no 
   const app::FrameState first = app::sweepFrame(scene, sweep, 0, 1.0), second = app::sweepFrame(scene, sweep, 1, 1.0);
   CHECK(first.stageMotion.vector().norm() < 1e-12);
   const geometry::Figure f0 = app::figureFor(scene, a, view, &first), f1 = app::figureFor(scene, a, view, &second);
-  CHECK(has(f0, "predicted axis", "predicted") == std::make_pair(false, false));
+  // Nothing drawn; the key keeps its entry, so that it is the same in every frame.
+  CHECK(has(f0, "predicted axis", "predicted") == std::make_pair(false, true));
+  CHECK(std::none_of(f0.labels.begin(), f0.labels.end(), [](const geometry::Label& l) { return l.text == "T₁"; }));
   CHECK(has(f1, "predicted axis", "predicted") == std::make_pair(true, true));
   // The other motions keep their marks: T2 is the second motion in both frames.
   const auto mark = [](const geometry::Figure& f, const std::string& key) {
@@ -173,4 +178,59 @@ TEST_CASE("An animation's frame at 0 psi draws no motion: no arrow, no mark, no 
   };
   CHECK(mark(f0, "FEA 5 psi (Table 3)") == mark(f1, "FEA 5 psi (Table 3)"));
   CHECK_FALSE(mark(f0, "FEA 5 psi (Table 3)").empty());
+}
+
+namespace {
+// The largest move (pixels) between consecutive frames of a label whose anchor moved less
+// than `still` pixels, over the Fig. 10 sweep drawn as the animation draws it.
+struct Drift {
+  double worst = 0;
+  int held = 0;
+};
+Drift labelDrift(bool withMemory) {
+  const app::Scene scene = app::loadScene(std::string(FACT_SOURCE_DIR) + "/scenes/fig10-tca-robot.yaml");
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  const app::PressureSweep sweep = app::sweepPressures(scene, a, "leg1", 0, 9.3 * 6894.757, 24);
+  const app::ViewSpec view = app::findView(scene, "fig11a-twists");
+  const auto figureOf = [&](std::size_t k) {
+    const app::FrameState f = app::sweepFrame(scene, sweep, k, 1.0);
+    return app::figureFor(scene, a, view, &f);
+  };
+  render::RenderSettings rs;
+  rs.width = 320;
+  rs.height = 240;
+  rs.samplesPerPixel = 1;
+  geometry::Figure ends = figureOf(0);
+  for (geometry::Part& p : figureOf(sweep.frames.size() - 1).parts) ends.parts.push_back(std::move(p));
+  const render::Camera camera = app::framedCamera(scene, view, ends, rs.width, rs.height);
+  const render::Font font;
+  render::FrameAnnotator memory;
+  std::vector<render::Annotations> frames;
+  for (std::size_t k = 0; k < sweep.frames.size(); ++k) {
+    const geometry::Figure figure = figureOf(k);
+    render::Image img = render::Rasterizer(figure).render(camera, rs);
+    frames.push_back(withMemory ? memory(img, figure, camera, font) : render::annotate(img, figure, camera, font));
+  }
+  Drift d;
+  for (std::size_t k = 1; k < frames.size(); ++k)
+    for (const render::PlacedLabel& now : frames[k].labels)
+      for (const render::PlacedLabel& before : frames[k - 1].labels) {
+        if (now.text != before.text) continue;
+        const double anchor = std::hypot(now.anchorX - before.anchorX, now.anchorY - before.anchorY);
+        if (anchor >= 2.0) continue;  // its anchor moved: the label may follow
+        const double mv = std::hypot(double(now.box.x0 - before.box.x0), double(now.box.y0 - before.box.y0));
+        d.worst = std::max(d.worst, mv);
+        ++d.held;
+      }
+  return d;
+}
+}  // namespace
+
+TEST_CASE("Sweep animation: a label whose anchor stays put stays put, frame to frame", "[animate]") {
+  const Drift with = labelDrift(true);
+  INFO("held labels " << with.held << ", worst move " << with.worst << " px");
+  CHECK(with.held > 20);
+  CHECK(with.worst < 2.0);
+  // Laid out afresh each frame, the same labels jumped as the ink under them changed.
+  CHECK(labelDrift(false).worst >= 2.0);
 }
