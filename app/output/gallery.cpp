@@ -114,6 +114,7 @@ th, td { border: 1px solid #d8d8dc; padding: 4px 8px; text-align: left; vertical
 td { min-width: 4em; max-width: 30em; }
 th { background: #f0f0f4; }
 td.num { font-family: "DejaVu Sans Mono", monospace; white-space: nowrap; }
+td.load { min-width: 14em; }
 .error { background: #fdecea; border: 1px solid #e57373; color: #8a1c1c; padding: 10px 14px; border-radius: 6px; font-family: "DejaVu Sans Mono", monospace; white-space: pre-wrap; }
 .note { color: #555; font-style: italic; }
 .broken { outline: 3px solid #d32f2f; }
@@ -246,29 +247,24 @@ std::string analysisTablesHtml(const Json& r) {
   }
 
   if (r.contains("motions") && !r["motions"].empty()) {
-    h << "<h3>Stage motions (Eq. 17, as in Table 2)</h3>\n<div class=\"table\"><table>\n<tr><th>motion</th><th>source</th><th>load</th><th>&Delta;&theta; (rad)</th><th>v</th><th>c ("
-      << L << ")</th><th>p (" << L << "/rad)</th><th>X'Y'Z' rotation (rad)</th><th>X'Y'Z' translation (" << L << ")</th></tr>\n";
+    // Two tables, so that each fits a laptop's width without a scroller: the motions at the
+    // reference point (Table 2's comparison, with the loads that make them), then their
+    // screw axes.
+    h << "<h3>Stage motions (Eq. 17, as in Table 2)</h3>\n<div class=\"table\"><table class=\"motions\">\n<tr><th>motion</th><th>source</th><th>load</th><th>&Delta;&theta; (rad)</th>"
+      << "<th>X'Y'Z' rotation (rad)</th><th>X'Y'Z' translation (" << L << ")</th></tr>\n";
     for (const Json& m : r["motions"]) {
-      const std::string kind = str(m, "kind");
-      std::string p = "&ndash;";
-      if (m.contains("p") && m["p"].is_number()) p = fixed(m["p"].get<double>());
-      if (m.contains("p") && m["p"].is_string()) p = htmlEscape(m["p"].get<std::string>());
-      h << "<tr><td>" << htmlEscape(str(m, "name")) << "</td><td>" << htmlEscape(str(m, "source")) << "</td><td>" << loadText(m) << "</td><td class=\"num\">"
-        << (m["dtheta"].is_number() ? fixed(m["dtheta"].get<double>()) : "&ndash;") << "</td><td class=\"num\">" << vecText(m["v"]) << "</td><td class=\"num\">"
-        << vecText(m["c"]) << "</td><td class=\"num\">" << p << "</td><td class=\"num\">" << vecText(m["at_reference"]["rotation"])
+      h << "<tr><td>" << htmlEscape(str(m, "name")) << "</td><td>" << htmlEscape(str(m, "source")) << "</td><td class=\"load\">" << loadText(m) << "</td><td class=\"num\">"
+        << (m["dtheta"].is_number() ? fixed(m["dtheta"].get<double>()) : "&ndash;") << "</td><td class=\"num\">" << vecText(m["at_reference"]["rotation"])
         << "</td><td class=\"num\">" << vecText(m["at_reference"]["translation"]) << "</td></tr>\n";
       if (m.contains("large")) {
         // The same motion solved with the legs as rods, read by the paper's three-point script.
         const Json& g = m["large"];
         const Json& t = g["three_point"];
-        std::string pl = "&ndash;";
-        if (t["p"].is_number()) pl = fixed(t["p"].get<double>());
         std::string load = loadText(Json{{"load", g["load"]}});
         if (g["load"].contains("chamber_forces")) load = htmlEscape(fmt::format("chamber forces {} {}", vecText(g["load"]["chamber_forces"]), str(g["load"], "force_unit")));
         if (!g["converged"].get<bool>()) load += " &mdash; <b>" + htmlEscape(str(g, "message")) + "</b>";
-        h << "<tr class=\"large\"><td>&nbsp;&nbsp;&#8627; large deflection</td><td>rods, solved</td><td>" << load << "</td><td class=\"num\">"
-          << (t["dtheta"].is_number() ? fixed(t["dtheta"].get<double>()) : "&ndash;") << "</td><td class=\"num\">" << vecText(t["v"]) << "</td><td class=\"num\">"
-          << vecText(t["c"]) << "</td><td class=\"num\">" << pl << "</td><td class=\"num\">" << vecText(t["at_reference"]["rotation"])
+        h << "<tr class=\"large\"><td>&nbsp;&nbsp;&#8627; large deflection</td><td>rods, solved</td><td class=\"load\">" << load << "</td><td class=\"num\">"
+          << (t["dtheta"].is_number() ? fixed(t["dtheta"].get<double>()) : "&ndash;") << "</td><td class=\"num\">" << vecText(t["at_reference"]["rotation"])
           << "</td><td class=\"num\">" << vecText(t["at_reference"]["translation"]) << "</td></tr>\n";
       }
       if (m.contains("vs_measured")) {
@@ -280,12 +276,29 @@ std::string analysisTablesHtml(const Json& r) {
             if (!rel[k].is_null()) out += fmt::format("{}{} {:+.1f}&nbsp;%", out.empty() ? "" : ", ", axis[k], 100.0 * rel[k].get<double>());
           return out.empty() ? std::string("&ndash;") : out;
         };
-        h << "<tr class=\"note\"><td colspan=\"9\">&nbsp;&nbsp;translation against " << htmlEscape(str(c, "motion")) << ": linear " << errors(c["linear"]["translation_relative"])
+        h << "<tr class=\"note\"><td colspan=\"6\">&nbsp;&nbsp;translation against " << htmlEscape(str(c, "motion")) << ": linear " << errors(c["linear"]["translation_relative"])
           << (c.contains("large") ? "; large deflection " + errors(c["large"]["translation_relative"]) : std::string()) << "</td></tr>\n";
       }
     }
     h << "</table></div>\n<p class=\"note\">X'Y'Z' rotations and translations are those of the stage reference point "
       << (r["motions"].empty() ? "" : vecText(r["motions"][0]["at_reference"]["point"])) << " " << L << "; forces in " << F << ".</p>\n";
+    h << "<h3>Their screw axes (Eq. 17)</h3>\n<div class=\"table\"><table class=\"axes\">\n<tr><th>motion</th><th>&Delta;&theta; (rad)</th><th>v</th><th>c (" << L
+      << ")</th><th>p (" << L << "/rad)</th></tr>\n";
+    const auto pitch = [](const Json& x) {
+      if (x.contains("p") && x["p"].is_number()) return fixed(x["p"].get<double>());
+      if (x.contains("p") && x["p"].is_string()) return htmlEscape(x["p"].get<std::string>());
+      return std::string("&ndash;");
+    };
+    for (const Json& m : r["motions"]) {
+      h << "<tr><td>" << htmlEscape(str(m, "name")) << "</td><td class=\"num\">" << (m["dtheta"].is_number() ? fixed(m["dtheta"].get<double>()) : "&ndash;")
+        << "</td><td class=\"num\">" << vecText(m["v"]) << "</td><td class=\"num\">" << vecText(m["c"]) << "</td><td class=\"num\">" << pitch(m) << "</td></tr>\n";
+      if (m.contains("large")) {
+        const Json& t = m["large"]["three_point"];
+        h << "<tr class=\"large\"><td>&nbsp;&nbsp;&#8627; large deflection</td><td class=\"num\">" << (t["dtheta"].is_number() ? fixed(t["dtheta"].get<double>()) : "&ndash;")
+          << "</td><td class=\"num\">" << vecText(t["v"]) << "</td><td class=\"num\">" << vecText(t["c"]) << "</td><td class=\"num\">" << pitch(t) << "</td></tr>\n";
+      }
+    }
+    h << "</table></div>\n";
   }
   return h.str();
 }

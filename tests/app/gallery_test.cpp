@@ -1,6 +1,7 @@
 // The gallery `factstudio figures` writes, checked in a real browser (headless Chromium,
 // installed by the set-up script) and by resolving every link it holds.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -150,4 +151,29 @@ TEST_CASE("The gallery: offline, every link resolves, and Chromium loads every i
     CHECK(loaded2 == static_cast<int>(images));
     CHECK(broken2 == 1);
   }
+}
+
+TEST_CASE("The gallery's tables fit a 1366-pixel laptop screen without a scroller, X'Y'Z' in view", "[gallery][browser]") {
+  testing::TempDir tmp;
+  // Fig. 10, whose motions table is the widest (chamber forces of the large model), drawn small.
+  std::string text = testing::shippedScene("scenes/fig10-tca-robot.yaml");
+  text = std::regex_replace(text, std::regex(R"(\nanimations:\n(  .*\n)*)"), "\n");
+  text = std::regex_replace(text, std::regex(R"(\nturntables:\n(  .*\n)*)"), "\n");
+  text = text.substr(0, text.find("\nviews:")) + "\nviews:\n  - {name: robot, show: [mechanism]}\n";
+  tmp.write("scenes/fig10.yaml", text);
+  REQUIRE(factstudio("figures --scenes " + tmp.file("scenes") + " -o " + tmp.file("out") + " --size 32x24 --spp 1 -q").exitCode == 0);
+  const Run r = shell("node " + testing::source("tests/web/table-widths.mjs") + " " + tmp.file("out/index.html") + " 1366", tmp);
+  INFO(r.out);
+  REQUIRE(r.exitCode == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["errors"].empty());
+  CHECK(j["document"].get<int>() <= j["viewport"].get<int>());
+  bool sawReference = false;
+  REQUIRE(j["tables"].size() >= 4);
+  for (const auto& t : j["tables"]) {
+    INFO(t["heading"].get<std::string>() << ": " << t["width"] << " px in " << t["room"] << " px");
+    CHECK(t["width"].get<int>() <= t["room"].get<int>());
+    for (const auto& c : t["columns"]) sawReference = sawReference || c.get<std::string>().rfind("X'Y'Z' translation", 0) == 0;
+  }
+  CHECK(sawReference);
 }
