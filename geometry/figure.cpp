@@ -16,10 +16,14 @@ namespace geometry {
 
 using fact::Vec3;
 
-Appearance style::measured(int k, int n) {
-  const float t = n > 1 ? static_cast<float>(k) / static_cast<float>(n - 1) : 0.0f;
-  // Blue-greens, dark to light: never the screws' green.
-  return Appearance{0.0f + 0.30f * t, 0.30f + 0.40f * t, 0.28f + 0.37f * t, 1.0f};
+Appearance style::motion(int k) {
+  static constexpr unsigned char kOkabeIto[][3] = {{213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {86, 180, 233}, {230, 159, 0}, {0, 114, 178}, {0, 0, 0}};
+  const auto& c = kOkabeIto[static_cast<std::size_t>(std::max(k, 0)) % 7];
+  const auto linear = [](unsigned char v) {  // the palette is sRGB; an Appearance is linear
+    const double x = v / 255.0;
+    return static_cast<float>(x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4));
+  };
+  return Appearance{linear(c[0]), linear(c[1]), linear(c[2]), 1.0f};
 }
 
 Appearance shadeColour(int k, int n) {
@@ -133,6 +137,41 @@ void addScrewLine(Figure& fig, const std::string& name, const Vec3& p, const Vec
 
 void addArrow(Figure& fig, const std::string& name, const Vec3& from, const Vec3& dir, const Sizes& s, const Appearance& look) {
   fig.add(name, arrow(from, from + dir.normalized() * s.arrowLength, s.arrow, s.head), look);
+}
+
+// A line drawn in dashes, so that it reads as measured in a grey-scale print too.
+void addDashedLine(Figure& fig, const std::string& name, const Vec3& p, const Vec3& d, const ExtentBox& box, double radius, const Appearance& look) {
+  Vec3 a, b;
+  if (!clipLine(p, d, box, a, b)) return;
+  const double dash = 0.03 * box.size().norm(), period = 1.6 * dash, length = (b - a).norm();
+  if (length <= 0) return;
+  TriangleMesh dashes;
+  for (double t = 0; t < length; t += period) dashes.append(cylinder(a + (b - a) * (t / length), a + (b - a) * (std::min(t + dash, length) / length), radius, 12));
+  fig.add(name, std::move(dashes), look);
+}
+
+// A motion's axis in its own colour: a line (dashed when measured), banded for a screw of
+// non-zero pitch, or an arrow for a translation.
+void addMotionAxis(Figure& fig, const std::string& name, const fact::Twist& t, const ExtentBox& box, const Sizes& s, double scale, const Appearance& look,
+                   bool measured) {
+  const fact::ScrewParameters sp = fact::decompose(t, scale, 1e-6);  // drawings: round-off rotations read as translations
+  if (sp.kind == fact::ScrewParameters::Kind::Translation) {
+    addArrow(fig, name, box.center(), sp.direction, s, look);
+  } else if (sp.kind == fact::ScrewParameters::Kind::Screw) {
+    if (measured) {
+      addDashedLine(fig, name, sp.point, sp.direction, box, s.line, look);
+    } else if (std::abs(sp.pitch) <= 1e-9 * scale) {
+      addLine(fig, name, sp.point, sp.direction, box, s.line, look);
+    } else {
+      // A screw: its colour banded with white, so that its pitch reads as a screw's.
+      Vec3 a, b;
+      if (!clipLine(sp.point, sp.direction, box, a, b)) return;
+      TriangleMesh dark, light;
+      for (int k = 0; k < 24; ++k) (k % 2 ? light : dark).append(cylinder(a + (b - a) * (k / 24.0), a + (b - a) * ((k + 1) / 24.0), s.line * 1.05, 12));
+      fig.add(name, std::move(dark), look);
+      fig.add(name + " (bands)", std::move(light), Appearance{0.9f, 0.9f, 0.9f, 1.0f});
+    }
+  }
 }
 
 // A basis twist on its own: its axis line, or an arrow for a translation.
@@ -251,15 +290,7 @@ bool anyPart(const Figure& f, const std::string& piece) {
   return std::any_of(f.parts.begin(), f.parts.end(), [&](const Part& p) { return p.name.find(piece) != std::string::npos; });
 }
 
-// The colour a motion's axis is drawn in: a shade of green for a measured one, else its
-// kind's (rotation red, translation black, screw green).
-Appearance motionLook(const ShownMotion& m, int measuredIndex, int measuredCount, double scale) {
-  if (m.measured) return style::measured(measuredIndex, measuredCount);
-  const fact::ScrewParameters sp = fact::decompose(m.twist, scale, 1e-6);
-  if (sp.kind == fact::ScrewParameters::Kind::Translation) return style::kTranslation;
-  if (sp.isScrew() && std::abs(sp.pitch) > 1e-9 * scale) return style::kScrew;
-  return style::kRotation;
-}
+
 
 // A motion too small to be anything but round-off (an animation's first frame at 0 psi,
 // solved to 1e-17 m): it has no axis, and drawing one would draw noise as an arrow.
@@ -279,21 +310,15 @@ void addLegend(Figure& fig, const std::vector<ShownMotion>& motions, double scal
   if (spaceShows(style::kScrewStripe, "(stripes)")) fig.legend.push_back({"screw lines", style::kScrew, Swatch::kStriped, ""});
   if (anyPart(fig, "constraint line")) fig.legend.push_back({"constraint lines", style::kConstraint, Swatch::kSolid, ""});
   if (anyPart(fig, "AFS plane")) fig.legend.push_back({"AFS plane", style::kAfsPlane, Swatch::kPlane, ""});
-  int measured = 0, count = 0;
-  for (const ShownMotion& m : motions) count += m.measured;
   for (std::size_t k = 0; k < motions.size(); ++k) {
-    if (motions[k].axis && noMotion(motions[k].twist, scale) && !motions[k].keyedWhenStill) {
-      if (motions[k].measured) ++measured;  // its colour stays its own
-      continue;
-    }
+    if (motions[k].axis && noMotion(motions[k].twist, scale) && !motions[k].keyedWhenStill) continue;
     if (!motions[k].axis) {
       Appearance ghost = style::kStage;
       ghost.opacity = 0.45f;
       fig.legend.push_back({motions[k].name, ghost, Swatch::kSolid, ""});
       continue;
     }
-    const Appearance look = motionLook(motions[k], motions[k].measured ? measured++ : 0, count, scale);
-    fig.legend.push_back({motions[k].name, look, Swatch::kMark, subscripted("T", k + 1)});
+    fig.legend.push_back({motions[k].name, style::motion(static_cast<int>(k)), Swatch::kMark, subscripted("T", k + 1)});
   }
 }
 
@@ -484,20 +509,15 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
     fig.labels.push_back({"AFS", Vec3(extent.lower.x() + 0.1 * extent.size().x(), extent.lower.y() + 0.1 * extent.size().y(), at.z()), style::kRotation});
   }
 
-  int measuredCount = 0, measuredIndex = 0;
   std::vector<std::string> axisOutside;  // marks of motions whose axis misses the figure's box
-  for (const ShownMotion& mo : o.motions) measuredCount += mo.measured ? 1 : 0;
   for (std::size_t k = 0; k < o.motions.size(); ++k) {
     const ShownMotion& mo = o.motions[k];
-    if (mo.axis && noMotion(mo.twist, scale)) {
-      // Nothing to draw; its mark T_k stays reserved, so that the other marks keep theirs.
-      measuredIndex += mo.measured ? 1 : 0;
-      continue;
-    }
+    // Nothing to draw; its mark T_k (and colour) stay reserved, so that the others keep theirs.
+    if (mo.axis && noMotion(mo.twist, scale)) continue;
     if (mo.axis) {
-      const Appearance look = mo.measured ? style::measured(measuredIndex++, measuredCount) : style::kRotation;
-      addTwist(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);
-      const Appearance labelLook = motionLook(mo, measuredIndex - (mo.measured ? 1 : 0), measuredCount, scale);
+      const Appearance look = style::motion(static_cast<int>(k));
+      addMotionAxis(fig, mo.name + " axis", mo.twist, extent, s, scale, look, mo.measured);
+      const Appearance labelLook = look;
       const fact::ScrewParameters sp = fact::decompose(mo.twist, scale, 1e-6);  // as addTwist draws it
       Vec3 lo, hi;
       if (sp.isScrew() && clipLine(sp.point, sp.direction, extent, lo, hi))

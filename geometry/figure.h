@@ -37,8 +37,10 @@ inline constexpr Appearance kGround{0.35f, 0.36f, 0.38f};
 inline constexpr Appearance kWire{0.72f, 0.72f, 0.75f};
 inline constexpr Appearance kTca{0.93f, 0.86f, 0.70f, 0.85f};
 inline constexpr Appearance kOutline{0.25f, 0.25f, 0.25f};
-/// Measured twists: shade k of n, from dark to light green.
-Appearance measured(int k, int n);
+/// The colour of a figure's k-th motion (from 0; T_{k+1}), predicted or measured: Okabe and
+/// Ito's qualitative palette, which colour-blind readers tell apart (vermillion, bluish
+/// green, reddish purple, sky blue, orange, blue, black; its yellow is too faint on white).
+Appearance motion(int k);
 }  // namespace style
 
 /// Text placed next to a point of the figure (T1 beside a twist axis, W1 beside a

@@ -108,14 +108,15 @@ TEST_CASE("export: a view's glTF passes the Khronos validator and reads back thr
     CHECK(off < 1e-6);  // metres
     CHECK(back.triangles == p.mesh.triangles);
   }
-  // The paper's colours, as PBR base colours; the translucent stage ghosts blended.
-  bool red = false;
+  // The figure's colours, as PBR base colours (each motion its own: T1's is the palette's
+  // first); the translucent stage ghosts blended.
+  int motionColours = 0;
   for (const Json& m : glb.doc["materials"]) {
     const auto c = m["pbrMetallicRoughness"]["baseColorFactor"].get<std::vector<float>>();
-    red = red || (c[0] == geometry::style::kRotation.r && c[1] == geometry::style::kRotation.g);
+    for (int k = 0; k < 3; ++k) motionColours += c[0] == geometry::style::motion(k).r && c[1] == geometry::style::motion(k).g && c[2] == geometry::style::motion(k).b;
     if (c[3] < 1.0f) CHECK(m["alphaMode"] == "BLEND");
   }
-  CHECK(red);
+  CHECK(motionColours == 3);  // T1, T2, T3 of fig11a
 }
 
 TEST_CASE("export --animation: the stage node moves and the legs morph into each frame's figure", "[export][gltf][animate]") {
@@ -238,8 +239,8 @@ TEST_CASE("The gallery's 3D viewer in headless Chromium: offline from file://, t
     CHECK(n["drawn"].get<double>() > 0.05 * n["pixels"].get<double>());  // not blank
     if (view == "fig10-robot") CHECK(n["blue"] > 200);  // constraint lines
     if (view == "fig11a-twists") {
-      CHECK(n["red"] > 100);    // the analytical twist axis
-      CHECK(n["green"] > 100);  // the FEA axes' blue-greens
+      CHECK(n["red"] > 100);    // T1, the analytical twist axis, vermillion
+      CHECK(n["purple"] > 30);  // T3, the FEA 9.3 psi axis, reddish purple and dashed (T2 lies along T1)
     }
     CHECK(v["orbitChanged"] > 0.02);
     CHECK(v["toggleChanged"] > 0.02);

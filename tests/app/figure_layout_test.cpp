@@ -10,6 +10,7 @@
 #include "app/output/figures.h"
 #include "app/scene/scene.h"
 #include "fact/analysis.h"
+#include "render/png.h"
 #include "render/rasterizer.h"
 #include "support/cli_runner.h"
 
@@ -111,4 +112,42 @@ TEST_CASE("annotate: labels of one point spread apart with leaders, a label with
   CHECK(leaders >= 1);  // twelve labels cannot all sit right at one point
   REQUIRE(an.listed.size() == 1);
   CHECK(an.listed[0] == "far away");
+}
+
+TEST_CASE("Motions are drawn in hues of their own, measured axes dashed", "[figure][render]") {
+  testing::TempDir tmp;
+  // Fig. 11(a): T1 the analytical axis, T2 and T3 the FEA's measured ones.
+  const std::string png = tmp.file("fig11a.png");
+  REQUIRE(testing::factstudio("render " + testing::source("scenes/fig10-tca-robot.yaml") + " --view fig11a-twists --size 480x360 --spp 4 -q -o " + png).exitCode == 0);
+  const render::Png img = render::readPng(png);
+  // Pixels within a small distance of a palette colour (sRGB), away from the key's swatches.
+  const auto near = [&](int r, int g, int b) {
+    int n = 0;
+    for (int y = img.height / 4; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* p = &img.rgba[4 * (static_cast<std::size_t>(y) * img.width + x)];
+        if (std::abs(p[0] - r) + std::abs(p[1] - g) + std::abs(p[2] - b) < 60) ++n;
+      }
+    return n;
+  };
+  const int t1 = near(213, 94, 0), t3 = near(204, 121, 167);
+  INFO("vermillion " << t1 << ", reddish purple " << t3);
+  CHECK(t1 > 100);
+  CHECK(t3 > 30);
+  // The palette's hues are far apart, and the first two of them are not the spaces' colours.
+  for (int a = 0; a < 6; ++a)
+    for (int b = a + 1; b < 6; ++b) {
+      const geometry::Appearance x = geometry::style::motion(a), y = geometry::style::motion(b);
+      CHECK(std::abs(x.r - y.r) + std::abs(x.g - y.g) + std::abs(x.b - y.b) > 0.25f);
+    }
+  // Measured axes are dashes, predicted ones one line.
+  const app::Scene scene = app::loadScene(testing::source("scenes/fig10-tca-robot.yaml"));
+  const geometry::Figure f = app::figureFor(scene, fact::analyze(scene.mechanism), app::findView(scene, "fig11a-twists"));
+  const auto cylinders = [&](const std::string& name) {
+    for (const geometry::Part& p : f.parts)
+      if (p.name == name) return p.mesh.triangles.size() / 48;  // a 12-sided cylinder: 24 side and 24 cap triangles
+    return std::size_t{0};
+  };
+  CHECK(cylinders("leg1 axial force matching FEA 5 psi axis") == 1);
+  CHECK(cylinders("FEA 9.3 psi (Table 3) axis") >= 5);
 }

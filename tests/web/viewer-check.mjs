@@ -40,7 +40,7 @@ async function check(tab, model) {
     const g = copy.getContext('2d');
     g.drawImage(c, 0, 0);
     const px = g.getImageData(0, 0, c.width, c.height).data;
-    const n = { pixels: c.width * c.height, drawn: 0, red: 0, blue: 0, green: 0, grey: 0 };
+    const n = { pixels: c.width * c.height, drawn: 0, red: 0, blue: 0, green: 0, grey: 0, purple: 0 };
     let hash = [];
     for (let i = 0; i < px.length; i += 4) {
       const r = px[i], gr = px[i + 1], b = px[i + 2];
@@ -48,6 +48,7 @@ async function check(tab, model) {
       if (r > gr + 70 && r > b + 70) n.red++;
       else if (b > r + 60 && b > gr + 25) n.blue++;
       else if (gr > r + 40 && gr > b - 10) n.green++;
+      else if (r > gr + 45 && b > gr + 20) n.purple++;  // reddish purple: the third motion's colour
       else if (Math.abs(r - gr) < 12 && Math.abs(gr - b) < 12 && r < 235) n.grey++;
       hash.push(r, gr, b);
     }
