@@ -141,7 +141,7 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string gltfBytes(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, bool binary) {
+std::string gltfBytes(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, bool binary, const Camera* camera) {
   Builder b;
   Json materials = Json::array(), meshes = Json::array(), nodes = Json::array();
   std::map<std::array<float, 4>, int> materialOf;
@@ -276,17 +276,44 @@ std::string gltfBytes(const geometry::Figure& figure, const std::string& title, 
   for (const geometry::Label& l : figure.labels)
     addNode("labels", {{"name", l.text}, {"translation", vec(l.anchor)}, {"extras", {{"label", l.text}, {"color", {l.look.r, l.look.g, l.look.b}}}}});
 
-  Json root = Json::array();
+  Json families = Json::array();
   for (const std::string& fam : familyOrder) {
     nodes.push_back({{"name", fam}, {"children", family[fam]}});
-    root.push_back(nodes.size() - 1);
+    families.push_back(nodes.size() - 1);
   }
+  Json cameras = Json::array();
+  if (camera) {
+    // glTF's camera looks along its node's -z with +y up: the node's axes are the view's
+    // right, up and back, in the scene's frame (the root turns them with everything else).
+    const Eigen::Vector3d back = (camera->eye - camera->target).normalized();
+    Eigen::Vector3d right = camera->up.cross(back);
+    right = right.norm() > 1e-9 ? right.normalized() : back.unitOrthogonal();  // an up along the view: any roll
+    const Eigen::Vector3d up = back.cross(right);
+    Eigen::Matrix3d axes;
+    axes << right, up, back;
+    const Eigen::Quaterniond q(axes);
+    const double distance = (camera->eye - camera->target).norm();
+    Json cam = {{"name", "view"}};
+    if (camera->orthographic())
+      cam.update({{"type", "orthographic"},
+                  {"orthographic", {{"xmag", 0.5 * camera->orthoHeight}, {"ymag", 0.5 * camera->orthoHeight}, {"znear", distance / 1000}, {"zfar", distance * 100}}}});
+    else
+      cam.update({{"type", "perspective"}, {"perspective", {{"yfov", camera->fovDegrees * M_PI / 180.0}, {"znear", distance / 1000}, {"zfar", distance * 100}}}});
+    cameras.push_back(cam);
+    nodes.push_back({{"name", "view camera"}, {"camera", 0}, {"translation", vec(camera->eye)}, {"rotation", {q.x(), q.y(), q.z(), q.w()}}});
+    families.push_back(nodes.size() - 1);
+  }
+  // glTF is y-up (its specification, section 3.4): one root turns the scene's z up to +y.
+  nodes.push_back({{"name", "robot"}, {"children", families},
+                   {"rotation", {kGltfRootRotation[0], kGltfRootRotation[1], kGltfRootRotation[2], kGltfRootRotation[3]}}});
+  const Json root = Json::array({nodes.size() - 1});
   Json legend = Json::array();
   for (const geometry::LegendEntry& e : figure.legend) legend.push_back({{"text", e.text}, {"color", {e.look.r, e.look.g, e.look.b, e.look.opacity}}, {"mark", e.mark}});
   Json doc = {{"asset", {{"version", "2.0"}, {"generator", "FACT Studio"}}}, {"scene", 0},
               {"scenes", {{{"name", title}, {"nodes", root}, {"extras", {{"legend", legend}, {"families", familyOrder}}}}}}, {"nodes", nodes},
               {"meshes", meshes}, {"materials", materials}, {"accessors", b.accessors}, {"bufferViews", b.bufferViews}};
   if (animated) doc["animations"] = {{{"name", animation->name}, {"channels", channels}, {"samplers", samplers}}};
+  if (!cameras.empty()) doc["cameras"] = cameras;
   while (b.bin.size() % 4) b.bin.push_back('\0');
   if (!binary) {
     doc["buffers"] = {{{"byteLength", b.bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(b.bin)}}};
@@ -309,10 +336,10 @@ std::string gltfBytes(const geometry::Figure& figure, const std::string& title, 
   return out;
 }
 
-void writeGltf(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, const std::string& path) {
+void writeGltf(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, const std::string& path, const Camera* camera) {
   const auto ends = [&](const std::string& e) { return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0; };
   if (!ends(".glb") && !ends(".gltf")) throw ImageError(path + ": a glTF file ends in .glb (binary) or .gltf (JSON)");
-  writeFileAtomically(path, gltfBytes(figure, title, animation, ends(".glb")));
+  writeFileAtomically(path, gltfBytes(figure, title, animation, ends(".glb"), camera));
 }
 
 }  // namespace render

@@ -10,6 +10,7 @@
 
 #include "fact/rigid_transform.h"
 #include "geometry/figure.h"
+#include "render/camera.h"
 
 namespace render {
 
@@ -28,13 +29,21 @@ std::string familyOf(const std::string& partName);
 
 /// The glTF of `figure` (and, if given, its animation, whose first frame should be the
 /// figure itself), as a .glb (binary) when `binary`, else a .gltf with its buffer inline.
-std::string gltfBytes(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, bool binary);
+/// glTF is y-up: the families hang from one root node, "robot", whose rotation turns the
+/// scene's z-up frame to it, so Blender and other viewers stand the robot up while every
+/// node below keeps the scene's coordinates. With `camera`, a camera node (under the root)
+/// sees the figure as the view does.
+std::string gltfBytes(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, bool binary,
+                      const Camera* camera = nullptr);
+
+/// The root node's rotation (x, y, z, w): -90 deg about x, taking the scene's +z to glTF's +y.
+inline constexpr double kGltfRootRotation[4] = {-0.70710678118654752, 0.0, 0.0, 0.70710678118654752};
 
 /// `bytes` in base64 (RFC 4648), for a .gltf's data URI and the gallery's model scripts.
 std::string base64(const std::string& bytes);
 
 /// Writes gltfBytes() to `path`, choosing binary or JSON by its extension (.glb, .gltf),
 /// whole or not at all. Throws ImageError for another extension or a failed write.
-void writeGltf(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, const std::string& path);
+void writeGltf(const geometry::Figure& figure, const std::string& title, const FigureAnimation* animation, const std::string& path, const Camera* camera = nullptr);
 
 }  // namespace render

@@ -69,6 +69,13 @@ async function show(box, button) {
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   scene.add(sun);
   scene.add(gltf.scene);
+  // The file is y-up, as glTF is: its root node "robot" turns the scene's z-up frame to +y.
+  // This viewer works in the scene's own frame (z up, as the figures are drawn), so it undoes
+  // the turn; the families of parts hang from the root.
+  const robotRoot = gltf.scene.children.find((g) => g.name === 'robot');
+  if (robotRoot) robotRoot.quaternion.identity();
+  gltf.scene.updateMatrixWorld(true);
+  const families = (robotRoot || gltf.scene).children.filter((g) => !g.isCamera && !g.getObjectByProperty('isCamera', true));
 
   // The robots stand along z: orbit about z, from the same side the figures are drawn from.
   const bounds = new THREE.Box3().setFromObject(gltf.scene);
@@ -90,7 +97,7 @@ async function show(box, button) {
   layer.className = 'labels3d';
   frame.append(canvas, layer);
   const overlays = [];
-  const labelGroup = gltf.scene.children.find((g) => g.name === 'labels');
+  const labelGroup = families.find((g) => g.name === 'labels');
   for (const node of labelGroup ? labelGroup.children : [])
     if (node.userData && node.userData.label) overlays.push({ object: node, text: node.userData.label, at: () => node.getWorldPosition(new THREE.Vector3()), color: node.userData.color });
   const placeLabels = () => {
@@ -125,7 +132,7 @@ async function show(box, button) {
   // motions...), with its colour; labels have their own switch.
   const switches = document.createElement('div');
   switches.className = 'families key';
-  for (const group of gltf.scene.children) {
+  for (const group of families) {
     if (!group.name) continue;
     const label = document.createElement('label');
     const tick = document.createElement('input');

@@ -15,7 +15,8 @@
 namespace app {
 
 void exportView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const std::string& path) {
-  render::writeGltf(figureFor(scene, a, view), scene.name + ": " + view.name, nullptr, path);
+  const render::Camera camera = cameraFor(scene, view);
+  render::writeGltf(figureFor(scene, a, view), scene.name + ": " + view.name, nullptr, path, &camera);
 }
 
 void exportAnimation(const Scene& scene, const fact::Analysis& a, const std::string& name, const std::string& path) {
@@ -42,7 +43,8 @@ void exportAnimation(const Scene& scene, const fact::Analysis& a, const std::str
 }
 
 void exportViewForGallery(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const std::string& dir, const std::string& file) {
-  const std::string bytes = render::gltfBytes(figure, scene.name + ": " + view.name, nullptr, true);
+  const render::Camera camera = cameraFor(scene, view);
+  const std::string bytes = render::gltfBytes(figure, scene.name + ": " + view.name, nullptr, true, &camera);
   const std::filesystem::path at = std::filesystem::path(dir) / file;
   render::writeFileAtomically(at.string(), bytes);
   // The name is data: a JavaScript string literal, whatever the scene's file is called.

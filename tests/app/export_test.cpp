@@ -12,6 +12,7 @@
 #include "app/output/figures.h"
 #include "app/output/report.h"
 #include "geometry/mesh_import.h"
+#include "render/gltf.h"
 #include "support/cli_runner.h"
 
 namespace fs = std::filesystem;
@@ -93,7 +94,8 @@ TEST_CASE("export: a view's glTF passes the Khronos validator and reads back thr
   const std::vector<std::string> names = geometry::meshNodeNames(tmp.file("fig.glb"));
   for (const char* family : {"mechanism", "motions", "measured points", "labels"}) CHECK(std::count(names.begin(), names.end(), family) == 1);
   const Glb glb(testing::slurp(tmp.file("fig.glb")));
-  CHECK(glb.doc["nodes"].size() == figure.parts.size() + figure.labels.size() + 4);
+  // A node per part and label, one per family (4), the view's camera and the root.
+  CHECK(glb.doc["nodes"].size() == figure.parts.size() + figure.labels.size() + 4 + 2);
   CHECK(glb.doc["meshes"].size() == figure.parts.size());
   std::map<std::string, int> seen;
   for (const geometry::Part& p : figure.parts) {
@@ -103,11 +105,41 @@ TEST_CASE("export: a view's glTF passes the Khronos validator and reads back thr
     REQUIRE(std::count(names.begin(), names.end(), node) == 1);
     const geometry::TriangleMesh back = geometry::importMesh(tmp.file("fig.glb") + "#" + node);
     REQUIRE(back.positions.size() == p.mesh.positions.size());
+    // Read through the root, y-up as glTF is: the scene's (x, y, z) is the file's (x, z, -y).
     double off = 0.0;
-    for (std::size_t k = 0; k < back.positions.size(); ++k) off = std::max(off, double((back.positions[k] - p.mesh.positions[k]).norm()));
+    for (std::size_t k = 0; k < back.positions.size(); ++k) {
+      const geometry::Point3& q = p.mesh.positions[k];
+      off = std::max(off, double((back.positions[k] - geometry::Point3(q.x(), q.z(), -q.y())).norm()));
+    }
     CHECK(off < 1e-6);  // metres
     CHECK(back.triangles == p.mesh.triangles);
   }
+  // The root turns z up to +y, and the robot stands up: its stage is above its ground along +y.
+  const Json& scene0 = glb.doc["nodes"][glb.doc["scenes"][0]["nodes"][0].get<int>()];
+  CHECK(scene0["name"] == "robot");
+  CHECK(scene0["rotation"] == Json::array({render::kGltfRootRotation[0], 0.0, 0.0, render::kGltfRootRotation[3]}));
+  const auto meanY = [&](const std::string& node) {
+    const geometry::TriangleMesh m = geometry::importMesh(tmp.file("fig.glb") + "#" + node);
+    double y = 0;
+    for (const auto& q : m.positions) y += q.y();
+    return y / double(m.positions.size());
+  };
+  CHECK(meanY("stage") > meanY("ground") + 0.1);  // Fig. 10's stage stands about 0.12 m over its base
+  // The view's camera: perspective, at the view's eye, looking at its target.
+  const render::Camera view = app::cameraFor(scene, app::findView(scene, "fig11a-twists"));
+  REQUIRE(glb.doc.contains("cameras"));
+  CHECK(glb.doc["cameras"][0]["type"] == "perspective");
+  CHECK(glb.doc["cameras"][0]["perspective"]["yfov"].get<double>() == Approx(view.fovDegrees * M_PI / 180));
+  int cameraNodes = 0;
+  for (const Json& n : glb.doc["nodes"])
+    if (n.contains("camera")) {
+      ++cameraNodes;
+      const Eigen::Quaterniond q(n["rotation"][3].get<double>(), n["rotation"][0].get<double>(), n["rotation"][1].get<double>(), n["rotation"][2].get<double>());
+      const Eigen::Vector3d forward = q * Eigen::Vector3d(0, 0, -1);  // glTF cameras look along -z
+      CHECK((forward - (view.target - view.eye).normalized()).norm() < 1e-9);
+      CHECK((Eigen::Vector3d(n["translation"][0].get<double>(), n["translation"][1].get<double>(), n["translation"][2].get<double>()) - view.eye).norm() < 1e-12);
+    }
+  CHECK(cameraNodes == 1);
   // The figure's colours, as PBR base colours (each motion its own: T1's is the palette's
   // first); the translucent stage ghosts blended.
   int motionColours = 0;

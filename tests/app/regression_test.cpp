@@ -150,7 +150,7 @@ TEST_CASE("regression: figures --baseline catches a moved leg, a changed colour 
   CHECK(factstudio(figures(scenes, tmp.file("out6"), "--baseline " + base)).exitCode == 0);
 }
 
-TEST_CASE("regression: bad baselines are clear errors before anything is drawn; links in one are refused", "[regression][cli][robust]") {
+TEST_CASE("regression: bad baselines are clear errors before anything is drawn, and links in one are refused", "[regression][cli][robust]") {
   testing::TempDir tmp;
   tmp.write("scenes/fig3.yaml", testing::literalScene("scenes/fig3-three-wires.yaml"));
   const std::string scenes = tmp.file("scenes");

@@ -93,8 +93,8 @@ def main():
                 tree = yaml.safe_load(block)
             except yaml.YAMLError:
                 continue
-            if not isinstance(tree, dict) or md.name == "synthesis.md":
-                continue  # not scene text (synthesis.md shows motions files)
+            if not isinstance(tree, dict) or md.name in ("synthesis.md", "regression.md"):
+                continue  # not scene text (motions files; a baseline's tolerances and a CI job)
             complete = "name" in tree and "constraints" in tree
             check(whole if complete else fragment, tree, f"{md.name} block {block.splitlines()[0]!r}")
             docs += 1
