@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -14,7 +15,7 @@
 namespace render {
 namespace {
 
-void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, const std::string& path, PngEffort effort = PngEffort::kSmall) {
+void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, const std::string& path, PngEffort effort = PngEffort::kSmall, double dpi = 0) {
   OutputFile out(path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -31,6 +32,10 @@ void writeRgba(const std::uint8_t* rgba, int width, int height, int channels, co
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  if (dpi > 0) {
+    const auto perMetre = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
+    png_set_pHYs(png, info, perMetre, perMetre, PNG_RESOLUTION_METER);
+  }
   png_write_info(png, info);
   for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgba + static_cast<std::size_t>(y) * width * channels));
   png_write_end(png, nullptr);
@@ -51,9 +56,9 @@ std::vector<std::uint8_t> srgbOverWhite(const Image& image) {
   return rgb;
 }
 
-void writePng(const Image& image, const std::string& path, bool withAlpha, PngEffort effort) {
-  if (withAlpha) return writeRgba(image.toSrgb8().data(), image.width(), image.height(), 4, path, effort);
-  writeRgba(srgbOverWhite(image).data(), image.width(), image.height(), 3, path, effort);
+void writePng(const Image& image, const std::string& path, bool withAlpha, PngEffort effort, double dpi) {
+  if (withAlpha) return writeRgba(image.toSrgb8().data(), image.width(), image.height(), 4, path, effort, dpi);
+  writeRgba(srgbOverWhite(image).data(), image.width(), image.height(), 3, path, effort, dpi);
 }
 
 std::string encodePng(const Image& image, bool withAlpha) {

@@ -24,7 +24,9 @@ enum class PngEffort { kSmall, kFast };
 std::vector<std::uint8_t> srgbOverWhite(const Image& image);
 
 /// 8-bit sRGB RGBA (alpha kept when `withAlpha`, else RGB on white). Throws ImageError.
-void writePng(const Image& image, const std::string& path, bool withAlpha = false, PngEffort effort = PngEffort::kSmall);
+/// With `dpi` > 0 the file says its physical size (a pHYs chunk of that many pixels per
+/// inch), so that a journal's or a word processor's import places it at that size.
+void writePng(const Image& image, const std::string& path, bool withAlpha = false, PngEffort effort = PngEffort::kSmall, double dpi = 0);
 
 /// 8-bit RGBA pixels of a PNG file, as stored (no colour conversion).
 /// The same PNG file's bytes, in memory (for an image embedded in an SVG figure).

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 
 #include "render/gltf.h"  // base64
@@ -46,11 +47,18 @@ std::string text(const std::string& s, int x, int baseline, int size, const std:
 
 }  // namespace
 
-std::string svgFigure(const Image& plain, const Annotations& a, const std::string& title, bool alpha) {
+std::string svgFigure(const Image& plain, const Annotations& a, const std::string& title, bool alpha, double dpi) {
   const int W = plain.width(), H = plain.height();
+  // Its size on paper: inches at `dpi`; else its pixels, as a screen shows it.
+  const auto size = [&](int px) {
+    if (dpi <= 0) return std::to_string(px);
+    std::ostringstream in;
+    in << std::setprecision(6) << px / dpi << "in";
+    return in.str();
+  };
   std::ostringstream s;
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\"" << W << "\" height=\"" << H
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\"" << size(W) << "\" height=\"" << size(H)
     << "\" viewBox=\"0 0 " << W << " " << H << "\">\n"
     << "<title>" << xmlEscape(title) << "</title>\n"
     << "<defs><pattern id=\"screw-stripes\" patternUnits=\"userSpaceOnUse\" width=\"" << std::max(4, 2 * std::max(2, a.keyTextSize / 5))
@@ -92,13 +100,13 @@ std::string svgFigure(const Image& plain, const Annotations& a, const std::strin
   return s.str();
 }
 
-void writeSvgFigure(const Image& plain, const Annotations& a, const std::string& title, const std::string& path, bool alpha) {
-  writeFileAtomically(path, svgFigure(plain, a, title, alpha));
+void writeSvgFigure(const Image& plain, const Annotations& a, const std::string& title, const std::string& path, bool alpha, double dpi) {
+  writeFileAtomically(path, svgFigure(plain, a, title, alpha, dpi));
 }
 
-void writePdfFigure(const Image& plain, const Annotations& a, const std::string& title, const std::string& path, bool alpha) {
+void writePdfFigure(const Image& plain, const Annotations& a, const std::string& title, const std::string& path, bool alpha, double dpi) {
   OutputFile svg(path, ".svg");
-  const std::string doc = svgFigure(plain, a, title, alpha);
+  const std::string doc = svgFigure(plain, a, title, alpha, dpi);
   std::fwrite(doc.data(), 1, doc.size(), svg.stream());
   svg.closeStream();
   OutputFile pdf(path, ".pdf");

@@ -13,14 +13,16 @@ namespace render {
 /// The SVG document: `plain` (rendered without annotations) embedded as a PNG, then the
 /// key's card, swatches and captions, and each label with its paper halo and leader line,
 /// in DejaVu Sans at the sizes annotate() chose. `title` becomes the document's title.
-std::string svgFigure(const Image& plain, const Annotations& annotations, const std::string& title, bool alpha = false);
+/// With `dpi` > 0 its width and height are physical (inches: pixels / dpi), and so is the
+/// PDF page made from it.
+std::string svgFigure(const Image& plain, const Annotations& annotations, const std::string& title, bool alpha = false, double dpi = 0);
 
 /// svgFigure written to `path` (atomically).
-void writeSvgFigure(const Image& plain, const Annotations& annotations, const std::string& title, const std::string& path, bool alpha = false);
+void writeSvgFigure(const Image& plain, const Annotations& annotations, const std::string& title, const std::string& path, bool alpha = false, double dpi = 0);
 
 /// The same figure as PDF, through rsvg-convert (Debian's librsvg2-bin). Throws
 /// RenderError when rsvg-convert is missing or fails, ImageError when the file cannot be
 /// written.
-void writePdfFigure(const Image& plain, const Annotations& annotations, const std::string& title, const std::string& path, bool alpha = false);
+void writePdfFigure(const Image& plain, const Annotations& annotations, const std::string& title, const std::string& path, bool alpha = false, double dpi = 0);
 
 }  // namespace render

@@ -56,6 +56,8 @@ void addRenderOptions(CLI::App& cli, RenderOptions& ro) {
   cli.add_option("--threads", ro.threads, "rendering threads (default: every core; at most " + std::to_string(maxThreads()) + ", 4 per core)")->check(threadCount());
   cli.add_option("--seed", ro.seed, "sampling seed (default 1)");
   cli.add_flag("--alpha", ro.alpha, "keep a transparent background (RGBA PNG)");
+  cli.add_option("--dpi", ro.dpi, "pixels per inch of a figure on paper: an SVG's size, a PDF's page, a PNG's stated resolution (default 300)")
+      ->check(CLI::Range(1.0, 10000.0));
   cli.add_flag("-q,--quiet", ro.quiet, "no progress on stderr");
 }
 

@@ -180,8 +180,8 @@ Command figuresCommand() {
               const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
               std::string digest;
               if (shard.given) {
-                std::string all = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", o->ro.size, o->ro.spp, o->ro.noise, o->ro.seed, o->ro.alpha, o->ro.renderer,
-                                              o->model.model, o->model.activeLegs, o->model.segments, cli.count("--spp"));
+                std::string all = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", o->ro.size, o->ro.spp, o->ro.noise, o->ro.seed, o->ro.alpha, o->ro.renderer,
+                                              o->model.model, o->model.activeLegs, o->model.segments, cli.count("--spp"), o->ro.dpi);
                 for (const fs::path& f : files) all += "|" + f.filename().string() + "|" + detail::readTextFile(f.string(), "scene file");
                 digest = digestOf(all);
                 const auto [first, last] = shard.range(files.size());

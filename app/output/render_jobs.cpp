@@ -74,14 +74,14 @@ geometry::Figure renderView(const Scene& scene, const fact::Analysis& a, const V
     render::Annotations placed;
     const render::Image plain = renderFigure(scene, view, figure, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet), &placed, false);
     const std::string title = scene.name + " - " + view.name;
-    if (*format == render::ImageFormat::kSvg) render::writeSvgFigure(plain, placed, title, out, o.alpha);
-    else render::writePdfFigure(plain, placed, title, out, o.alpha);
+    if (*format == render::ImageFormat::kSvg) render::writeSvgFigure(plain, placed, title, out, o.alpha, o.dpi);
+    else render::writePdfFigure(plain, placed, title, out, o.alpha, o.dpi);
   } else {
     const render::Image img = renderFigure(scene, view, figure, rs, o.renderer == "raster", progressPrinter("render " + label, o.quiet));
     switch (*format) {
       case render::ImageFormat::kJpeg: render::writeJpeg(img, out); break;
       case render::ImageFormat::kPfm: render::writePfm(img, out); break;
-      default: render::writePng(img, out, o.alpha); break;
+      default: render::writePng(img, out, o.alpha, render::PngEffort::kSmall, o.dpi); break;
     }
   }
   if (!o.quiet) std::cerr << "wrote " << out << "\n";

@@ -20,6 +20,9 @@ struct RenderOptions {
   double noise = render::RenderSettings::kDefaultNoiseThreshold;  ///< adaptive sampling's threshold (0: every sample everywhere)
   unsigned seed = 1;
   bool alpha = false, quiet = false;
+  /// Pixels per inch of a written view: its size on paper (an SVG's width and height, a
+  /// PDF's page, a PNG's pHYs chunk). 1920 pixels at 300 are 6.4 in.
+  double dpi = 300.0;
   /// Polled by ray-traced renders between tiles; true abandons the render (RenderCancelled).
   std::function<bool()> cancelled;
 };

@@ -280,3 +280,28 @@ TEST_CASE("analyze --csv writes the tables with units in the headers and the rep
     for (std::size_t c = 0; c < 6; ++c) CHECK(std::stod(k[i + 1][c + 1]) == j["stiffness"]["K_TW"][i][c].get<double>());
   CHECK(readCsv(testing::slurp(tmp.file("tables/afs.csv"))).size() == j["afs"]["twists"].size() + 1);
 }
+
+TEST_CASE("render --dpi gives a figure its size on paper: the SVG's inches, the PDF's page, the PNG's pHYs", "[cli][render][formats]") {
+  TempDir tmp;
+  const std::string scene = source("scenes/fig3-three-wires.yaml"), args = " --view fig3c-constraints --size 300x150 --spp 1 -q ";
+  // 300 x 150 pixels at 150 dpi: 2 x 1 in, a 144 x 72 pt page.
+  REQUIRE(factstudio("render " + scene + args + "--dpi 150 -o " + tmp.file("f.svg")).exitCode == 0);
+  CHECK_THAT(testing::slurp(tmp.file("f.svg")), Contains("width=\"2in\" height=\"1in\" viewBox=\"0 0 300 150\""));
+  REQUIRE(factstudio("render " + scene + args + "--dpi 150 -o " + tmp.file("f.pdf")).exitCode == 0);
+  CHECK(std::system(("pdfinfo " + tmp.file("f.pdf") + " > " + tmp.file("info.txt")).c_str()) == 0);
+  CHECK_THAT(testing::slurp(tmp.file("info.txt")), Contains("Page size:") && Contains(" 144 x 72 pts"));
+  // The PNG says 300 dpi unless told otherwise: 11811 pixels per metre, in its pHYs chunk.
+  const auto pHYs = [](const std::string& png) {
+    const std::size_t at = png.find("pHYs");
+    if (at == std::string::npos || at + 13 > png.size()) return std::make_pair(0u, -1);
+    const auto u8 = [&](std::size_t k) { return static_cast<unsigned>(static_cast<unsigned char>(png[at + 4 + k])); };
+    return std::make_pair((u8(0) << 24) | (u8(1) << 16) | (u8(2) << 8) | u8(3), static_cast<int>(u8(8)));
+  };
+  REQUIRE(factstudio("render " + scene + args + "-o " + tmp.file("f.png")).exitCode == 0);
+  CHECK(pHYs(testing::slurp(tmp.file("f.png"))) == std::make_pair(11811u, 1));  // unit 1: the metre
+  REQUIRE(factstudio("render " + scene + args + "--dpi 600 -o " + tmp.file("g.png")).exitCode == 0);
+  CHECK(pHYs(testing::slurp(tmp.file("g.png"))) == std::make_pair(23622u, 1));
+  // A DPI that is no size at all.
+  CHECK(factstudio("render " + scene + args + "--dpi 0 -o " + tmp.file("h.png")).exitCode == 2);
+  CHECK_FALSE(std::filesystem::exists(tmp.file("h.png")));
+}

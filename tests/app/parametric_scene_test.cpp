@@ -64,16 +64,19 @@ std::string meshesFromSource(std::string text) {
   return text;
 }
 
+// `text` from the first `from` up to the next `until` replaced by `with`.
+void replaceBetween(std::string& text, const std::string& from, const std::string& until, const std::string& with) {
+  const auto a = text.find(from), b = text.find(until, a);
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  text.replace(a, b - a, with);
+}
+
 // The shipped Fig. 10 as it was written before its legs became a pattern: the three legs
 // listed, legs 2 and 3 at coordinates rounded by hand to 1e-6 in.
 std::string literalFig10() {
   std::string text = testing::shippedScene("scenes/fig10-tca-robot.yaml");
-  const auto cut = [&](const std::string& from, const std::string& until, const std::string& with) {
-    const auto a = text.find(from), b = text.find(until, a);
-    REQUIRE(a != std::string::npos);
-    REQUIRE(b != std::string::npos);
-    text.replace(a, b - a, with);
-  };
+  const auto cut = [&](const std::string& from, const std::string& until, const std::string& with) { replaceBetween(text, from, until, with); };
   cut("parameters:\n", "materials:", "");
   const std::string leg = "diameter: 0.5298, material: silicone,\n     chambers: {offset: 0.13, phase: 0 deg, diameter: 0.125, length: 4.4}, calibration: fea, mesh: " +
                           source("assets/tca/leg.stl") + ", mesh_units: mm}\n";
@@ -555,12 +558,7 @@ TEST_CASE("Parametric scenes: Figs. 3 and 6 written with parameters analyse as t
   const auto literalOf = [&](const std::string& rel, const std::string& wires, const std::string& height) {
     // The scene as it was written before: its wires listed, no parameters or defaults.
     std::string text = testing::shippedScene(rel);
-    const auto cut = [&](const std::string& from, const std::string& until, const std::string& with) {
-      const auto a = text.find(from), b = text.find(until, a);
-      REQUIRE(a != std::string::npos);
-      REQUIRE(b != std::string::npos);
-      text.replace(a, b - a, with);
-    };
+    const auto cut = [&](const std::string& from, const std::string& until, const std::string& with) { replaceBetween(text, from, until, with); };
     cut("parameters:\n", "materials:", "");
     cut("defaults:\n", "actuation:", "constraints:\n" + wires);
     cut("reference_point: [0, 0, h]", "\n", "reference_point: [0, 0, " + height + "]");

@@ -33,8 +33,10 @@ echo "installed files: ok"
 # The man page and the completions name every command the program has.
 commands=$("$prefix/bin/factstudio" help | sed -n '/^Commands:/,/^$/p' | awk 'NF > 1 {print $1}')
 [ -n "$commands" ] || fail "factstudio help lists no commands"
+# Read whole first: `zcat | grep -q` under pipefail fails when grep stops reading early (SIGPIPE).
+man_text=$(zcat "$prefix/share/man/man1/factstudio.1.gz")
 for c in $commands; do
-  zcat "$prefix/share/man/man1/factstudio.1.gz" | grep -qxF ".SS ${c//-/\\-}" || fail "the man page has no section for $c"
+  grep -qxF ".SS ${c//-/\\-}" <<<"$man_text" || fail "the man page has no section for $c"
   grep -q "^    $c) " "$prefix/share/bash-completion/completions/factstudio" || fail "the bash completion lacks $c"
   grep -q "^    '$c:" "$prefix/share/zsh/vendor-completions/_factstudio" || fail "the zsh completion lacks $c"
 done
