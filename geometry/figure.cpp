@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "fact/fact_library.h"
 #include "fact/rigid_transform.h"
@@ -548,6 +549,23 @@ Figure drawFigure(const fact::Mechanism& m, const fact::Analysis& a, const DrawO
         const bool imported = i < o.legMeshes.size() && !o.legMeshes[i].empty();
         fig.add(mo.name + " " + c.name + " solved shape", imported ? bentAlong(o.legMeshes[i], c, mo.legShapes[i]) : rodTube(mo.legShapes[i], Vec3::Zero(), radius, 16), leg);
       }
+    }
+  }
+  // One solved large-deflection pose, drawn as it is (not exaggerated): the pose reached is
+  // the figure's subject, so it is drawn solid and the rest pose is the faint ghost under it.
+  const auto solved = [&](const ShownMotion& mo) { return mo.ghost && !mo.legShapes.empty() && !noMotion(mo.twist, scale); };
+  if (!o.stageMotion && o.exaggeration == 1.0 && std::count_if(o.motions.begin(), o.motions.end(), solved) == 1) {
+    const ShownMotion& mo = *std::find_if(o.motions.begin(), o.motions.end(), solved);
+    std::set<std::string> rest{"stage"};
+    for (const auto& c : m.constraints) {
+      rest.insert(c.name);
+      for (int k = 1; k <= 3; ++k) rest.insert(c.name + " chamber " + std::to_string(k));
+    }
+    for (Part& p : fig.parts) {
+      if (rest.count(p.name)) p.look.opacity = std::min(p.look.opacity, 0.25f);
+      if (p.name == mo.name + " moved stage") p.look = style::kStage;
+      for (const auto& c : m.constraints)
+        if (p.name == mo.name + " " + c.name + " solved shape") p.look = c.kind == fact::ConstraintKind::Tca ? style::kTca : style::kWire;
     }
   }
   for (std::size_t k = 0; k < o.markers.size(); ++k) fig.add("marker " + std::to_string(k + 1), sphere(o.markers[k], 2.5 * s.line, 16), style::kTranslation);

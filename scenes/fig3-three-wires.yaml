@@ -43,3 +43,8 @@ views:
     camera: {position: [125, -195, 120], look_at: [0, 0, 25], fov: 30 deg}
     extent: {min: [-45, -45, -15], max: [45, 45, 65]}
     show: [mechanism, afs]
+panels:
+  # Fig. 5: (a) wire 1 pulling, (b) the AFS its pull belongs to.
+  - name: fig5-panel
+    views: [fig5a-wire1, fig5b-afs]
+    captions: [wire 1 pulls with 1 N, the AFS]

@@ -79,3 +79,10 @@ views:
     show: [mechanism]
     motions: [translation along z]
     exaggeration: 8
+panels:
+  # Fig. 9 as the paper sets it: the six motions in two rows of three, drawn with one camera.
+  - name: fig9-panel
+    views: [fig9a-rotation-about-x, fig9b-rotation-about-y, fig9c-rotation-about-z, fig9d-translation-along-x, fig9e-translation-along-y,
+            fig9f-translation-along-z]
+    columns: 3
+    captions: [rotation about x, rotation about y, rotation about z, translation along x, translation along y, translation along z]

@@ -87,6 +87,17 @@ void drawScene(const Scene& scene, Batch& b, GallerySection& sec, std::vector<st
       ++b.count;
     });
   }
+  for (const Scene::PanelSpec& panel : scene.panels) {
+    attempt(scene, "panel " + panel.name, sec, failures, [&] {
+      const std::string file = stem + "-" + panel.name + ".png";
+      renderPanelFile(scene, a, panel, b.ro, (b.outDir / file).string());
+      std::string caption = "Panel: ";
+      for (std::size_t k = 0; k < panel.views.size(); ++k)
+        caption += fmt::format("{}({}) {}", k ? ", " : "", static_cast<char>('a' + k), panel.views[k]);
+      sec.items.push_back({file, panel.name, caption + ", drawn with one camera, so at one scale and framing.", GalleryItem::Kind::Image});
+      ++b.count;
+    });
+  }
   const auto rel = [&](const std::string& f) { return fs::relative(f, b.outDir).string(); };
   for (const Scene::AnimationSpec& an : scene.animations) attempt(scene, "animation " + an.name, sec, failures, [&] {
     RenderOptions aro = b.ro;

@@ -269,29 +269,65 @@ render::Image renderFigure(const Scene& scene, const ViewSpec& view, const geome
   return img;
 }
 
-render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions) {
+render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions, int columns) {
   const int gap = 8;
-  int width = gap, height = 0;
-  for (const render::Image& im : images) width += im.width() + gap, height = std::max(height, im.height());
-  const int textSize = std::max(12, height / 16), captionHeight = textSize * 2;
-  render::Image out(width, height + captionHeight + gap);
+  const int cols = columns > 0 ? columns : std::max<int>(1, static_cast<int>(images.size()));
+  const int rows = (static_cast<int>(images.size()) + cols - 1) / cols;
+  int cellW = 0, cellH = 0;
+  for (const render::Image& im : images) cellW = std::max(cellW, im.width()), cellH = std::max(cellH, im.height());
+  const int textSize = std::max(12, cellH / 16), captionHeight = textSize * 2;
+  render::Image out(gap + cols * (cellW + gap), gap + rows * (cellH + captionHeight + gap));
   for (int y = 0; y < out.height(); ++y)
     for (int x = 0; x < out.width(); ++x) out.at(x, y) = render::Rgba{1, 1, 1, 1};
   const render::Font font;
-  int x0 = gap;
   for (std::size_t k = 0; k < images.size(); ++k) {
     const render::Image& im = images[k];
+    const int x0 = gap + static_cast<int>(k % cols) * (cellW + gap), y0 = gap + static_cast<int>(k / cols) * (cellH + captionHeight + gap);
     for (int y = 0; y < im.height(); ++y)
-      for (int x = 0; x < im.width(); ++x) out.at(x0 + x, gap + y) = im.at(x, y);
+      for (int x = 0; x < im.width(); ++x) out.at(x0 + x, y0 + y) = im.at(x, y);
     if (k < captions.size()) {
       int size = textSize;  // a long caption is set smaller to stay under its own image
       while (size > 8 && font.width(captions[k], size) > im.width()) --size;
       const int w = font.width(captions[k], size);
-      font.draw(out, captions[k], x0 + std::max(0, (im.width() - w) / 2), gap + height + textSize + textSize / 3, size, render::Rgba{0, 0, 0, 1});
+      font.draw(out, captions[k], x0 + std::max(0, (im.width() - w) / 2), y0 + cellH + textSize + textSize / 3, size, render::Rgba{0, 0, 0, 1});
     }
-    x0 += im.width() + gap;
   }
   return out;
+}
+
+render::Camera panelCamera(const Scene& scene, const std::vector<ViewSpec>& views, const std::vector<geometry::Figure>& figures, int width, int height) {
+  // Everything every cell draws, with the longest key of them: framed once, it fits each.
+  geometry::Figure all;
+  for (const geometry::Figure& f : figures) {
+    all.parts.insert(all.parts.end(), f.parts.begin(), f.parts.end());
+    all.labels.insert(all.labels.end(), f.labels.begin(), f.labels.end());
+    if (f.legend.size() > all.legend.size()) all.legend = f.legend;
+  }
+  return framedCamera(scene, views.front(), all, width, height);
+}
+
+render::Image renderPanel(const Scene& scene, const fact::Analysis& a, const Scene::PanelSpec& spec, const render::RenderSettings& settings, bool raster,
+                          const render::Progress& progress) {
+  std::vector<ViewSpec> views;
+  std::vector<geometry::Figure> figures;
+  for (const std::string& name : spec.views) {
+    views.push_back(findView(scene, name));
+    figures.push_back(figureFor(scene, a, views.back()));
+  }
+  const render::Camera camera = panelCamera(scene, views, figures, settings.width, settings.height);
+  std::vector<render::Image> cells;
+  std::vector<std::string> captions;
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const auto part = [&](double done) {
+      if (progress) progress((static_cast<double>(k) + done) / static_cast<double>(views.size()));
+    };
+    render::Image img = raster ? render::Rasterizer(figures[k]).render(camera, settings) : render::RayTracer(figures[k]).render(camera, settings, part);
+    render::annotate(img, figures[k], camera, render::Font());
+    cells.push_back(std::move(img));
+    captions.push_back("(" + std::string(1, static_cast<char>('a' + k)) + ") " + (spec.captions.empty() ? views[k].name : spec.captions[k]));
+  }
+  const int columns = spec.columns > 0 ? spec.columns : std::min<int>(3, static_cast<int>(views.size()));
+  return panel(cells, captions, columns);
 }
 
 }  // namespace app

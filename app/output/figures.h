@@ -54,7 +54,18 @@ render::Image renderFigure(const Scene& scene, const fact::Analysis& a, const Vi
 render::Image renderFigure(const Scene& scene, const ViewSpec& view, const geometry::Figure& figure, const render::RenderSettings& settings, bool raster,
                            const render::Progress& progress = {}, render::Annotations* annotations = nullptr, bool drawAnnotations = true);
 
-/// Images side by side on white, each with its caption underneath (a figure panel).
-render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions);
+/// Images on white in a grid of `columns` (0: all in one row), each with its caption
+/// underneath (a figure panel).
+render::Image panel(const std::vector<render::Image>& images, const std::vector<std::string>& captions, int columns = 0);
+
+/// The one camera a panel's cells are drawn with: framing every view's drawing at once in a
+/// width x height cell, with room for the largest of their keys.
+render::Camera panelCamera(const Scene& scene, const std::vector<ViewSpec>& views, const std::vector<geometry::Figure>& figures, int width, int height);
+
+/// The scene's panel `spec`: its views drawn with panelCamera at `settings`' size each,
+/// labelled with their own keys, in a grid captioned (a), (b)... (its captions, else the
+/// views' names).
+render::Image renderPanel(const Scene& scene, const fact::Analysis& a, const Scene::PanelSpec& spec, const render::RenderSettings& settings, bool raster,
+                          const render::Progress& progress = {});
 
 }  // namespace app

@@ -197,9 +197,9 @@ std::string viewCaption(const Scene& scene, const ViewSpec& view, const Json& an
     }
     const bool large = scene.model.with(view.model).model == MotionModel::Large;
     if (large)
-      parts.push_back("Motions (" + names + "): large deflection, solved with every leg a rod: the twist axes are the solved finite screws, the moved "
-                      "stages and legs (translucent) stand at the solved poses and shapes, not exaggerated; each motion in its own colour, as the key gives it, "
-                      "measured axes dashed");
+      parts.push_back("Motions (" + names + "): large deflection, solved with every leg a rod: the twist axes are the solved finite screws, and the "
+                      "stage and legs stand at the solved pose and shapes, not exaggerated (one solved pose is drawn solid over the rest pose, "
+                      "drawn faint; several are translucent); each motion in its own colour, as the key gives it, measured axes dashed");
     else
       parts.push_back("Motions (" + names + "): each twist axis in its own colour, as the key gives it (translations as arrows, screws banded), measured axes dashed" +
                       (view.exaggeration != 1.0 ? fmt::format("; moved stages translucent, exaggerated {:g}×", view.exaggeration) : std::string("; moved stages translucent")));

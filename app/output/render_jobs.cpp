@@ -88,6 +88,14 @@ geometry::Figure renderView(const Scene& scene, const fact::Analysis& a, const V
   return figure;
 }
 
+void renderPanelFile(const Scene& scene, const fact::Analysis& a, const Scene::PanelSpec& spec, const RenderOptions& o, const std::string& out) {
+  const render::RenderSettings rs = settingsFor(findView(scene, spec.views.front()), o);
+  const std::string label = std::filesystem::path(scene.path).stem().string() + " " + spec.name;
+  const render::Image img = renderPanel(scene, a, spec, rs, o.renderer == "raster", progressPrinter("panel " + label, o.quiet));
+  render::writePng(img, out, o.alpha, render::PngEffort::kSmall, o.dpi);
+  if (!o.quiet) std::cerr << "wrote " << out << "\n";
+}
+
 SweepOutputs animateSweep(const Scene& scene, const fact::Analysis& a, const std::string& viewName, const std::string& actuation, const std::string& sweepText,
                           int frames, double exaggeration, const RenderOptions& ro, const std::string& outPath) {
   const ViewSpec view = viewName.empty() ? viewsOf(scene).front() : findView(scene, viewName);

@@ -41,6 +41,10 @@ render::RenderSettings settingsFor(const ViewSpec& view, const RenderOptions& o)
 /// the figure it drew (for its glTF, say).
 geometry::Figure renderView(const Scene& scene, const fact::Analysis& a, const ViewSpec& view, const RenderOptions& o, const std::string& out);
 
+/// Renders the scene's panel `spec` (each cell at the options' size, or its first view's)
+/// to the PNG `out`, at the options' DPI.
+void renderPanelFile(const Scene& scene, const fact::Analysis& a, const Scene::PanelSpec& spec, const RenderOptions& o, const std::string& out);
+
 struct SweepOutputs {
   std::string animation;  ///< the .gif/.mp4, or the folder of frames
   std::string plot;       ///< the SVG plot beside it

@@ -158,7 +158,7 @@ class SceneReader {
 
   Scene read() {
     rd.expectMap(root, "", {"name", "description", "units", "materials", "calibrations", "stage", "ground", "constraints", "actuation", "measured_motions",
-                            "report", "views", "animations", "turntables", "model", "large_deflection", "gravity", "operating_point"});
+                            "report", "views", "animations", "turntables", "panels", "model", "large_deflection", "gravity", "operating_point"});
     s.path = path;
     s.name = rd.string(rd.require(root, "name", ""), "name");
     s.mechanism.name = s.name;
@@ -759,6 +759,37 @@ class SceneReader {
         out.frames(t, field, spec.frames);
         out.format(t, field, spec.format);
         s.turntables.push_back(spec);
+      }
+    }
+    if (const YAML::Node ps = root["panels"]) {
+      if (!ps.IsSequence()) rd.fail(ps, "panels", "expected a list of {name, views, columns, captions}");
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const YAML::Node p = ps[i];
+        const std::string field = Reader::index("panels", i);
+        rd.expectMap(p, field, {"name", "views", "columns", "captions"});
+        Scene::PanelSpec spec;
+        spec.where = rd.at(p);
+        spec.name = out.name(p, field, "panel");
+        for (const ViewSpec& v : s.views)
+          if (v.name == spec.name) rd.fail(p["name"], field + ".name", "a view has this name too: their images would be one file");
+        const YAML::Node vs = rd.require(p, "views", field);
+        if (!vs.IsSequence() || vs.size() == 0 || vs.size() > 26) rd.fail(vs, field + ".views", "expected a list of 1 to 26 view names");
+        for (std::size_t k = 0; k < vs.size(); ++k) {
+          const std::string vf = Reader::index(field + ".views", k), name = rd.string(vs[k], vf);
+          if (std::none_of(s.views.begin(), s.views.end(), [&](const ViewSpec& v) { return v.name == name; })) rd.fail(vs[k], vf, "no view named '" + name + "'");
+          spec.views.push_back(name);
+        }
+        if (p["columns"]) {
+          spec.columns = rd.integer(p["columns"], field + ".columns");
+          if (spec.columns < 1 || spec.columns > static_cast<int>(spec.views.size()))
+            rd.fail(p["columns"], field + ".columns", "must be between 1 and the number of views (" + std::to_string(spec.views.size()) + ")");
+        }
+        if (const YAML::Node cs = p["captions"]) {
+          if (!cs.IsSequence() || cs.size() != spec.views.size())
+            rd.fail(cs, field + ".captions", "expected one caption per view (" + std::to_string(spec.views.size()) + ")");
+          for (std::size_t k = 0; k < cs.size(); ++k) spec.captions.push_back(rd.string(cs[k], Reader::index(field + ".captions", k)));
+        }
+        s.panels.push_back(spec);
       }
     }
   }

@@ -222,6 +222,16 @@ struct Scene {
     SceneLocation where;
   };
   std::vector<TurntableSpec> turntables;
+  /// `panels:` views set in a grid as one figure, drawn with one camera (so one framing
+  /// and scale) and captioned (a), (b)...: the paper's multi-panel figures.
+  struct PanelSpec {
+    std::string name;
+    std::vector<std::string> views;
+    std::vector<std::string> captions;  ///< one per view; empty: the views' names
+    int columns = 0;                    ///< 0: one row of up to 3, then rows of 3
+    SceneLocation where;
+  };
+  std::vector<PanelSpec> panels;
   MeshRef stageMesh, groundMesh;
   std::vector<MeshRef> constraintMeshes;  ///< one per constraint; empty: drawn from the constraint
   std::vector<CalibrationSpec> calibrations;

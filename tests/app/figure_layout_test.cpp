@@ -10,11 +10,15 @@
 #include "app/output/figures.h"
 #include "app/scene/scene.h"
 #include "fact/analysis.h"
+#include "render/annotation.h"
 #include "render/png.h"
+#include "render/ray_tracer.h"
 #include "render/rasterizer.h"
 #include "support/cli_runner.h"
 
 namespace fs = std::filesystem;
+
+using Catch::Matchers::Contains;
 
 namespace {
 
@@ -150,4 +154,84 @@ TEST_CASE("Motions are drawn in hues of their own, measured axes dashed", "[figu
   };
   CHECK(cylinders("leg1 axial force matching FEA 5 psi axis") == 1);
   CHECK(cylinders("FEA 9.3 psi (Table 3) axis") >= 5);
+}
+
+TEST_CASE("A solved large-deflection pose is drawn solid over a faint rest pose, and a small motion's ghost stays faint", "[figure]") {
+  const app::Scene scene = app::loadScene(testing::source("scenes/fig10-tca-robot.yaml"));
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  const auto opacity = [](const geometry::Figure& f, const std::string& name) {
+    for (const geometry::Part& p : f.parts)
+      if (p.name == name) return p.look.opacity;
+    return -1.0f;
+  };
+  const geometry::Figure large = app::figureFor(scene, a, app::findView(scene, "fig10-large-9.3psi"));
+  CHECK(opacity(large, "stage") <= 0.25f);
+  CHECK(opacity(large, "leg2") <= 0.25f);
+  CHECK(opacity(large, "leg1 at 9.3 psi (large deflection) moved stage") == 1.0f);
+  CHECK(opacity(large, "leg1 at 9.3 psi (large deflection) leg1 solved shape") == geometry::style::kTca.opacity);
+  // Fig. 11(a): exaggerated small motions, their ghosts over the robot at rest as before.
+  const geometry::Figure small = app::figureFor(scene, a, app::findView(scene, "fig11a-twists"));
+  CHECK(opacity(small, "stage") == 1.0f);
+}
+
+TEST_CASE("Panels: one camera for every cell, a grid of captioned views, and located errors", "[figure][panels]") {
+  const app::Scene scene = app::loadScene(testing::source("scenes/fig9-tca-hexapod.yaml"));
+  REQUIRE(scene.panels.size() == 1);
+  const app::Scene::PanelSpec& spec = scene.panels.front();
+  REQUIRE(spec.views.size() == 6);
+  const fact::Analysis a = fact::analyze(scene.mechanism);
+  render::RenderSettings rs;
+  rs.width = 64;
+  rs.height = 48;
+  rs.samplesPerPixel = 1;
+  const render::Image grid = app::renderPanel(scene, a, spec, rs, false);
+  // Three columns, two rows: 8 px gaps, and under each cell a caption strip of twice the text size.
+  const int caption = 2 * 12, cellW = 64 + 8, cellH = 48 + caption + 8;
+  REQUIRE(grid.width() == 8 + 3 * cellW);
+  REQUIRE(grid.height() == 8 + 2 * cellH);
+
+  // Each cell is its view drawn with the panel's one camera, pixel for pixel.
+  std::vector<app::ViewSpec> views;
+  std::vector<geometry::Figure> figures;
+  for (const std::string& v : spec.views) {
+    views.push_back(app::findView(scene, v));
+    figures.push_back(app::figureFor(scene, a, views.back()));
+  }
+  const render::Camera shared = app::panelCamera(scene, views, figures, 64, 48);
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    render::Image cell = render::RayTracer(figures[k]).render(shared, rs);
+    render::annotate(cell, figures[k], shared, render::Font());
+    const int x0 = 8 + static_cast<int>(k % 3) * cellW, y0 = 8 + static_cast<int>(k / 3) * cellH;
+    int differ = 0, ink = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const render::Rgba p = grid.at(x0 + x, y0 + y), q = cell.at(x, y);
+        differ += p.r != q.r || p.g != q.g || p.b != q.b;
+      }
+    for (int y = y0 + 48; y < y0 + 48 + caption; ++y)
+      for (int x = x0; x < x0 + 64; ++x) ink += grid.at(x, y).r < 0.5f;
+    INFO("cell " << k);
+    CHECK(differ == 0);
+    CHECK(ink > 10);  // its caption, (a) ... (f)
+  }
+  // Framed one by one, the views would not share a camera: that is what made the six
+  // separate figures impossible to set as the paper's panel.
+  const render::Camera alone0 = app::framedCamera(scene, views[0], figures[0], 64, 48), alone3 = app::framedCamera(scene, views[3], figures[3], 64, 48);
+  CHECK((alone0.eye - alone3.eye).norm() + (alone0.target - alone3.target).norm() > 1e-6);
+
+  // Mistakes are the scene's, at their lines.
+  testing::TempDir tmp;
+  const std::string base = testing::shippedScene("scenes/fig9-tca-hexapod.yaml");
+  const auto errorOf = [&](const std::string& from, const std::string& to) {
+    std::string text = base;
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+    const testing::Run r = testing::factstudio("analyze " + tmp.write("bad.yaml", text) + " -q");
+    CHECK(r.exitCode == 2);
+    return r.err;
+  };
+  CHECK_THAT(errorOf("views: [fig9a-rotation-about-x,", "views: [fig9a-rotation-about-q,"), Contains("panels[0].views[0]: no view named 'fig9a-rotation-about-q'"));
+  CHECK_THAT(errorOf("columns: 3", "columns: 7"), Contains("panels[0].columns: must be between 1 and the number of views (6)"));
+  CHECK_THAT(errorOf("captions: [rotation about x, ", "captions: ["), Contains("panels[0].captions: expected one caption per view (6)"));
+  CHECK_THAT(errorOf("- name: fig9-panel", "- name: fig9-hexapod"), Contains("panels[0].name: a view has this name too"));
 }

@@ -99,7 +99,7 @@ TEST_CASE("regression: figures --baseline catches a moved leg, a changed colour 
   INFO(same.err);
   CHECK(same.exitCode == 0);
   CHECK_THAT(same.err, Contains("unchanged against the baseline"));
-  CHECK_THAT(testing::slurp(tmp.file("out1/regression/index.html")), Contains("Unchanged: 4 views"));
+  CHECK_THAT(testing::slurp(tmp.file("out1/regression/index.html")), Contains("Unchanged: 5 views"));  // four views and the Fig. 5 panel
 
   // A leg moved 1 mm: the views that show it and the field that says where it is.
   std::string moved = literal;
