@@ -122,18 +122,21 @@ void addLine(Figure& fig, const std::string& name, const Vec3& p, const Vec3& d,
   if (clipLine(p, d, box, a, b)) fig.add(name, cylinder(a, b, radius, 12), look);
 }
 
-// A screw line: green, with light bands so its pitch reads as a screw, not a rotation.
-void addScrewLine(Figure& fig, const std::string& name, const Vec3& p, const Vec3& d, const ExtentBox& box, double radius) {
+// A screw line: banded dark and light, so its pitch reads as a screw, not a rotation. The
+// spaces' screws are green with light green bands (the paper's); a motion's, its own colour
+// with white ones.
+void addScrewLine(Figure& fig, const std::string& name, const Vec3& p, const Vec3& d, const ExtentBox& box, double radius,
+                  const Appearance& dark = style::kScrew, const Appearance& light = style::kScrewStripe, const std::string& lightName = " (stripes)") {
   Vec3 a, b;
   if (!clipLine(p, d, box, a, b)) return;
   const int bands = 24;
-  TriangleMesh dark, light;
+  TriangleMesh darkBands, lightBands;
   for (int k = 0; k < bands; ++k) {
     const Vec3 s = a + (b - a) * (double(k) / bands), e = a + (b - a) * (double(k + 1) / bands);
-    (k % 2 ? light : dark).append(cylinder(s, e, radius * 1.05, 12));
+    (k % 2 ? lightBands : darkBands).append(cylinder(s, e, radius * 1.05, 12));
   }
-  fig.add(name, std::move(dark), style::kScrew);
-  fig.add(name + " (stripes)", std::move(light), style::kScrewStripe);
+  fig.add(name, std::move(darkBands), dark);
+  fig.add(name + lightName, std::move(lightBands), light);
 }
 
 void addArrow(Figure& fig, const std::string& name, const Vec3& from, const Vec3& dir, const Sizes& s, const Appearance& look) {
@@ -164,13 +167,7 @@ void addMotionAxis(Figure& fig, const std::string& name, const fact::Twist& t, c
     } else if (std::abs(sp.pitch) <= 1e-9 * scale) {
       addLine(fig, name, sp.point, sp.direction, box, s.line, look);
     } else {
-      // A screw: its colour banded with white, so that its pitch reads as a screw's.
-      Vec3 a, b;
-      if (!clipLine(sp.point, sp.direction, box, a, b)) return;
-      TriangleMesh dark, light;
-      for (int k = 0; k < 24; ++k) (k % 2 ? light : dark).append(cylinder(a + (b - a) * (k / 24.0), a + (b - a) * ((k + 1) / 24.0), s.line * 1.05, 12));
-      fig.add(name, std::move(dark), look);
-      fig.add(name + " (bands)", std::move(light), Appearance{0.9f, 0.9f, 0.9f, 1.0f});
+      addScrewLine(fig, name, sp.point, sp.direction, box, s.line, look, Appearance{0.9f, 0.9f, 0.9f, 1.0f}, " (bands)");
     }
   }
 }
